@@ -1,0 +1,27 @@
+# devo: genome language, compiler and runtime for morphogenetic robot swarms.
+cmake_minimum_required(VERSION 3.25)
+project(devo VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DEVO_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(DEVO_WERROR "Treat warnings as errors" OFF)
+
+set(DEVO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(DEVO_WERROR)
+  list(APPEND DEVO_WARNINGS -Werror)
+endif()
+
+find_package(antlr4-runtime 4.9 REQUIRED CONFIG)
+find_package(fmt REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_program(ANTLR4_TOOL antlr4 REQUIRED)
+
+enable_testing()
+
+add_subdirectory(compiler)
+add_subdirectory(targets/host)
+add_subdirectory(tests)

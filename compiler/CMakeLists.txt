@@ -1,0 +1,34 @@
+# The compiler front end: ANTLR4 parser generated at build time, AST, checks, diagnostics.
+set(GENOME_GRAMMAR ${PROJECT_SOURCE_DIR}/grammar/Genome.g4)
+set(GENOME_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(GENOME_GEN_SOURCES
+  ${GENOME_GEN_DIR}/GenomeLexer.cpp
+  ${GENOME_GEN_DIR}/GenomeParser.cpp
+  ${GENOME_GEN_DIR}/GenomeVisitor.cpp
+  ${GENOME_GEN_DIR}/GenomeBaseVisitor.cpp)
+
+add_custom_command(
+  OUTPUT ${GENOME_GEN_SOURCES}
+  COMMAND ${ANTLR4_TOOL} -Dlanguage=Cpp -no-listener -visitor -package devo::grammar
+          -Xexact-output-dir -o ${GENOME_GEN_DIR} ${GENOME_GRAMMAR}
+  DEPENDS ${GENOME_GRAMMAR}
+  COMMENT "Generating the genome parser with ANTLR4"
+  VERBATIM)
+
+# Generated code is not ours to keep warning-free.
+add_library(devo_grammar STATIC ${GENOME_GEN_SOURCES})
+target_include_directories(devo_grammar SYSTEM PUBLIC ${GENOME_GEN_DIR} ${ANTLR4_INCLUDE_DIR})
+target_link_libraries(devo_grammar PUBLIC antlr4_shared)
+target_compile_options(devo_grammar PRIVATE -w)
+# ANTLR 4.7.2 emits u8"" literals, which C++20 makes char8_t: build this part as C++17.
+set_target_properties(devo_grammar PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
+
+add_library(devo_front STATIC
+  source.cpp
+  diagnostics.cpp
+  parse.cpp
+  check.cpp
+  front_end.cpp)
+target_include_directories(devo_front PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(devo_front PUBLIC fmt::fmt PRIVATE devo_grammar)
+target_compile_options(devo_front PRIVATE ${DEVO_WARNINGS})

@@ -1,0 +1,43 @@
+// A genome or experiment file held in memory, with the line index used by diagnostics.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace devo {
+
+// A position in a source file: 1-based line and column (columns count code points).
+struct Location {
+    std::uint32_t line = 0;
+    std::uint32_t column = 0;
+
+    bool valid() const { return line != 0; }
+    friend bool operator==(const Location&, const Location&) = default;
+};
+
+class SourceFile {
+  public:
+    SourceFile(std::string name, std::string text);
+
+    const std::string& name() const { return name_; }
+    const std::string& text() const { return text_; }
+    std::size_t line_count() const { return line_starts_.size(); }
+
+    // The text of a 1-based line without its line terminator.
+    std::string_view line(std::uint32_t line) const;
+
+    // The location of a byte offset into the text.
+    Location location_of(std::size_t offset) const;
+
+  private:
+    std::string name_;
+    std::string text_;
+    std::vector<std::size_t> line_starts_;
+};
+
+// Counts the code points of UTF-8 text (continuation bytes are not counted).
+std::size_t count_code_points(std::string_view text);
+
+} // namespace devo

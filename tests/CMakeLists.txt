@@ -1,0 +1,1 @@
+# Unit, golden and robustness tests of the front end.
