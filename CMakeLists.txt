@@ -15,6 +15,12 @@ if(DEVO_WERROR)
   list(APPEND DEVO_WARNINGS -Werror)
 endif()
 
+if(DEVO_FUZZ)
+  # Coverage for libFuzzer on all of our code; the fuzz targets add -fsanitize=fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(antlr4-runtime 4.9 REQUIRED CONFIG)
 find_package(fmt REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)

@@ -1,1 +1,49 @@
-# Unit, golden and robustness tests of the front end.
+# Unit, golden, robustness and fuzz-corpus tests; ctest also runs `devo check` on genomes/.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(front_end_tests
+  unit/diagnostics_test.cpp
+  unit/checker_test.cpp
+  unit/robustness_test.cpp
+  unit/golden_test.cpp)
+target_link_libraries(front_end_tests PRIVATE devo_front GTest::gtest_main)
+target_compile_options(front_end_tests PRIVATE ${DEVO_WARNINGS})
+target_compile_definitions(front_end_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(front_end_tests DISCOVERY_TIMEOUT 30)
+
+# The fuzz target's entry point, built into a plain corpus runner for every build.
+add_library(devo_fuzz_front_end OBJECT fuzz/fuzz_front_end.cpp)
+target_link_libraries(devo_fuzz_front_end PUBLIC devo_front)
+target_compile_options(devo_fuzz_front_end PRIVATE ${DEVO_WARNINGS})
+
+if(DEVO_FUZZ)
+  add_executable(fuzz_front_end $<TARGET_OBJECTS:devo_fuzz_front_end>)
+  target_link_libraries(fuzz_front_end PRIVATE devo_front -fsanitize=fuzzer)
+else()
+  add_executable(fuzz_corpus_front_end fuzz/run_corpus.cpp $<TARGET_OBJECTS:devo_fuzz_front_end>)
+  target_link_libraries(fuzz_corpus_front_end PRIVATE devo_front)
+  target_compile_options(fuzz_corpus_front_end PRIVATE ${DEVO_WARNINGS})
+  add_test(NAME fuzz_corpus.front_end
+           COMMAND fuzz_corpus_front_end ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/front_end
+                   ${CMAKE_CURRENT_SOURCE_DIR}/golden/check ${PROJECT_SOURCE_DIR}/genomes)
+endif()
+
+# The shipped genomes check clean, warnings included.
+file(GLOB shipped_genomes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/genomes/*.genome)
+add_test(NAME shipped_genomes_check_clean COMMAND devo check --werror ${shipped_genomes})
+
+# The command line: help works, misuse is a one-line reason and exit 2, bad files exit 1.
+add_test(NAME cli.help COMMAND devo --help)
+add_test(NAME cli.check_help COMMAND devo check --help)
+add_test(NAME cli.no_subcommand COMMAND devo)
+add_test(NAME cli.unknown_subcommand COMMAND devo frobnicate)
+add_test(NAME cli.check_without_files COMMAND devo check)
+add_test(NAME cli.check_unknown_flag COMMAND devo check --frob ${PROJECT_SOURCE_DIR}/genomes/chain.genome)
+add_test(NAME cli.check_missing_file COMMAND devo check ${CMAKE_CURRENT_BINARY_DIR}/no-such.genome)
+add_test(NAME cli.check_directory COMMAND devo check ${PROJECT_SOURCE_DIR}/genomes)
+set_tests_properties(cli.no_subcommand cli.unknown_subcommand cli.check_without_files
+                     cli.check_unknown_flag cli.check_missing_file cli.check_directory
+                     PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(cli.check_missing_file PROPERTIES
+                     FAIL_REGULAR_EXPRESSION "Segmentation|terminate|Aborted")
