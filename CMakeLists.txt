@@ -26,6 +26,12 @@ find_package(fmt REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_program(ANTLR4_TOOL antlr4 REQUIRED)
 
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # ANTLR 4.9's InterpreterDataReader.h does not compile with clang + libstdc++; hide it.
+  configure_file(cmake/antlr-clang-overlay.yaml.in antlr-clang-overlay.yaml @ONLY)
+  add_compile_options(-ivfsoverlay ${PROJECT_BINARY_DIR}/antlr-clang-overlay.yaml)
+endif()
+
 enable_testing()
 
 add_subdirectory(compiler)

@@ -28,7 +28,9 @@ add_library(devo_front STATIC
   diagnostics.cpp
   parse.cpp
   check.cpp
-  front_end.cpp)
+  front_end.cpp
+  ir.cpp
+  lower.cpp)
 target_include_directories(devo_front PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(devo_front PUBLIC fmt::fmt PRIVATE devo_grammar)
 target_compile_options(devo_front PRIVATE ${DEVO_WARNINGS})

@@ -1358,14 +1358,18 @@ Info Checker::query(ast::Query& q, Location at) {
         condition(q.filter, "a query's 'where'");
     }
     bool wants_value = q.quantifier != Q::Exists && q.quantifier != Q::Count;
+    bool picks_neighbour = q.quantifier == Q::ArgMin || q.quantifier == Q::ArgMax;
     Info value;
     if (q.value) {
         value = expr(q.value);
         if (!wants_value) {
             d_.error(q.value->location, "query-value", "{}() takes no ': value'", name_text);
-        } else if (value.ok() && !value.is(TypeKind::Int) && !value.is(TypeKind::Hops)) {
-            d_.error(q.value->location, "type-mismatch",
-                     "{}() ranks neighbours by an int or a gradient value, not {}", name_text,
+        } else if (value.ok() && !value.is(TypeKind::Int) && !value.is(TypeKind::Hops) &&
+                   !(value.is(TypeKind::Real) && picks_neighbour)) {
+            d_.error(q.value->location, "type-mismatch", "{}() ranks neighbours by {}, not {}",
+                     name_text,
+                     picks_neighbour ? "a number (int, gradient value or real)"
+                                     : "an int or a gradient value",
                      a(value.type));
             value = Info::error();
         }

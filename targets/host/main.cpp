@@ -1,5 +1,6 @@
 // The devo command line: one subcommand per job (check now; build, sim and test to come).
 #include "compiler/front_end.h"
+#include "compiler/lower.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -40,6 +41,27 @@ int run_check(const CheckOptions& options) {
     return failed == 0 ? 0 : exit_genome_errors;
 }
 
+struct BuildOptions {
+    std::string file;
+    std::string output;
+    std::string emit;
+};
+
+int run_build(const BuildOptions& options) {
+    devo::FrontEndResult result = devo::check_file(options.file);
+    std::fputs(devo::render(*result.diagnostics).c_str(), stderr);
+    if (!result.ok()) {
+        return exit_genome_errors;
+    }
+    devo::ir::Module module = devo::lower_genome(*result.genome, result.checked, result.source->text());
+    if (options.emit == "ir") {
+        std::fputs(devo::ir::dump(module).c_str(), stdout);
+        return 0;
+    }
+    std::fputs(fmt::format("devo: --emit={} is not available yet\n", options.emit).c_str(), stderr);
+    return exit_usage;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -53,6 +75,12 @@ int main(int argc, char** argv) {
     check_command->add_option("files", check.files, "Genome files (.genome)")->required();
     check_command->add_flag("--werror", check.warnings_as_errors, "Treat warnings as errors");
     check_command->add_flag("-q,--quiet", check.quiet, "Print diagnostics only");
+
+    BuildOptions build;
+    CLI::App* build_command = app.add_subcommand("build", "Compile a genome");
+    build_command->add_option("file", build.file, "Genome file (.genome)")->required();
+    build_command->add_option("--emit", build.emit, "Print a stage instead of writing an image")
+        ->check(CLI::IsMember({"ast", "ir", "asm"}));
 
     try {
         app.parse(argc, argv);
@@ -70,6 +98,9 @@ int main(int argc, char** argv) {
 
     if (check_command->parsed()) {
         return run_check(check);
+    }
+    if (build_command->parsed()) {
+        return run_build(build);
     }
     return exit_usage;
 }
