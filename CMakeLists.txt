@@ -34,6 +34,7 @@ endif()
 
 enable_testing()
 
+add_subdirectory(runtime)
 add_subdirectory(compiler)
 add_subdirectory(targets/host)
 add_subdirectory(tests)

@@ -1,11 +1,13 @@
 // The devo command line: one subcommand per job (check now; build, sim and test to come).
 #include "compiler/front_end.h"
+#include "compiler/bytecode.h"
 #include "compiler/lower.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -56,6 +58,22 @@ int run_build(const BuildOptions& options) {
     devo::ir::Module module = devo::lower_genome(*result.genome, result.checked, result.source->text());
     if (options.emit == "ir") {
         std::fputs(devo::ir::dump(module).c_str(), stdout);
+        return 0;
+    }
+    std::vector<std::uint8_t> image = devo::encode_image(module);
+    auto program = std::make_unique<devo::core::Program>();
+    devo::core::VerifyError error =
+        devo::core::load_program(image.data(), static_cast<std::uint32_t>(image.size()), *program);
+    if (!error.ok()) {
+        std::fputs(fmt::format("devo: internal error: the compiler produced an image the verifier "
+                               "refuses: {} (function {}, offset {})\n",
+                               error.reason, error.function, error.offset)
+                       .c_str(),
+                   stderr);
+        return exit_genome_errors;
+    }
+    if (options.emit == "asm") {
+        std::fputs(devo::disassemble(*program).c_str(), stdout);
         return 0;
     }
     std::fputs(fmt::format("devo: --emit={} is not available yet\n", options.emit).c_str(), stderr);

@@ -1,0 +1,200 @@
+// A genome image, loaded and verified: the tables the agent core reads, in fixed-capacity
+// arrays, and the code, which stays in the image's bytes. Freestanding.
+//
+// Image format (little-endian; version 1):
+//   header   "DEVO" u16 version u16 0 u32 image_bytes u32 source_hash u32 body_checksum
+//            u8 name_length, name bytes
+//   params   u8 n   { u8 kind, i32 value, i32 low, i32 high }
+//   slots    u8 n   { u8 kind, u8 broadcast, i32 low, i32 high, i32 init, u16 bit_offset,
+//                     u8 bit_width }                                         u16 broadcast_bits
+//   ports    u8 n   { u8 capacity, u8 in_slot, u8 out_slot }
+//   classes  u8 n   { u16 condition, u8 flags (1 messages, 2 spring),
+//                     u8 stiffness_is_param, i32 stiffness, u8 length_is_param, i32 length }
+//   gradients u8 n  { u8 value_slot, u8 source_slot, u8 over_link, u8 port, u32 classes,
+//                     u16 filter, i32 limit }
+//   relays   u8 n   { u8 slot, u32 classes, u8 by_max }
+//   messages u8 n   { u8 fields, { i32 low, i32 high } * fields }
+//   u8 phases, u8 roles, u16 init_all, u16 init_role[roles], u16 enter_phase[phases]
+//   rules    u8 n   { u16 function, u8 phase }
+//   handlers u8 n   { u8 message, u8 phase, u16 function }
+//   u8 locals
+//   functions u16 n { u32 code_offset, u32 code_bytes, u8 kind (0 body, 1 value) }
+//   u32 code_bytes, code
+//   u32 line_bytes, per function: u16 entries { u16 pc, u16 line }
+// body_checksum is FNV-1a over every byte after the header's fixed 20 bytes.
+#pragma once
+
+#include "runtime/core/isa.h"
+
+#include <stddef.h>
+#include <stdint.h>
+
+namespace devo::core {
+
+// Capacities of one loaded program; an image that needs more is refused by the verifier.
+struct ProgramLimits {
+    static constexpr int params = 32;
+    static constexpr int slots = 96;
+    static constexpr int ports = 4;
+    static constexpr int classes = 16;
+    static constexpr int gradients = 16;
+    static constexpr int relays = 8;
+    static constexpr int messages = 8;
+    static constexpr int fields = 6;
+    static constexpr int phases = 8;
+    static constexpr int roles = 8;
+    static constexpr int rules = 48;
+    static constexpr int handlers = 16;
+    static constexpr int functions = 160;
+    static constexpr int locals = 32;
+    static constexpr int stack = 32;
+    static constexpr int query_depth = 3;
+    static constexpr int broadcast_bytes = 64;
+};
+
+inline constexpr uint8_t image_magic[4] = {'D', 'E', 'V', 'O'};
+inline constexpr uint16_t image_version = 1;
+inline constexpr int image_fixed_header = 20;
+
+enum class SlotKind : uint8_t { State, Relay, GradientValue, SourceFlag, PortEnd };
+enum class FunctionKind : uint8_t { Body, Value };
+
+struct SlotInfo {
+    SlotKind kind;
+    bool broadcast;
+    int32_t low;
+    int32_t high;
+    int32_t init;
+    uint16_t bit_offset;
+    uint8_t bit_width;
+};
+
+struct ParamInfo {
+    uint8_t kind;
+    int32_t value;
+    int32_t low;
+    int32_t high;
+};
+
+struct PortInfo {
+    uint8_t capacity;
+    uint8_t in_slot;
+    uint8_t out_slot;
+};
+
+struct SpringOperand {
+    bool is_param;
+    int32_t value;
+};
+
+struct ClassInfo {
+    uint16_t condition;
+    bool messages;
+    bool spring;
+    SpringOperand stiffness;
+    SpringOperand length;
+};
+
+struct GradientInfo {
+    uint8_t value_slot;
+    uint8_t source_slot;
+    bool over_link;
+    uint8_t port;
+    uint32_t classes;
+    uint16_t filter;
+    int32_t limit;
+};
+
+struct RelayInfo {
+    uint8_t slot;
+    uint32_t classes;
+    bool by_max;
+};
+
+struct MessageInfo {
+    uint8_t field_count;
+    int32_t low[ProgramLimits::fields];
+    int32_t high[ProgramLimits::fields];
+};
+
+struct RuleInfo {
+    uint16_t function;
+    uint8_t phase;
+};
+
+struct HandlerInfo {
+    uint8_t message;
+    uint8_t phase;
+    uint16_t function;
+};
+
+struct FunctionInfo {
+    uint32_t code_offset;
+    uint32_t code_bytes;
+    FunctionKind kind;
+    uint16_t max_stack;      // computed by the verifier
+    uint32_t max_steps;      // worst-case instructions of one call, sub-queries included
+    uint32_t line_offset;    // into the image: this function's line entries
+    uint16_t line_entries;
+};
+
+// Why an image was refused; `offset` is the byte (or code offset) where it was found.
+struct VerifyError {
+    const char* reason = nullptr; // null: accepted
+    uint32_t offset = 0;
+    int32_t function = -1;
+
+    bool ok() const { return reason == nullptr; }
+};
+
+struct Program {
+    const uint8_t* image = nullptr;
+    uint32_t image_bytes = 0;
+    uint32_t source_hash = 0;
+    const uint8_t* name = nullptr;
+    uint8_t name_length = 0;
+
+    uint8_t param_count = 0;
+    ParamInfo params[ProgramLimits::params];
+    uint8_t slot_count = 0;
+    SlotInfo slots[ProgramLimits::slots];
+    uint16_t broadcast_bits = 0;
+    uint8_t port_count = 0;
+    PortInfo ports[ProgramLimits::ports];
+    uint8_t class_count = 0;
+    ClassInfo classes[ProgramLimits::classes];
+    uint8_t gradient_count = 0;
+    GradientInfo gradients[ProgramLimits::gradients];
+    uint8_t relay_count = 0;
+    RelayInfo relays[ProgramLimits::relays];
+    uint8_t message_count = 0;
+    MessageInfo messages[ProgramLimits::messages];
+    uint8_t phase_count = 0;
+    uint8_t role_count = 0;
+    uint16_t init_all = isa::no_function;
+    uint16_t init_role[ProgramLimits::roles];
+    uint16_t enter_phase[ProgramLimits::phases];
+    uint8_t rule_count = 0;
+    RuleInfo rules[ProgramLimits::rules];
+    uint8_t handler_count = 0;
+    HandlerInfo handlers[ProgramLimits::handlers];
+    uint8_t locals = 0;
+    uint16_t function_count = 0;
+    FunctionInfo functions[ProgramLimits::functions];
+    const uint8_t* code = nullptr;
+    uint32_t code_bytes = 0;
+
+    uint16_t broadcast_bytes() const { return static_cast<uint16_t>((broadcast_bits + 7) / 8); }
+    // The line of the instruction at `pc` in function `f`, 0 if unknown.
+    uint32_t line_of(uint16_t f, uint32_t pc) const;
+};
+
+// Loads and completely verifies `bytes`: header, every table and index, every function's
+// code (operands, jump targets, stack depth on every path, query nesting). Nothing in an
+// accepted image can make the interpreter read or write outside the image or the agent.
+VerifyError load_program(const uint8_t* bytes, uint32_t size, Program& program);
+
+// FNV-1a, the image's checksum and the genome's source hash.
+uint32_t fnv1a(const uint8_t* bytes, uint32_t size, uint32_t hash = 2166136261u);
+
+} // namespace devo::core

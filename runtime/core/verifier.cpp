@@ -1,0 +1,667 @@
+// The image loader and verifier: refuses, with a reason, any image the interpreter could not
+// run safely. Freestanding.
+#include "runtime/core/program.h"
+
+namespace devo::core {
+
+uint32_t fnv1a(const uint8_t* bytes, uint32_t size, uint32_t hash) {
+    for (uint32_t i = 0; i < size; ++i) {
+        hash = (hash ^ bytes[i]) * 16777619u;
+    }
+    return hash;
+}
+
+uint32_t Program::line_of(uint16_t f, uint32_t pc) const {
+    if (f >= function_count) {
+        return 0;
+    }
+    const FunctionInfo& info = functions[f];
+    const uint8_t* entry = image + info.line_offset;
+    uint32_t line = 0;
+    for (uint16_t i = 0; i < info.line_entries; ++i, entry += 4) {
+        uint32_t at = static_cast<uint32_t>(entry[0] | entry[1] << 8);
+        if (at > pc) {
+            break;
+        }
+        line = static_cast<uint32_t>(entry[2] | entry[3] << 8);
+    }
+    return line;
+}
+
+namespace {
+
+// A bounds-checked little-endian cursor: the first failure sticks and names its offset.
+class Reader {
+  public:
+    Reader(const uint8_t* bytes, uint32_t size) : bytes_(bytes), size_(size) {}
+
+    bool take(uint32_t n) {
+        if (failed_ || n > size_ - at_) {
+            failed_ = true;
+            return false;
+        }
+        at_ += n;
+        return true;
+    }
+    uint8_t u8() { return take(1) ? bytes_[at_ - 1] : 0; }
+    uint16_t u16() { return take(2) ? static_cast<uint16_t>(bytes_[at_ - 2] | bytes_[at_ - 1] << 8) : 0; }
+    uint32_t u32() {
+        if (!take(4)) {
+            return 0;
+        }
+        const uint8_t* p = bytes_ + at_ - 4;
+        return static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 |
+               static_cast<uint32_t>(p[2]) << 16 | static_cast<uint32_t>(p[3]) << 24;
+    }
+    int32_t i32() { return static_cast<int32_t>(u32()); }
+    bool failed() const { return failed_; }
+    uint32_t at() const { return at_; }
+    const uint8_t* here() const { return bytes_ + at_; }
+
+  private:
+    const uint8_t* bytes_;
+    uint32_t size_;
+    uint32_t at_ = 0;
+    bool failed_ = false;
+};
+
+struct Verifier {
+    const uint8_t* bytes;
+    uint32_t size;
+    Program& p;
+    Reader r{bytes, size};
+    VerifyError error{};
+
+    bool fail(const char* reason, int32_t function = -1, uint32_t offset = 0xFFFFFFFFu) {
+        if (error.ok()) {
+            error.reason = reason;
+            error.offset = offset == 0xFFFFFFFFu ? r.at() : offset;
+            error.function = function;
+        }
+        return false;
+    }
+    bool truncated() { return r.failed() ? fail("image truncated") : true; }
+
+    bool header();
+    bool tables();
+    bool slot_index(uint32_t slot) { return slot < p.slot_count || fail("slot index out of range"); }
+    bool function_index(uint16_t f, bool optional, FunctionKind kind);
+    bool functions();
+    bool code(uint16_t f);
+    bool bounds();
+};
+
+bool Verifier::header() {
+    for (int i = 0; i < 4; ++i) {
+        if (r.u8() != image_magic[i]) {
+            return truncated() && fail("not a devo image (bad magic)");
+        }
+    }
+    uint16_t version = r.u16();
+    r.u16();
+    uint32_t declared = r.u32();
+    p.source_hash = r.u32();
+    uint32_t checksum = r.u32();
+    if (!truncated()) {
+        return false;
+    }
+    if (version != image_version) {
+        return fail("unsupported image format version");
+    }
+    if (declared != size) {
+        return fail("image size does not match its header");
+    }
+    if (fnv1a(bytes + image_fixed_header, size - image_fixed_header) != checksum) {
+        return fail("image checksum mismatch (corrupted in transit?)");
+    }
+    p.name_length = r.u8();
+    p.name = r.here();
+    r.take(p.name_length);
+    return truncated();
+}
+
+bool Verifier::function_index(uint16_t f, bool optional, FunctionKind kind) {
+    if (f == isa::no_function) {
+        return optional || fail("required function missing");
+    }
+    if (f >= p.function_count) {
+        return fail("function index out of range");
+    }
+    return p.functions[f].kind == kind || fail("function of the wrong kind");
+}
+
+bool Verifier::tables() {
+    p.param_count = r.u8();
+    if (p.param_count > ProgramLimits::params) {
+        return fail("too many parameters for this target");
+    }
+    for (int i = 0; i < p.param_count; ++i) {
+        ParamInfo& param = p.params[i];
+        param.kind = r.u8();
+        param.value = r.i32();
+        param.low = r.i32();
+        param.high = r.i32();
+        if (param.low > param.high || param.value < param.low || param.value > param.high) {
+            return truncated() && fail("parameter default outside its range");
+        }
+    }
+    p.slot_count = r.u8();
+    if (p.slot_count > ProgramLimits::slots) {
+        return fail("too many slots for this target");
+    }
+    for (int i = 0; i < p.slot_count; ++i) {
+        SlotInfo& s = p.slots[i];
+        uint8_t kind = r.u8();
+        s.kind = static_cast<SlotKind>(kind);
+        s.broadcast = r.u8() != 0;
+        s.low = r.i32();
+        s.high = r.i32();
+        s.init = r.i32();
+        s.bit_offset = r.u16();
+        s.bit_width = r.u8();
+        if (!truncated()) {
+            return false;
+        }
+        if (kind > static_cast<uint8_t>(SlotKind::PortEnd) || s.low > s.high) {
+            return fail("bad slot");
+        }
+        bool gradient = s.kind == SlotKind::GradientValue;
+        if (gradient ? s.init != isa::undefined_value : (s.init < s.low || s.init > s.high)) {
+            return fail("slot initial value outside its range");
+        }
+        if (s.bit_width > 32) {
+            return fail("slot wider than 32 bits");
+        }
+    }
+    p.broadcast_bits = r.u16();
+    if (p.broadcast_bytes() > ProgramLimits::broadcast_bytes) {
+        return fail("broadcast record too large for this target");
+    }
+    for (int i = 0; i < p.slot_count; ++i) {
+        const SlotInfo& s = p.slots[i];
+        if (!s.broadcast) {
+            continue;
+        }
+        uint64_t values = static_cast<uint64_t>(static_cast<int64_t>(s.high) - s.low) + 1 +
+                          (s.kind == SlotKind::GradientValue ? 1 : 0);
+        if (s.bit_width < 32 && values > (uint64_t{1} << s.bit_width)) {
+            return fail("broadcast slot too narrow for its range");
+        }
+        if (s.bit_offset + s.bit_width > p.broadcast_bits) {
+            return fail("broadcast slot outside the record");
+        }
+    }
+    p.port_count = r.u8();
+    if (p.port_count > ProgramLimits::ports) {
+        return fail("too many ports for this target");
+    }
+    for (int i = 0; i < p.port_count; ++i) {
+        PortInfo& port = p.ports[i];
+        port.capacity = r.u8();
+        port.in_slot = r.u8();
+        port.out_slot = r.u8();
+        if (!truncated() || !slot_index(port.in_slot) || !slot_index(port.out_slot)) {
+            return false;
+        }
+        if (port.capacity < 1 || port.capacity > 8 ||
+            p.slots[port.in_slot].kind != SlotKind::PortEnd ||
+            p.slots[port.out_slot].kind != SlotKind::PortEnd) {
+            return fail("bad port");
+        }
+    }
+    p.class_count = r.u8();
+    if (p.class_count > ProgramLimits::classes) {
+        return fail("too many neighbour classes for this target");
+    }
+    for (int i = 0; i < p.class_count; ++i) {
+        ClassInfo& c = p.classes[i];
+        c.condition = r.u16();
+        uint8_t flags = r.u8();
+        c.messages = (flags & 1) != 0;
+        c.spring = (flags & 2) != 0;
+        c.stiffness.is_param = r.u8() != 0;
+        c.stiffness.value = r.i32();
+        c.length.is_param = r.u8() != 0;
+        c.length.value = r.i32();
+        if (!truncated()) {
+            return false;
+        }
+        bool bad_k = c.stiffness.is_param && (c.stiffness.value < 0 || c.stiffness.value >= p.param_count);
+        bool bad_l = c.length.is_param && (c.length.value < 0 || c.length.value >= p.param_count);
+        if (bad_k || bad_l) {
+            return fail("spring parameter index out of range");
+        }
+    }
+    p.gradient_count = r.u8();
+    if (p.gradient_count > ProgramLimits::gradients) {
+        return fail("too many gradients for this target");
+    }
+    for (int i = 0; i < p.gradient_count; ++i) {
+        GradientInfo& g = p.gradients[i];
+        g.value_slot = r.u8();
+        g.source_slot = r.u8();
+        g.over_link = r.u8() != 0;
+        g.port = r.u8();
+        g.classes = r.u32();
+        g.filter = r.u16();
+        g.limit = r.i32();
+        if (!truncated() || !slot_index(g.value_slot) || !slot_index(g.source_slot)) {
+            return false;
+        }
+        if (p.slots[g.value_slot].kind != SlotKind::GradientValue ||
+            p.slots[g.source_slot].kind != SlotKind::SourceFlag || g.limit < 1 ||
+            g.limit > p.slots[g.value_slot].high || (g.over_link && g.port >= p.port_count)) {
+            return fail("bad gradient");
+        }
+    }
+    p.relay_count = r.u8();
+    if (p.relay_count > ProgramLimits::relays) {
+        return fail("too many relays for this target");
+    }
+    for (int i = 0; i < p.relay_count; ++i) {
+        RelayInfo& relay = p.relays[i];
+        relay.slot = r.u8();
+        relay.classes = r.u32();
+        relay.by_max = r.u8() != 0;
+        if (!truncated() || !slot_index(relay.slot)) {
+            return false;
+        }
+        if (p.slots[relay.slot].kind != SlotKind::Relay) {
+            return fail("bad relay");
+        }
+    }
+    p.message_count = r.u8();
+    if (p.message_count > ProgramLimits::messages) {
+        return fail("too many messages for this target");
+    }
+    for (int i = 0; i < p.message_count; ++i) {
+        MessageInfo& m = p.messages[i];
+        m.field_count = r.u8();
+        if (m.field_count > ProgramLimits::fields) {
+            return fail("too many message fields for this target");
+        }
+        for (int f = 0; f < m.field_count; ++f) {
+            m.low[f] = r.i32();
+            m.high[f] = r.i32();
+            if (m.low[f] > m.high[f]) {
+                return truncated() && fail("bad message field range");
+            }
+        }
+    }
+    p.phase_count = r.u8();
+    p.role_count = r.u8();
+    if (p.phase_count > ProgramLimits::phases || p.role_count > ProgramLimits::roles) {
+        return fail("too many phases or roles for this target");
+    }
+    p.init_all = r.u16();
+    for (int i = 0; i < p.role_count; ++i) {
+        p.init_role[i] = r.u16();
+    }
+    for (int i = 0; i < p.phase_count; ++i) {
+        p.enter_phase[i] = r.u16();
+    }
+    p.rule_count = r.u8();
+    if (p.rule_count > ProgramLimits::rules) {
+        return fail("too many rules for this target");
+    }
+    for (int i = 0; i < p.rule_count; ++i) {
+        p.rules[i].function = r.u16();
+        p.rules[i].phase = r.u8();
+    }
+    p.handler_count = r.u8();
+    if (p.handler_count > ProgramLimits::handlers) {
+        return fail("too many handlers for this target");
+    }
+    for (int i = 0; i < p.handler_count; ++i) {
+        p.handlers[i].message = r.u8();
+        p.handlers[i].phase = r.u8();
+        p.handlers[i].function = r.u16();
+        if (p.handlers[i].message >= p.message_count) {
+            return truncated() && fail("handler for an unknown message");
+        }
+    }
+    p.locals = r.u8();
+    if (p.locals > ProgramLimits::locals) {
+        return fail("too many locals for this target");
+    }
+    return truncated();
+}
+
+bool Verifier::functions() {
+    p.function_count = r.u16();
+    if (p.function_count > ProgramLimits::functions) {
+        return fail("too many functions for this target");
+    }
+    for (int i = 0; i < p.function_count; ++i) {
+        FunctionInfo& f = p.functions[i];
+        f.code_offset = r.u32();
+        f.code_bytes = r.u32();
+        uint8_t kind = r.u8();
+        f.kind = static_cast<FunctionKind>(kind);
+        if (kind > 1) {
+            return truncated() && fail("bad function kind", i);
+        }
+    }
+    p.code_bytes = r.u32();
+    p.code = r.here();
+    if (!r.take(p.code_bytes)) {
+        return truncated();
+    }
+    for (int i = 0; i < p.function_count; ++i) {
+        const FunctionInfo& f = p.functions[i];
+        if (f.code_offset > p.code_bytes || f.code_bytes > p.code_bytes - f.code_offset ||
+            f.code_bytes == 0) {
+            return fail("function code outside the code section", i);
+        }
+    }
+    uint32_t line_bytes = r.u32();
+    uint32_t line_end = r.at() + line_bytes;
+    if (!truncated() || line_bytes > size - r.at()) {
+        return fail("line table truncated");
+    }
+    for (int i = 0; i < p.function_count; ++i) {
+        p.functions[i].line_entries = r.u16();
+        p.functions[i].line_offset = r.at();
+        if (!r.take(4u * p.functions[i].line_entries)) {
+            return fail("line table truncated", i);
+        }
+    }
+    if (r.at() != line_end || line_end != size) {
+        return fail("trailing bytes after the line table");
+    }
+    return true;
+}
+
+// Verifies the code of function `f`: decodes every instruction, checks operands, jump targets
+// and the stack depth on every path (forward jumps only, so one pass in order suffices:
+// every jump target's depth is known before it is reached). Sub-functions are verified first
+// (their index is smaller), which bounds query nesting and computes the worst-case steps.
+bool Verifier::code(uint16_t f) {
+    using isa::Format;
+    using isa::Opcode;
+    FunctionInfo& info = p.functions[f];
+    const uint8_t* code = p.code + info.code_offset;
+    const uint32_t length = info.code_bytes;
+    // Jumps not yet reached, with the stack depth they arrive with (kept small: no heap, and
+    // the robot's stack is 1 KB).
+    struct Pending {
+        uint32_t target;
+        int depth;
+    } pending[24];
+    int pending_count = 0;
+    int depth = 0;
+    int max_depth = 0;
+    uint64_t steps = 0;
+    bool reachable = true;
+    bool ended = false;
+    for (uint32_t pc = 0; pc < length;) {
+        for (int i = 0; i < pending_count;) {
+            if (pending[i].target < pc) {
+                return fail("jump into the middle of an instruction", f, pending[i].target);
+            }
+            if (pending[i].target != pc) {
+                ++i;
+                continue;
+            }
+            if (reachable && pending[i].depth != depth) {
+                return fail("stack depth differs between paths", f, pc);
+            }
+            depth = pending[i].depth;
+            reachable = true;
+            pending[i] = pending[--pending_count];
+        }
+        if (!reachable) {
+            return fail("unreachable code", f, pc);
+        }
+        uint8_t byte = code[pc];
+        if (byte >= isa::opcode_count) {
+            return fail("unknown opcode", f, pc);
+        }
+        Opcode op = static_cast<Opcode>(byte);
+        const isa::OpcodeInfo& oi = isa::info(op);
+        uint32_t size_of = 1 + static_cast<uint32_t>(isa::operand_bytes(oi.format));
+        if (size_of > length - pc) {
+            return fail("instruction runs past the end of its function", f, pc);
+        }
+        const uint8_t* a = code + pc + 1;
+        uint32_t u8 = a[0];
+        uint32_t u16 = static_cast<uint32_t>(a[0] | a[1] << 8);
+        int32_t i16 = static_cast<int16_t>(u16);
+        int pops = oi.pops;
+        ++steps;
+        switch (op) {
+        case Opcode::LOAD:
+        case Opcode::STORE:
+        case Opcode::NFIELD:
+            if (u16 >= p.slot_count) {
+                return fail("slot index out of range", f, pc);
+            }
+            if (op == Opcode::NFIELD && !p.slots[u16].broadcast) {
+                return fail("reads a private slot of a neighbour", f, pc);
+            }
+            if (op == Opcode::STORE && p.slots[u16].kind != SlotKind::State &&
+                p.slots[u16].kind != SlotKind::Relay) {
+                return fail("stores into a slot the core owns", f, pc);
+            }
+            break;
+        case Opcode::PARAM:
+            if (u16 >= p.param_count) {
+                return fail("parameter index out of range", f, pc);
+            }
+            break;
+        case Opcode::LOCAL_GET:
+        case Opcode::LOCAL_SET:
+            if (u8 >= p.locals) {
+                return fail("local index out of range", f, pc);
+            }
+            break;
+        case Opcode::CURRENT:
+            if (u8 >= ProgramLimits::query_depth) {
+                return fail("query depth out of range", f, pc);
+            }
+            break;
+        case Opcode::FIELD:
+            if (u8 >= ProgramLimits::fields) {
+                return fail("message field index out of range", f, pc);
+            }
+            break;
+        case Opcode::IS_CLASS:
+            if (u8 >= p.class_count) {
+                return fail("class index out of range", f, pc);
+            }
+            break;
+        case Opcode::LINKED:
+            if (u8 != isa::any_port &&
+                ((u8 & isa::link_any_end_of) ? (u8 & 0x7F) >= p.port_count : u8 >= 2u * p.port_count)) {
+                return fail("port index out of range", f, pc);
+            }
+            break;
+        case Opcode::PORT_OPEN:
+        case Opcode::PORT_CLOSE:
+            if (u8 >= 2u * p.port_count) {
+                return fail("port end out of range", f, pc);
+            }
+            break;
+        case Opcode::SOURCE_BECOME:
+        case Opcode::SOURCE_STOP:
+        case Opcode::HANDOVER:
+            if (u8 >= p.gradient_count) {
+                return fail("gradient index out of range", f, pc);
+            }
+            break;
+        case Opcode::SEND:
+        case Opcode::BROADCAST:
+            if (u8 >= p.message_count) {
+                return fail("message index out of range", f, pc);
+            }
+            pops = p.messages[u8].field_count + (op == Opcode::SEND ? 1 : 0);
+            break;
+        case Opcode::MOVE:
+            if (u8 > static_cast<uint32_t>(isa::Motion::Halt)) {
+                return fail("unknown motion", f, pc);
+            }
+            break;
+        case Opcode::QUERY: {
+            uint8_t kind = a[0];
+            uint8_t query_depth = a[1];
+            uint16_t filter = static_cast<uint16_t>(a[6] | a[7] << 8);
+            uint16_t value = static_cast<uint16_t>(a[8] | a[9] << 8);
+            if (kind > static_cast<uint8_t>(isa::QueryKind::ArgMax)) {
+                return fail("unknown query kind", f, pc);
+            }
+            if (query_depth >= ProgramLimits::query_depth) {
+                return fail("queries nested too deeply", f, pc);
+            }
+            bool wants_value = kind >= static_cast<uint8_t>(isa::QueryKind::Min);
+            if ((value != isa::no_function) != wants_value) {
+                return fail("query value function missing or unexpected", f, pc);
+            }
+            uint64_t per_neighbour = 0;
+            const uint16_t subs[2] = {filter, value};
+            for (uint16_t sub : subs) {
+                if (sub == isa::no_function) {
+                    continue;
+                }
+                if (sub >= f || p.functions[sub].kind != FunctionKind::Value) {
+                    return fail("query function must be an earlier value function", f, pc);
+                }
+                per_neighbour += p.functions[sub].max_steps;
+            }
+            steps += per_neighbour * 255; // the neighbour table's largest capacity
+            break;
+        }
+        case Opcode::JUMP:
+        case Opcode::JUMP_IF_FALSE:
+        case Opcode::JUMP_IF_TRUE:
+        case Opcode::KEEP_IF_FALSE:
+        case Opcode::KEEP_IF_TRUE: {
+            if (i16 < 0) {
+                return fail("backward jump (genome code has no loops)", f, pc);
+            }
+            uint32_t target = pc + size_of + static_cast<uint32_t>(i16);
+            if (target >= length) {
+                return fail("jump target outside the function", f, pc);
+            }
+            int after = depth - (op == Opcode::JUMP ? 0 : 1);
+            int at_target = (op == Opcode::KEEP_IF_FALSE || op == Opcode::KEEP_IF_TRUE) ? depth : after;
+            if (depth < pops) {
+                return fail("stack underflow", f, pc);
+            }
+            if (pending_count == static_cast<int>(sizeof pending / sizeof pending[0])) {
+                return fail("too many open branches for the verifier", f, pc);
+            }
+            pending[pending_count++] = {target, at_target};
+            depth = after;
+            if (op == Opcode::JUMP) {
+                reachable = false;
+            }
+            pc += size_of;
+            continue;
+        }
+        default:
+            break;
+        }
+        if (depth < pops) {
+            return fail("stack underflow", f, pc);
+        }
+        depth = depth - pops + oi.pushes;
+        if (depth > ProgramLimits::stack) {
+            return fail("stack deeper than this target allows", f, pc);
+        }
+        max_depth = depth > max_depth ? depth : max_depth;
+        if (op == Opcode::RETURN || op == Opcode::RETURN_VALUE) {
+            bool value = op == Opcode::RETURN_VALUE;
+            if (value != (info.kind == FunctionKind::Value)) {
+                return fail("return of the wrong kind", f, pc);
+            }
+            if (depth != 0) {
+                return fail("values left on the stack at return", f, pc);
+            }
+            reachable = false;
+            ended = pc + size_of == length;
+        }
+        pc += size_of;
+    }
+    if (pending_count != 0) {
+        return fail("jump into the middle of an instruction", f, pending[0].target);
+    }
+    if (!ended || reachable) {
+        return fail("function does not end with a return", f, length);
+    }
+    info.max_stack = static_cast<uint16_t>(max_depth);
+    info.max_steps = steps > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(steps);
+    return true;
+}
+
+// Cross-table references, checked once every table and function is known.
+bool Verifier::bounds() {
+    for (int i = 0; i < p.class_count; ++i) {
+        if (!function_index(p.classes[i].condition, false, FunctionKind::Value)) {
+            return false;
+        }
+    }
+    for (int i = 0; i < p.gradient_count; ++i) {
+        if (!function_index(p.gradients[i].filter, true, FunctionKind::Value)) {
+            return false;
+        }
+    }
+    if (!function_index(p.init_all, true, FunctionKind::Body)) {
+        return false;
+    }
+    for (int i = 0; i < p.role_count; ++i) {
+        if (!function_index(p.init_role[i], true, FunctionKind::Body)) {
+            return false;
+        }
+    }
+    for (int i = 0; i < p.phase_count; ++i) {
+        if (!function_index(p.enter_phase[i], true, FunctionKind::Body)) {
+            return false;
+        }
+    }
+    for (int i = 0; i < p.rule_count; ++i) {
+        bool phase_ok = p.rules[i].phase == 0xFF || p.rules[i].phase < p.phase_count;
+        if (!phase_ok) {
+            return fail("rule in an unknown phase");
+        }
+        if (!function_index(p.rules[i].function, false, FunctionKind::Body)) {
+            return false;
+        }
+    }
+    for (int i = 0; i < p.handler_count; ++i) {
+        bool phase_ok = p.handlers[i].phase == 0xFF || p.handlers[i].phase < p.phase_count;
+        if (!phase_ok) {
+            return fail("handler in an unknown phase");
+        }
+        if (!function_index(p.handlers[i].function, false, FunctionKind::Body)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+} // namespace
+
+VerifyError load_program(const uint8_t* bytes, uint32_t size, Program& program) {
+    program = Program{};
+    Verifier v{bytes, size, program};
+    if (size < image_fixed_header) {
+        v.fail("image truncated", -1, 0);
+        return v.error;
+    }
+    program.image = bytes;
+    program.image_bytes = size;
+    if (!v.header() || !v.tables() || !v.functions()) {
+        return v.error;
+    }
+    for (uint16_t f = 0; f < program.function_count; ++f) {
+        if (!v.code(f)) {
+            return v.error;
+        }
+    }
+    if (!v.bounds()) {
+        return v.error;
+    }
+    return v.error;
+}
+
+} // namespace devo::core
