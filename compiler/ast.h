@@ -20,9 +20,9 @@ struct Identifier {
 // ---------------------------------------------------------------- types seen by the checker
 
 enum class TypeKind {
-    Error,     // already reported; silences follow-on errors
-    Int,       // bounded integer
-    Real,      // fixed-point parameter value
+    Error, // already reported; silences follow-on errors
+    Int,   // bounded integer
+    Real,  // fixed-point parameter value
     Bool,
     Enum,      // index into Genome::enums
     Hops,      // gradient value: 0..max or undefined
@@ -45,8 +45,21 @@ struct Type {
 struct Expr;
 using ExprPtr = std::unique_ptr<Expr>;
 
-enum class BinaryOp { Or, And, Equal, NotEqual, Less, LessEqual, Greater, GreaterEqual,
-                      Add, Subtract, Multiply, Divide, Remainder };
+enum class BinaryOp {
+    Or,
+    And,
+    Equal,
+    NotEqual,
+    Less,
+    LessEqual,
+    Greater,
+    GreaterEqual,
+    Add,
+    Subtract,
+    Multiply,
+    Divide,
+    Remainder
+};
 enum class UnaryOp { Not, Negate };
 enum class Quantifier { Exists, Count, Min, Max, ArgMin, ArgMax };
 enum class PortEnd { In, Out };
@@ -173,9 +186,9 @@ struct Stmt {
 struct TypeSpec {
     enum class Kind { Int, Real, Bool, Named } kind;
     Location location;
-    ExprPtr low;       // Int, Real
-    ExprPtr high;      // Int, Real
-    Identifier name;   // Named
+    ExprPtr low;     // Int, Real
+    ExprPtr high;    // Int, Real
+    Identifier name; // Named
 };
 
 struct Param {
@@ -224,8 +237,8 @@ struct NeighbourClass {
     Identifier name;
     Identifier binder;
     ExprPtr condition;
-    std::vector<Spring> springs;        // exactly one is valid
-    std::vector<Location> messages;     // at most one is valid
+    std::vector<Spring> springs;    // exactly one is valid
+    std::vector<Location> messages; // at most one is valid
 };
 struct Field {
     Identifier name;

@@ -86,7 +86,8 @@ EncodedFunction encode_function(const ir::Function& f, const std::vector<std::ui
         }
         auto here = static_cast<std::uint32_t>(w.bytes.size());
         if (instr.line != last_line) {
-            out.lines.emplace_back(static_cast<std::uint16_t>(here), static_cast<std::uint16_t>(instr.line));
+            out.lines.emplace_back(static_cast<std::uint16_t>(here),
+                                   static_cast<std::uint16_t>(instr.line));
             last_line = instr.line;
         }
         const isa::Format format = isa::info(instr.op).format;
@@ -251,8 +252,9 @@ std::vector<std::uint8_t> encode_image(const ir::Module& m) {
         }
     }
     w.put_u32(8, static_cast<std::uint32_t>(w.bytes.size()));
-    w.put_u32(16, core::fnv1a(w.bytes.data() + core::image_fixed_header,
-                              static_cast<std::uint32_t>(w.bytes.size() - core::image_fixed_header)));
+    w.put_u32(16,
+              core::fnv1a(w.bytes.data() + core::image_fixed_header,
+                          static_cast<std::uint32_t>(w.bytes.size() - core::image_fixed_header)));
     return std::move(w.bytes);
 }
 
@@ -262,14 +264,14 @@ std::string disassemble(const core::Program& p) {
                                   p.image_bytes, p.source_hash);
     out += fmt::format("; {} params, {} slots ({} broadcast bits), {} ports, {} classes, "
                        "{} gradients, {} relays, {} messages, {} functions, {} code bytes\n",
-                       p.param_count, p.slot_count, p.broadcast_bits, p.port_count,
-                       p.class_count, p.gradient_count, p.relay_count, p.message_count,
-                       p.function_count, p.code_bytes);
+                       p.param_count, p.slot_count, p.broadcast_bits, p.port_count, p.class_count,
+                       p.gradient_count, p.relay_count, p.message_count, p.function_count,
+                       p.code_bytes);
     for (std::uint16_t f = 0; f < p.function_count; ++f) {
         const core::FunctionInfo& info = p.functions[f];
         out += fmt::format("\nf{}: ; {} function, stack {}, at most {} steps\n", f,
-                           info.kind == core::FunctionKind::Body ? "body" : "value",
-                           info.max_stack, info.max_steps);
+                           info.kind == core::FunctionKind::Body ? "body" : "value", info.max_stack,
+                           info.max_steps);
         const std::uint8_t* code = p.code + info.code_offset;
         for (std::uint32_t pc = 0; pc < info.code_bytes;) {
             const auto& oi = isa::info(static_cast<Opcode>(code[pc]));

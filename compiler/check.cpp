@@ -53,7 +53,7 @@ constexpr int largest_port_capacity = 8;
 
 const std::vector<std::string> motion_names = {"springs", "search", "random_walk", "explore",
                                                "halt"};
-const std::vector<std::string> function_names = {"abs",    "min",       "max",    "defined",
+const std::vector<std::string> function_names = {"abs",        "min",       "max",    "defined",
                                                  "defined_or", "is_source", "linked", "random"};
 
 enum class Truth { Unknown, True, False };
@@ -70,6 +70,7 @@ struct Info {
     bool constant = false;             // literal-only: known when the genome is compiled
     bool agent_dependent = false;      // reads agent state, neighbours or randomness
     bool neighbour_readable = true;    // could be evaluated from a neighbour's broadcast
+    bool queries = false;              // queries neighbours or tests classes (not per-neighbour)
 
     static Info error() { return {}; }
     static Info of(Type type) { return {type}; }
@@ -77,6 +78,13 @@ struct Info {
     bool is(TypeKind kind) const { return type.kind == kind; }
     bool known_value() const { return constant && range.low == range.high; }
 };
+
+// Merges what an operand contributes to the knowledge of an expression built from it.
+void merge_flags(Info& into, const Info& from) {
+    into.agent_dependent = into.agent_dependent || from.agent_dependent;
+    into.neighbour_readable = into.neighbour_readable && from.neighbour_readable;
+    into.queries = into.queries || from.queries;
+}
 
 Range clamp_to_int32(std::int64_t low, std::int64_t high) {
     if (low < int32_min || high > int32_max) {
@@ -116,6 +124,11 @@ std::string suggestion(std::string_view wrong, const std::vector<std::string>& c
     return best.empty() ? "" : fmt::format("; did you mean '{}'?", best);
 }
 
+std::string with_article(std::string_view noun) {
+    bool vowel = !noun.empty() && std::string_view("aeiou").find(noun[0]) != std::string_view::npos;
+    return fmt::format("{} {}", vowel ? "an" : "a", noun);
+}
+
 std::string join(const std::vector<std::string>& names) {
     std::string out;
     for (std::size_t i = 0; i < names.size(); ++i) {
@@ -136,6 +149,7 @@ class Checker {
         std::string name;
         Info info; // type Neighbour for neighbour bindings
         Location location;
+        bool shadows_global = false; // already reported; assignments go to the global
     };
     struct Context {
         bool class_condition = false; // inside a class condition or gradient filter
@@ -187,6 +201,7 @@ class Checker {
     Info condition(ast::ExprPtr& e, const char* what);
     Info name(const ast::Identifier& id, Location at);
     Info global_value(const Symbol& symbol, const ast::Identifier& id);
+    Info def_value(int index, const ast::Identifier& use);
     Info member(ast::Member& m);
     Info port_state(ast::PortStateRef& p);
     Info call(ast::Call& c, Location at);
@@ -217,6 +232,7 @@ class Checker {
     std::vector<Info> relay_info_;
     std::vector<Info> def_info_;
     std::vector<int> def_state_; // 0 unchecked, 1 in progress, 2 done
+    std::vector<int> def_stack_; // defs being checked, outermost first
     std::vector<std::vector<Info>> field_info_;
     std::vector<std::vector<Range>> field_ranges_;
 };
@@ -224,10 +240,12 @@ class Checker {
 // ---------------------------------------------------------------- names
 
 void Checker::declare(const ast::Identifier& name, SymbolKind kind, int index, int member) {
-    auto [it, inserted] = out_.symbols.emplace(name.text, Symbol{kind, index, member, name.location});
+    auto [it, inserted] =
+        out_.symbols.emplace(name.text, Symbol{kind, index, member, name.location});
     if (!inserted) {
-        d_.error(name.location, "duplicate-name", "'{}' is already declared as a {} at line {}",
-                 name.text, symbol_kind_name(it->second.kind), it->second.location.line);
+        d_.error(name.location, "duplicate-name", "'{}' is already declared as {} at line {}",
+                 name.text, with_article(symbol_kind_name(it->second.kind)),
+                 it->second.location.line);
     }
 }
 
@@ -307,8 +325,9 @@ const Symbol* Checker::expect(const ast::Identifier& name, SymbolKind kind) {
         return nullptr;
     }
     if (symbol->kind != kind) {
-        d_.error(name.location, "wrong-kind", "'{}' is a {}, not a {}", name.text,
-                 symbol_kind_name(symbol->kind), symbol_kind_name(kind));
+        d_.error(name.location, "wrong-kind", "'{}' is {}, not {}", name.text,
+                 with_article(symbol_kind_name(symbol->kind)),
+                 with_article(symbol_kind_name(kind)));
         return nullptr;
     }
     return symbol;
@@ -316,15 +335,18 @@ const Symbol* Checker::expect(const ast::Identifier& name, SymbolKind kind) {
 
 bool Checker::bind_local(const ast::Identifier& name, Info info) {
     if (const Symbol* symbol = global(name.text)) {
-        d_.error(name.location, "shadowed-name", "'{}' already names a {} (line {}); choose "
-                 "another name", name.text, symbol_kind_name(symbol->kind),
-                 symbol->location.line);
+        d_.error(name.location, "shadowed-name",
+                 "'{}' already names {} (line {}); choose "
+                 "another name",
+                 name.text, with_article(symbol_kind_name(symbol->kind)), symbol->location.line);
+        // Bound anyway, so that its uses do not cascade; assignments still reach the global.
+        locals_.push_back({name.text, info, name.location, true});
         return false;
     }
     if (const Local* other = local(name.text)) {
         d_.error(name.location, "shadowed-name", "'{}' is already bound at line {}", name.text,
                  other->location.line);
-        return false;
+        return false; // the first binding stays
     }
     locals_.push_back({name.text, info, name.location});
     return true;
@@ -332,11 +354,20 @@ bool Checker::bind_local(const ast::Identifier& name, Info info) {
 
 // ---------------------------------------------------------------- declarations
 
+// Where an expression starts in the text (a binary operator's node sits at the operator).
+Location start_of(const ast::Expr& e) {
+    if (auto* b = std::get_if<ast::Binary>(&e.node)) {
+        return start_of(*b->left);
+    }
+    if (auto* c = std::get_if<ast::IsClass>(&e.node)) {
+        return start_of(*c->subject);
+    }
+    return e.location;
+}
+
 // The type's name with its article: "an int", "a bool".
 std::string Checker::a(const Type& type) const {
-    std::string name = type_name(type);
-    bool vowel = !name.empty() && std::string_view("aeiouAEIOU").find(name[0]) != std::string_view::npos;
-    return (vowel ? "an " : "a ") + name;
+    return with_article(type_name(type));
 }
 
 std::string Checker::type_name(const Type& type) const {
@@ -513,8 +544,7 @@ void Checker::check_relay_types() {
         Range range{0, 0};
         Info type = resolve_type(r.type, false, range);
         if (type.ok() && !type.is(TypeKind::Int)) {
-            d_.error(r.type.location, "relay-type", "a relay carries an int, not {}",
-                     a(type.type));
+            d_.error(r.type.location, "relay-type", "a relay carries an int, not {}", a(type.type));
             type = Info::error();
         }
         type.range = range;
@@ -536,8 +566,8 @@ void Checker::check_ports() {
         if (p.capacity) {
             auto value = constant_int(p.capacity, "a port capacity");
             if (value && (*value < 1 || *value > largest_port_capacity)) {
-                d_.error(p.capacity->location, "out-of-range",
-                         "port capacity {} is outside 1..{}", *value, largest_port_capacity);
+                d_.error(p.capacity->location, "out-of-range", "port capacity {} is outside 1..{}",
+                         *value, largest_port_capacity);
             } else if (value) {
                 capacity = static_cast<int>(*value);
             }
@@ -587,7 +617,13 @@ void Checker::check_gradients() {
             }
             std::size_t mark = locals_.size();
             Info neighbour = Info::of(Type::of(TypeKind::Neighbour));
-            bind_local({"n", gradient.name.location}, neighbour);
+            if (const Symbol* clash = global("n")) {
+                d_.error(gradient.filter->location, "shadowed-name",
+                         "a gradient's 'where' names the neighbour 'n', but 'n' is already {} "
+                         "(line {}); rename it",
+                         with_article(symbol_kind_name(clash->kind)), clash->location.line);
+            }
+            locals_.push_back({"n", neighbour, gradient.name.location});
             context_ = {true, "a gradient's 'where'"};
             condition(gradient.filter, "a gradient's 'where'");
             context_ = {};
@@ -603,7 +639,8 @@ void Checker::check_classes() {
         if (earlier_matches_all) {
             d_.warning(c.name.location, "unreachable-class",
                        "class '{}' can never match: class '{}' before it matches every "
-                       "neighbour", c.name.text, catch_all);
+                       "neighbour",
+                       c.name.text, catch_all);
         }
         std::size_t mark = locals_.size();
         bind_local(c.binder, Info::of(Type::of(TypeKind::Neighbour)));
@@ -611,6 +648,10 @@ void Checker::check_classes() {
         Info condition_info = condition(c.condition, "a class condition");
         context_ = {};
         locals_.resize(mark);
+        if (condition_info.truth == Truth::False) {
+            d_.warning(c.condition->location, "unreachable-class",
+                       "class '{}' can never match: its condition is always false", c.name.text);
+        }
         if (condition_info.truth == Truth::True && !earlier_matches_all) {
             earlier_matches_all = true;
             catch_all = c.name.text;
@@ -637,10 +678,18 @@ void Checker::check_classes() {
                 if (!value.ok()) {
                     continue;
                 }
+                const ast::Expr* literal = part->get();
+                if (auto* u = std::get_if<ast::Unary>(&literal->node);
+                    u && u->op == ast::UnaryOp::Negate) {
+                    literal = u->operand.get();
+                }
+                bool plain = std::holds_alternative<ast::Name>((*part)->node) ||
+                             std::holds_alternative<ast::RealLiteral>(literal->node) ||
+                             std::holds_alternative<ast::IntLiteral>(literal->node);
                 if (!value.is(TypeKind::Real) && !value.is(TypeKind::Int)) {
                     d_.error((*part)->location, "type-mismatch",
                              "a spring constant is a number, not {}", a(value.type));
-                } else if (value.agent_dependent) {
+                } else if (value.agent_dependent || !plain) {
                     d_.error((*part)->location, "not-constant",
                              "spring constants must be parameters or literals");
                 } else if (value.range.high < 0) {
@@ -659,8 +708,8 @@ void Checker::check_messages() {
         std::set<std::string> names;
         for (auto& f : m.fields) {
             if (!names.insert(f.name.text).second) {
-                d_.error(f.name.location, "duplicate-name", "field '{}' is repeated in message '{}'",
-                         f.name.text, m.name.text);
+                d_.error(f.name.location, "duplicate-name",
+                         "field '{}' is repeated in message '{}'", f.name.text, m.name.text);
             }
             Range range{0, 0};
             Info type = resolve_type(f.type, false, range);
@@ -675,11 +724,37 @@ void Checker::check_messages() {
 
 void Checker::check_defs() {
     for (std::size_t i = 0; i < g_.defs.size(); ++i) {
-        if (def_state_[i] == 0) {
-            ast::Identifier id = g_.defs[i].name;
-            global_value(*global(id.text), id);
-        }
+        def_value(static_cast<int>(i), g_.defs[i].name);
     }
+}
+
+// Checks def `index` once (memoized); `use` is where it is referred to, for a cycle report.
+Info Checker::def_value(int index, const ast::Identifier& use) {
+    int& state = def_state_[index];
+    if (state == 1) {
+        std::string cycle;
+        auto start = std::find(def_stack_.begin(), def_stack_.end(), index);
+        for (auto it = start; it != def_stack_.end(); ++it) {
+            cycle += g_.defs[*it].name.text + " -> ";
+        }
+        d_.error(use.location, "recursive-def", "def '{}' is defined in terms of itself ({}{})",
+                 use.text, cycle, use.text);
+        return Info::error();
+    }
+    if (state == 0) {
+        state = 1;
+        def_stack_.push_back(index);
+        std::vector<Local> saved;
+        saved.swap(locals_); // a def sees globals only
+        Context saved_context = context_;
+        context_ = {};
+        def_info_[index] = expr(g_.defs[index].value);
+        context_ = saved_context;
+        locals_.swap(saved);
+        def_stack_.pop_back();
+        state = 2;
+    }
+    return def_info_[index];
 }
 
 // ---------------------------------------------------------------- bodies
@@ -689,7 +764,8 @@ void Checker::check_bodies() {
     bool common_init = false;
     for (auto& init : g_.inits) {
         if (init.role) {
-            if (expect(*init.role, SymbolKind::Role) && !init_roles.insert(init.role->text).second) {
+            if (expect(*init.role, SymbolKind::Role) &&
+                !init_roles.insert(init.role->text).second) {
                 d_.error(init.role->location, "duplicate-init",
                          "role '{}' already has an init block", init.role->text);
             }
@@ -724,10 +800,14 @@ void Checker::check_bodies() {
                          "message '{}' has {} field(s) but the handler binds {}", h.message.text,
                          fields.size(), h.parameters.size());
             }
-            for (std::size_t i = 0; i < h.parameters.size() && i < fields.size(); ++i) {
-                Info field = field_info_[message->index][i];
+            for (std::size_t i = 0; i < h.parameters.size(); ++i) {
+                Info field = i < fields.size() ? field_info_[message->index][i] : Info::error();
                 field.agent_dependent = true;
                 bind_local(h.parameters[i], field);
+            }
+        } else {
+            for (const auto& parameter : h.parameters) {
+                bind_local(parameter, Info::error()); // silences uses: the message is unknown
             }
         }
         if (h.sender) {
@@ -796,7 +876,7 @@ void Checker::if_statement(ast::If& s) {
     for (auto& branch : s.branches) {
         Info info = condition(branch.condition, "an 'if' condition");
         if (info.truth == Truth::False) {
-            d_.warning(branch.condition->location, "never-true",
+            d_.warning(start_of(*branch.condition), "never-true",
                        "this condition can never be true, so its block never runs");
         }
         block(branch.body);
@@ -808,7 +888,7 @@ void Checker::if_statement(ast::If& s) {
 
 void Checker::assign(ast::Assign& s, Location at) {
     Info value = expr(s.value);
-    if (local(s.target.text)) {
+    if (const Local* l = local(s.target.text); l && !l->shadows_global) {
         d_.error(s.target.location, "assign-to-constant",
                  "'{}' is a 'let' binding or a message field; it cannot be assigned",
                  s.target.text);
@@ -841,17 +921,18 @@ void Checker::assign(ast::Assign& s, Location at) {
                  s.target.text);
         return;
     default:
-        d_.error(s.target.location, "assign-to-constant", "a {} cannot be assigned",
-                 symbol_kind_name(symbol->kind));
+        d_.error(s.target.location, "assign-to-constant", "{} '{}' cannot be assigned",
+                 with_article(symbol_kind_name(symbol->kind)), s.target.text);
         return;
     }
     if (value.ok() && target.ok()) {
-        assignable(value, target, range, at, fmt::format("'{}'", s.target.text));
+        assignable(value, target, range, s.value->location, fmt::format("'{}'", s.target.text));
     }
+    (void)at;
 }
 
-void Checker::message_arguments(const ast::Identifier& message,
-                                std::vector<ast::ExprPtr>& args, Location at) {
+void Checker::message_arguments(const ast::Identifier& message, std::vector<ast::ExprPtr>& args,
+                                Location at) {
     const Symbol* symbol = expect(message, SymbolKind::Message);
     std::vector<Info> values;
     for (auto& a : args) {
@@ -895,8 +976,8 @@ bool Checker::assignable(const Info& value, const Info& target, const Range& ran
         return false;
     }
     if (value.type != target.type) {
-        d_.error(at, "type-mismatch", "{} is {} but the value is {}", what,
-                 a(target.type), a(value.type));
+        d_.error(at, "type-mismatch", "{} is {} but the value is {}", what, a(target.type),
+                 a(value.type));
         return false;
     }
     if ((want == TypeKind::Int || want == TypeKind::Enum) &&
@@ -924,8 +1005,7 @@ Info Checker::expr(ast::ExprPtr& e) {
 Info Checker::condition(ast::ExprPtr& e, const char* what) {
     Info info = expr(e);
     if (info.ok() && !info.is(TypeKind::Bool)) {
-        d_.error(e->location, "type-mismatch", "{} must be a bool, not {}", what,
-                 a(info.type));
+        d_.error(e->location, "type-mismatch", "{} must be a bool, not {}", what, a(info.type));
         return Info::error();
     }
     return info;
@@ -1045,23 +1125,14 @@ Info Checker::global_value(const Symbol& symbol, const ast::Identifier& id) {
         info.constant = true;
         return info;
     case SymbolKind::Def: {
-        int& state = def_state_[symbol.index];
-        if (state == 1) {
-            d_.error(id.location, "recursive-def", "def '{}' refers to itself", id.text);
+        Info value = def_value(symbol.index, id);
+        if (value.ok() && value.queries && context_.class_condition) {
+            d_.error(id.location, "query-in-class",
+                     "def '{}' queries neighbours or tests classes, so {} cannot use it", id.text,
+                     context_.where);
             return Info::error();
         }
-        if (state == 0) {
-            state = 1;
-            std::vector<Local> saved;
-            saved.swap(locals_); // a def sees globals only
-            Context saved_context = context_;
-            context_ = {};
-            def_info_[symbol.index] = expr(g_.defs[symbol.index].value);
-            context_ = saved_context;
-            locals_.swap(saved);
-            state = 2;
-        }
-        return def_info_[symbol.index];
+        return value;
     }
     case SymbolKind::Port:
         d_.error(id.location, "not-a-value", "port '{}' is not a value; read '{}.in' or '{}.out'",
@@ -1086,7 +1157,8 @@ Info Checker::member(ast::Member& m) {
         } else {
             d_.error(m.subject.location, "not-a-neighbour",
                      "'{}' is not a neighbour; fields are read from a neighbour bound by a "
-                     "query, a class or a handler's 'from'", m.subject.text);
+                     "query, a class or a handler's 'from'",
+                     m.subject.text);
         }
         return Info::error();
     }
@@ -1106,10 +1178,19 @@ Info Checker::member(ast::Member& m) {
     const Symbol* symbol = global(m.member.text);
     if (!symbol) {
         std::vector<std::string> fields = {"dist", "angle"};
-        for (const auto& s : g_.states) {
-            if (s.broadcast) {
-                fields.push_back(s.name.text);
+        for (const auto& st : g_.states) {
+            if (st.broadcast) {
+                fields.push_back(st.name.text);
             }
+        }
+        for (const auto& r : g_.relays) {
+            fields.push_back(r.name.text);
+        }
+        for (const auto& gradient : g_.gradients) {
+            fields.push_back(gradient.name.text);
+        }
+        for (const auto& def : g_.defs) {
+            fields.push_back(def.name.text);
         }
         d_.error(m.member.location, "unknown-name", "a neighbour has no field '{}'{}",
                  m.member.text, suggestion(m.member.text, fields));
@@ -1120,7 +1201,8 @@ Info Checker::member(ast::Member& m) {
         if (!g_.states[symbol->index].broadcast) {
             d_.error(m.member.location, "private-state",
                      "state '{}' is private; declare it 'broadcast state' to read it from a "
-                     "neighbour", m.member.text);
+                     "neighbour",
+                     m.member.text);
             return Info::error();
         }
         [[fallthrough]];
@@ -1135,7 +1217,8 @@ Info Checker::member(ast::Member& m) {
         if (value.ok() && !value.neighbour_readable) {
             d_.error(m.member.location, "private-def",
                      "def '{}' reads private state, neighbours or randomness, so it cannot be "
-                     "evaluated for a neighbour", m.member.text);
+                     "evaluated for a neighbour",
+                     m.member.text);
             return Info::error();
         }
         value.neighbour_readable = false;
@@ -1147,9 +1230,10 @@ Info Checker::member(ast::Member& m) {
                  m.member.text);
         return Info::error();
     default:
-        d_.error(m.member.location, "unknown-name", "a neighbour has no field '{}' ({} '{}' is "
-                 "not agent state)", m.member.text, symbol_kind_name(symbol->kind),
-                 m.member.text);
+        d_.error(m.member.location, "unknown-name",
+                 "a neighbour has no field '{}' ({} '{}' is "
+                 "not agent state)",
+                 m.member.text, symbol_kind_name(symbol->kind), m.member.text);
         return Info::error();
     }
 }
@@ -1161,8 +1245,8 @@ Info Checker::port_state(ast::PortStateRef& p) {
         const Local* subject = local(p.subject->text);
         if (!subject || !subject->info.is(TypeKind::Neighbour)) {
             d_.error(p.subject->location, "not-a-neighbour",
-                     "'{}' is not a neighbour; write '{}.in' for this agent's own port",
-                     p.subject->text, p.port.text);
+                     "'{}' is not a neighbour; write '{}.{}' for this agent's own port",
+                     p.subject->text, p.port.text, p.end == ast::PortEnd::In ? "in" : "out");
             return Info::error();
         }
         info.neighbour_readable = false;
@@ -1204,7 +1288,8 @@ Info Checker::call(ast::Call& c, Location at) {
     }
     if (f == "linked") {
         if (c.arguments.empty() || c.arguments.size() > 2) {
-            d_.error(at, "argument-count", "linked() takes a neighbour and optionally a port: "
+            d_.error(at, "argument-count",
+                     "linked() takes a neighbour and optionally a port: "
                      "linked(n), linked(n, X) or linked(n, X.in)");
             return Info::error();
         }
@@ -1247,7 +1332,7 @@ Info Checker::call(ast::Call& c, Location at) {
         }
         Info info = args[0];
         std::int64_t low = args[0].range.low, high = args[0].range.high;
-        info.range = low >= 0 ? Range{low, high}
+        info.range = low >= 0    ? Range{low, high}
                      : high <= 0 ? clamp_to_int32(-high, -low)
                                  : clamp_to_int32(0, std::max(-low, high));
         return info;
@@ -1256,10 +1341,19 @@ Info Checker::call(ast::Call& c, Location at) {
         if (!arity(2) || !numeric(args[0]) || !numeric(args[1])) {
             return Info::error();
         }
-        Info info = arithmetic(ast::BinaryOp::Add, args[0], args[1], at);
-        if (!info.ok()) {
-            return info;
+        bool real0 = args[0].is(TypeKind::Real), real1 = args[1].is(TypeKind::Real);
+        if (real0 != real1) {
+            d_.error(at, "type-mismatch", "{}() takes two reals or two integers, not {} and {}", f,
+                     a(args[0].type), a(args[1].type));
+            return Info::error();
         }
+        Info info = Info::of(Type::of(real0 ? TypeKind::Real
+                                      : args[0].is(TypeKind::Hops) || args[1].is(TypeKind::Hops)
+                                          ? TypeKind::Hops
+                                          : TypeKind::Int));
+        merge_flags(info, args[0]);
+        merge_flags(info, args[1]);
+        info.constant = args[0].constant && args[1].constant;
         bool is_min = f == "min";
         info.range = is_min ? Range{std::min(args[0].range.low, args[1].range.low),
                                     std::min(args[0].range.high, args[1].range.high)}
@@ -1274,12 +1368,12 @@ Info Checker::call(ast::Call& c, Location at) {
         if (!args[0].is(TypeKind::Hops)) {
             d_.error(c.arguments[0]->location, "type-mismatch",
                      "defined() takes a gradient value or a neighbour query's min/max; {} is "
-                     "always defined", a(args[0].type));
+                     "always defined",
+                     a(args[0].type));
             return Info::error();
         }
         Info info = Info::of(Type::of(TypeKind::Bool));
-        info.agent_dependent = args[0].agent_dependent;
-        info.neighbour_readable = args[0].neighbour_readable;
+        merge_flags(info, args[0]);
         return info;
     }
     if (f == "defined_or") {
@@ -1294,8 +1388,8 @@ Info Checker::call(ast::Call& c, Location at) {
         Info info = Info::of(Type::of(TypeKind::Int));
         info.range = {std::min(args[0].range.low, args[1].range.low),
                       std::max(args[0].range.high, args[1].range.high)};
-        info.agent_dependent = args[0].agent_dependent || args[1].agent_dependent;
-        info.neighbour_readable = args[0].neighbour_readable && args[1].neighbour_readable;
+        merge_flags(info, args[0]);
+        merge_flags(info, args[1]);
         return info;
     }
     if (f == "random") {
@@ -1320,8 +1414,7 @@ Info Checker::call(ast::Call& c, Location at) {
 Info Checker::method(ast::MethodCall& m, Location at) {
     const Local* subject = local(m.subject.text);
     if (!subject || !subject->info.is(TypeKind::Neighbour)) {
-        d_.error(m.subject.location, "not-a-neighbour", "'{}' is not a neighbour",
-                 m.subject.text);
+        d_.error(m.subject.location, "not-a-neighbour", "'{}' is not a neighbour", m.subject.text);
         return Info::error();
     }
     if (m.method.text != "is_source") {
@@ -1330,8 +1423,7 @@ Info Checker::method(ast::MethodCall& m, Location at) {
         return Info::error();
     }
     if (m.arguments.size() != 1) {
-        d_.error(at, "argument-count", "is_source() takes 1 argument, not {}",
-                 m.arguments.size());
+        d_.error(at, "argument-count", "is_source() takes 1 argument, not {}", m.arguments.size());
         return Info::error();
     }
     Info info = gradient_argument(m.arguments[0], "is_source()");
@@ -1381,6 +1473,7 @@ Info Checker::query(ast::Query& q, Location at) {
     Info info;
     info.agent_dependent = true;
     info.neighbour_readable = false;
+    info.queries = true;
     switch (q.quantifier) {
     case Q::Exists:
         info.type = Type::of(TypeKind::Bool);
@@ -1415,14 +1508,13 @@ Info Checker::unary(ast::Unary& u, Location at) {
         operand.truth = negate(operand.truth);
         return operand;
     }
-    if (!operand.is(TypeKind::Int) && !operand.is(TypeKind::Hops) &&
-        !operand.is(TypeKind::Real)) {
+    if (!operand.is(TypeKind::Int) && !operand.is(TypeKind::Hops) && !operand.is(TypeKind::Real)) {
         d_.error(at, "type-mismatch", "'-' takes a number, not {}", a(operand.type));
         return Info::error();
     }
     Range negated{-operand.range.high, -operand.range.low};
-    operand.range = operand.is(TypeKind::Real) ? negated
-                                               : clamp_to_int32(negated.low, negated.high);
+    operand.range =
+        operand.is(TypeKind::Real) ? negated : clamp_to_int32(negated.low, negated.high);
     return operand;
 }
 
@@ -1436,8 +1528,8 @@ Info Checker::binary(ast::Binary& b, Location at) {
     if (b.op == Op::Or || b.op == Op::And) {
         if (!left.is(TypeKind::Bool) || !right.is(TypeKind::Bool)) {
             const Info& bad = left.is(TypeKind::Bool) ? right : left;
-            d_.error(at, "type-mismatch", "'{}' takes bools, not {}",
-                     b.op == Op::Or ? "or" : "and", a(bad.type));
+            d_.error(at, "type-mismatch", "'{}' takes bools, not {}", b.op == Op::Or ? "or" : "and",
+                     a(bad.type));
             return Info::error();
         }
         Info info = Info::of(Type::of(TypeKind::Bool));
@@ -1449,8 +1541,8 @@ Info Checker::binary(ast::Binary& b, Location at) {
             info.truth = negate(absorbing);
         }
         info.constant = left.constant && right.constant;
-        info.agent_dependent = left.agent_dependent || right.agent_dependent;
-        info.neighbour_readable = left.neighbour_readable && right.neighbour_readable;
+        merge_flags(info, left);
+        merge_flags(info, right);
         return info;
     }
     if (b.op >= Op::Equal && b.op <= Op::GreaterEqual) {
@@ -1468,14 +1560,12 @@ Info Checker::binary(ast::Binary& b, Location at) {
 
 Info Checker::compare(ast::BinaryOp op, const Info& left, const Info& right, Location at) {
     using Op = ast::BinaryOp;
-    auto numeric = [](const Info& i) {
-        return i.is(TypeKind::Int) || i.is(TypeKind::Hops);
-    };
+    auto numeric = [](const Info& i) { return i.is(TypeKind::Int) || i.is(TypeKind::Hops); };
     bool ordering = op != Op::Equal && op != Op::NotEqual;
     Info info = Info::of(Type::of(TypeKind::Bool));
     info.constant = left.constant && right.constant;
-    info.agent_dependent = left.agent_dependent || right.agent_dependent;
-    info.neighbour_readable = left.neighbour_readable && right.neighbour_readable;
+    merge_flags(info, left);
+    merge_flags(info, right);
     if (numeric(left) && numeric(right)) {
         bool maybe_undefined = left.is(TypeKind::Hops) || right.is(TypeKind::Hops);
         const Range& a = left.range;
@@ -1484,28 +1574,34 @@ Info Checker::compare(ast::BinaryOp op, const Info& left, const Info& right, Loc
         bool same_single = a.low == a.high && c.low == c.high && a.low == c.low;
         switch (op) {
         case Op::Equal:
-            info.truth = disjoint ? Truth::False
-                         : same_single && !maybe_undefined ? Truth::True : Truth::Unknown;
+            info.truth = disjoint                          ? Truth::False
+                         : same_single && !maybe_undefined ? Truth::True
+                                                           : Truth::Unknown;
             break;
         case Op::NotEqual:
-            info.truth = disjoint && !maybe_undefined ? Truth::True
-                         : same_single && !maybe_undefined ? Truth::False : Truth::Unknown;
+            info.truth = disjoint && !maybe_undefined      ? Truth::True
+                         : same_single && !maybe_undefined ? Truth::False
+                                                           : Truth::Unknown;
             break;
         case Op::Less:
-            info.truth = a.low >= c.high ? Truth::False
-                         : a.high < c.low && !maybe_undefined ? Truth::True : Truth::Unknown;
+            info.truth = a.low >= c.high                      ? Truth::False
+                         : a.high < c.low && !maybe_undefined ? Truth::True
+                                                              : Truth::Unknown;
             break;
         case Op::LessEqual:
-            info.truth = a.low > c.high ? Truth::False
-                         : a.high <= c.low && !maybe_undefined ? Truth::True : Truth::Unknown;
+            info.truth = a.low > c.high                        ? Truth::False
+                         : a.high <= c.low && !maybe_undefined ? Truth::True
+                                                               : Truth::Unknown;
             break;
         case Op::Greater:
-            info.truth = a.high <= c.low ? Truth::False
-                         : a.low > c.high && !maybe_undefined ? Truth::True : Truth::Unknown;
+            info.truth = a.high <= c.low                      ? Truth::False
+                         : a.low > c.high && !maybe_undefined ? Truth::True
+                                                              : Truth::Unknown;
             break;
         case Op::GreaterEqual:
-            info.truth = a.high < c.low ? Truth::False
-                         : a.low >= c.high && !maybe_undefined ? Truth::True : Truth::Unknown;
+            info.truth = a.high < c.low                        ? Truth::False
+                         : a.low >= c.high && !maybe_undefined ? Truth::True
+                                                               : Truth::Unknown;
             break;
         default:
             break;
@@ -1520,7 +1616,8 @@ Info Checker::compare(ast::BinaryOp op, const Info& left, const Info& right, Loc
             }
             const Info& other = left.constant && left.is(TypeKind::Hops) ? right : left;
             if (other.is(TypeKind::Int)) {
-                d_.error(at, "type-mismatch", "an int is never undefined; compare a gradient "
+                d_.error(at, "type-mismatch",
+                         "an int is never undefined; compare a gradient "
                          "value with 'undefined'");
                 return Info::error();
             }
@@ -1532,13 +1629,12 @@ Info Checker::compare(ast::BinaryOp op, const Info& left, const Info& right, Loc
         return info;
     }
     if (left.type != right.type) {
-        d_.error(at, "type-mismatch", "cannot compare {} with {}", a(left.type),
-                 a(right.type));
+        d_.error(at, "type-mismatch", "cannot compare {} with {}", a(left.type), a(right.type));
         return Info::error();
     }
     if (ordering) {
-        d_.error(at, "type-mismatch", "a {} has no order; compare it with == or !=",
-                 type_name(left.type));
+        d_.error(at, "type-mismatch",
+                 "a {} has no order; compare it with == or !=", type_name(left.type));
         return Info::error();
     }
     if (left.type.kind == TypeKind::Enum || left.type.kind == TypeKind::Phase) {
@@ -1552,32 +1648,32 @@ Info Checker::compare(ast::BinaryOp op, const Info& left, const Info& right, Loc
 
 Info Checker::arithmetic(ast::BinaryOp op, const Info& left, const Info& right, Location at) {
     using Op = ast::BinaryOp;
-    static const char* symbols[] = {"or", "and", "==", "!=", "<", "<=", ">", ">=",
-                                    "+",  "-",   "*",  "/",  "%"};
+    static const char* symbols[] = {"or", "and", "==", "!=", "<", "<=", ">",
+                                    ">=", "+",   "-",  "*",  "/", "%"};
     const char* symbol = symbols[static_cast<int>(op)];
     auto is_number = [](const Info& i) {
         return i.is(TypeKind::Int) || i.is(TypeKind::Hops) || i.is(TypeKind::Real);
     };
     if (!is_number(left) || !is_number(right)) {
         const Info& bad = is_number(left) ? right : left;
-        d_.error(at, "type-mismatch", "'{}' takes numbers, not {}", symbol,
-                 a(bad.type));
+        d_.error(at, "type-mismatch", "'{}' takes numbers, not {}", symbol, a(bad.type));
         return Info::error();
     }
     Info info;
     info.constant = left.constant && right.constant;
-    info.agent_dependent = left.agent_dependent || right.agent_dependent;
-    info.neighbour_readable = left.neighbour_readable && right.neighbour_readable;
+    merge_flags(info, left);
+    merge_flags(info, right);
     bool real = left.is(TypeKind::Real) || right.is(TypeKind::Real);
     if (real) {
         bool both_real = left.is(TypeKind::Real) && right.is(TypeKind::Real);
-        bool scaled = op == Op::Multiply && !both_real &&
-                      (left.is(TypeKind::Int) || right.is(TypeKind::Int));
+        bool scaled =
+            op == Op::Multiply && !both_real && (left.is(TypeKind::Int) || right.is(TypeKind::Int));
         bool additive = (op == Op::Add || op == Op::Subtract) && both_real;
         if (!scaled && !additive) {
             d_.error(at, "real-arithmetic",
                      "reals may be added to or subtracted from reals and multiplied by an int; "
-                     "'{}' is not defined here", symbol);
+                     "'{}' is not defined here",
+                     symbol);
             return Info::error();
         }
         info.type = Type::of(TypeKind::Real);
@@ -1647,6 +1743,7 @@ Info Checker::is_class(ast::IsClass& c) {
     Info info = Info::of(Type::of(TypeKind::Bool));
     info.agent_dependent = true;
     info.neighbour_readable = false;
+    info.queries = true;
     return info;
 }
 
@@ -1673,8 +1770,7 @@ void Checker::warn_unused() {
             d_.warning(m.name.location, "unused", "message '{}' is never sent", m.name.text);
         } else if (!handled_.count(m.name.text)) {
             d_.warning(m.name.location, "unhandled-message",
-                       "message '{}' has no handler; agents that receive it drop it",
-                       m.name.text);
+                       "message '{}' has no handler; agents that receive it drop it", m.name.text);
         }
     }
 }

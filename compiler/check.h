@@ -11,8 +11,20 @@
 
 namespace devo {
 
-enum class SymbolKind { Param, EnumType, EnumMember, State, Relay, Def, Port, Gradient, Class,
-                        Message, Phase, Role };
+enum class SymbolKind {
+    Param,
+    EnumType,
+    EnumMember,
+    State,
+    Relay,
+    Def,
+    Port,
+    Gradient,
+    Class,
+    Message,
+    Phase,
+    Role
+};
 
 // What a global name refers to: its kind and its index in the Genome's list of that kind
 // (for an enum member, `index` is the enum and `member` the member's value).
@@ -32,9 +44,9 @@ struct Range {
 // The checker's findings that later stages need: symbols and resolved declared ranges.
 struct CheckedGenome {
     std::unordered_map<std::string, Symbol> symbols;
-    std::vector<Range> param_ranges;   // per param (thousandths for real params)
-    std::vector<Range> state_ranges;   // per state (bool 0..1, enum 0..members-1)
-    std::vector<Range> relay_ranges;   // per relay
+    std::vector<Range> param_ranges;           // per param (thousandths for real params)
+    std::vector<Range> state_ranges;           // per state (bool 0..1, enum 0..members-1)
+    std::vector<Range> relay_ranges;           // per relay
     std::vector<std::int64_t> gradient_limits; // per gradient: largest hop count
     std::vector<int> port_capacities;          // per port
 };

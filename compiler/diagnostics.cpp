@@ -10,8 +10,11 @@ void Diagnostics::add(Severity severity, Location at, std::string code, std::str
         }
         if (errors_ == error_limit) {
             ++errors_;
-            records_.push_back({Severity::Error, "too-many-errors",
-                                fmt::format("too many errors ({}); stopping", error_limit), at});
+            records_.push_back({Severity::Error,
+                                "too-many-errors",
+                                fmt::format("too many errors ({}); stopping", error_limit),
+                                {}});
+            (void)at;
             return;
         }
         ++errors_;
@@ -55,9 +58,10 @@ std::string caret_line(std::string_view line, std::uint32_t column) {
 // terminal; the caret still lines up because each stays one column wide.
 std::string printable(std::string_view line) {
     std::string out(line);
+    bool valid_utf8 = utf8_valid(line);
     for (char& c : out) {
         unsigned char u = static_cast<unsigned char>(c);
-        if ((u < 0x20 && c != '\t') || u == 0x7F) {
+        if ((u < 0x20 && c != '\t') || u == 0x7F || (u >= 0x80 && !valid_utf8)) {
             c = '?';
         }
     }

@@ -15,10 +15,10 @@ namespace devo {
 inline constexpr std::size_t max_source_bytes = 64u << 20;
 
 struct FrontEndResult {
-    std::unique_ptr<SourceFile> source;      // owned here: diagnostics point into it
+    std::unique_ptr<SourceFile> source; // owned here: diagnostics point into it
     std::unique_ptr<Diagnostics> diagnostics;
-    std::optional<ast::Genome> genome;       // present when parsing succeeded
-    CheckedGenome checked;                   // meaningful when !diagnostics->has_errors()
+    std::optional<ast::Genome> genome; // present when parsing succeeded
+    CheckedGenome checked;             // meaningful when !diagnostics->has_errors()
 
     bool ok() const { return genome && !diagnostics->has_errors(); }
 };

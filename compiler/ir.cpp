@@ -47,8 +47,8 @@ std::string operands(const Instr& instr) {
         return fmt::format(" {} classes=0x{:x}", instr.a, instr.b);
     case Format::Query: {
         static const char* kinds[] = {"exists", "count", "min", "max", "argmin", "argmax"};
-        return fmt::format(" {} depth={} classes=0x{:x} where={} value={}", kinds[instr.a],
-                           instr.e, instr.b, function_ref(instr.c), function_ref(instr.d));
+        return fmt::format(" {} depth={} classes=0x{:x} where={} value={}", kinds[instr.a], instr.e,
+                           instr.b, function_ref(instr.c), function_ref(instr.d));
     }
     }
     return "";
@@ -105,19 +105,22 @@ std::string dump(const Module& m) {
         out += fmt::format("init role {} {}\n", m.roles[i], function_ref(m.init_role[i]));
     }
     for (const Rule& r : m.rules) {
-        out += fmt::format("rule {} {} in {}\n", r.name, function_ref(r.function), phase_ref(r.phase));
+        out +=
+            fmt::format("rule {} {} in {}\n", r.name, function_ref(r.function), phase_ref(r.phase));
     }
     for (const Handler& h : m.handlers) {
         out += fmt::format("on message {} {} in {}\n", h.message, function_ref(h.function),
                            phase_ref(h.phase));
     }
     for (std::size_t i = 0; i < m.phases.size(); ++i) {
-        out += fmt::format("phase {} {} enter {}\n", i, m.phases[i], function_ref(m.enter_phase[i]));
+        out +=
+            fmt::format("phase {} {} enter {}\n", i, m.phases[i], function_ref(m.enter_phase[i]));
     }
     out += fmt::format("locals {}\n", m.locals);
     for (std::size_t i = 0; i < m.functions.size(); ++i) {
         const Function& f = m.functions[i];
-        out += fmt::format("\nf{} {} ({}):\n", i, f.name, f.kind == FunctionKind::Body ? "body" : "value");
+        out += fmt::format("\nf{} {} ({}):\n", i, f.name,
+                           f.kind == FunctionKind::Body ? "body" : "value");
         for (const Instr& instr : f.code) {
             if (instr.is_label()) {
                 out += fmt::format("  L{}:\n", instr.a);

@@ -62,9 +62,9 @@ struct Gradient {
     std::uint16_t value_slot;
     std::uint16_t source_slot;
     bool over_link;
-    std::uint8_t port;               // over_link
-    std::uint32_t classes;           // !over_link: class bit mask
-    std::uint16_t filter;            // isa::no_function or a value function (neighbour at depth 0)
+    std::uint8_t port;     // over_link
+    std::uint32_t classes; // !over_link: class bit mask
+    std::uint16_t filter;  // isa::no_function or a value function (neighbour at depth 0)
     std::int32_t limit;
 };
 
@@ -138,7 +138,7 @@ struct Module {
     std::vector<std::string> phases;
     std::vector<std::string> roles;
     std::uint16_t init_all = isa::no_function;
-    std::vector<std::uint16_t> init_role;  // per role, or no_function
+    std::vector<std::uint16_t> init_role; // per role, or no_function
     std::vector<Rule> rules;
     std::vector<Handler> handlers;
     std::vector<std::uint16_t> enter_phase; // per phase, or no_function

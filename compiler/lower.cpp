@@ -10,8 +10,8 @@ namespace devo {
 
 namespace {
 
-using isa::Opcode;
 using ir::Instr;
+using isa::Opcode;
 
 int bits_for(std::int64_t values) {
     int bits = 0;
@@ -54,8 +54,8 @@ class Lowerer {
   private:
     // ---- tables
     void lay_out_slots();
-    std::uint16_t add_slot(std::string name, ir::SlotKind kind, bool broadcast,
-                           std::int32_t low, std::int32_t high, std::int32_t init);
+    std::uint16_t add_slot(std::string name, ir::SlotKind kind, bool broadcast, std::int32_t low,
+                           std::int32_t high, std::int32_t init);
     void tables();
     std::uint32_t class_mask(const std::vector<ast::Identifier>& classes) const;
     ir::SpringOperand spring_operand(const ast::ExprPtr& e) const;
@@ -103,8 +103,8 @@ class Lowerer {
     std::vector<std::pair<std::string, Binding>> bindings_;
     std::size_t current_ = 0;
     std::vector<std::size_t> function_stack_;
-    int locals_ = 0;       // locals used by the entry being lowered
-    int query_depth_ = 0;  // the next free query depth
+    int locals_ = 0;      // locals used by the entry being lowered
+    int query_depth_ = 0; // the next free query depth
     std::uint32_t line_ = 0;
 };
 
@@ -148,7 +148,8 @@ void Lowerer::lay_out_slots() {
     for (std::size_t i = 0; i < g_.relays.size(); ++i) {
         const auto& relay = g_.relays[i];
         const Range& r = c_.relay_ranges[i];
-        std::int32_t init = relay.init ? constant_value(relay.init) : static_cast<std::int32_t>(r.low);
+        std::int32_t init =
+            relay.init ? constant_value(relay.init) : static_cast<std::int32_t>(r.low);
         relay_slot_.push_back(add_slot(relay.name.text, ir::SlotKind::Relay, true,
                                        static_cast<std::int32_t>(r.low),
                                        static_cast<std::int32_t>(r.high), init));
@@ -158,8 +159,8 @@ void Lowerer::lay_out_slots() {
         auto limit = static_cast<std::int32_t>(c_.gradient_limits[i]);
         value_slot_.push_back(add_slot(gradient.name.text, ir::SlotKind::GradientValue, true, 0,
                                        limit, isa::undefined_value));
-        source_slot_.push_back(add_slot("source " + gradient.name.text, ir::SlotKind::SourceFlag,
-                                        true, 0, 1, 0));
+        source_slot_.push_back(
+            add_slot("source " + gradient.name.text, ir::SlotKind::SourceFlag, true, 0, 1, 0));
     }
     for (std::size_t i = 0; i < g_.ports.size(); ++i) {
         const std::string& port = g_.ports[i].name.text;
@@ -241,8 +242,8 @@ void Lowerer::tables() {
         m_.messages.push_back(std::move(out));
     }
     for (std::size_t i = 0; i < g_.relays.size(); ++i) {
-        m_.relays.push_back({g_.relays[i].name.text, relay_slot_[i], class_mask(g_.relays[i].classes),
-                             g_.relays[i].by_max});
+        m_.relays.push_back({g_.relays[i].name.text, relay_slot_[i],
+                             class_mask(g_.relays[i].classes), g_.relays[i].by_max});
     }
 }
 
@@ -352,7 +353,8 @@ void Lowerer::statement(const ast::Stmt& s) {
                 }
                 emit(Opcode::BROADCAST, symbol(node.message.text).index, class_mask(node.classes));
             } else if constexpr (std::is_same_v<T, ast::Move>) {
-                static const char* names[] = {"springs", "search", "random_walk", "explore", "halt"};
+                static const char* names[] = {"springs", "search", "random_walk", "explore",
+                                              "halt"};
                 int motion = 0;
                 while (node.motion.text != names[motion]) {
                     ++motion;
@@ -466,7 +468,8 @@ void Lowerer::call(const ast::Call& c, const View& view) {
     }
     if (f == "linked") {
         expr(*c.arguments[0], view);
-        emit(Opcode::LINKED, c.arguments.size() == 2 ? link_selector(*c.arguments[1]) : isa::any_port);
+        emit(Opcode::LINKED,
+             c.arguments.size() == 2 ? link_selector(*c.arguments[1]) : isa::any_port);
         return;
     }
     for (const auto& a : c.arguments) {
@@ -505,8 +508,13 @@ void Lowerer::query(const ast::Query& q, std::uint32_t line) {
     }
     bindings_.pop_back();
     line_ = line;
-    Instr instr{Opcode::QUERY, static_cast<std::int32_t>(q.quantifier), class_mask(q.classes),
-                filter, value, static_cast<std::uint8_t>(depth), line};
+    Instr instr{Opcode::QUERY,
+                static_cast<std::int32_t>(q.quantifier),
+                class_mask(q.classes),
+                filter,
+                value,
+                static_cast<std::uint8_t>(depth),
+                line};
     fn().code.push_back(instr);
 }
 
@@ -522,7 +530,8 @@ void Lowerer::binary(const ast::Binary& b, const View& view) {
     }
     expr(*b.left, view);
     expr(*b.right, view);
-    bool hops = b.left->type.kind == ast::TypeKind::Hops || b.right->type.kind == ast::TypeKind::Hops;
+    bool hops =
+        b.left->type.kind == ast::TypeKind::Hops || b.right->type.kind == ast::TypeKind::Hops;
     switch (b.op) {
     case Op::Equal:
         emit(Opcode::EQ);
@@ -603,7 +612,8 @@ void Lowerer::expr(const ast::Expr& e, const View& view) {
                 if (node.op == ast::UnaryOp::Not) {
                     emit(Opcode::NOT);
                 } else {
-                    emit(node.operand->type.kind == ast::TypeKind::Hops ? Opcode::HNEG : Opcode::NEG);
+                    emit(node.operand->type.kind == ast::TypeKind::Hops ? Opcode::HNEG
+                                                                        : Opcode::NEG);
                 }
             } else if constexpr (std::is_same_v<T, ast::Binary>) {
                 binary(node, view);
@@ -628,8 +638,8 @@ ir::Module Lowerer::run() {
         std::uint16_t condition = value_function("class " + c.name.text, *c.condition, 0);
         bindings_.pop_back();
         const auto& spring = c.springs.front();
-        ir::NeighbourClass out{c.name.text, condition, !c.messages.empty(),
-                               spring.stiffness != nullptr, {}, {}};
+        ir::NeighbourClass out{
+            c.name.text, condition, !c.messages.empty(), spring.stiffness != nullptr, {}, {}};
         if (out.spring) {
             out.stiffness = spring_operand(spring.stiffness);
             out.length = spring_operand(spring.length);
@@ -638,8 +648,13 @@ ir::Module Lowerer::run() {
     }
     for (std::size_t i = 0; i < g_.gradients.size(); ++i) {
         const auto& gradient = g_.gradients[i];
-        ir::Gradient out{gradient.name.text, value_slot_[i], source_slot_[i],
-                         gradient.link_port.has_value(), 0, 0, isa::no_function,
+        ir::Gradient out{gradient.name.text,
+                         value_slot_[i],
+                         source_slot_[i],
+                         gradient.link_port.has_value(),
+                         0,
+                         0,
+                         isa::no_function,
                          static_cast<std::int32_t>(c_.gradient_limits[i])};
         if (gradient.link_port) {
             out.port = static_cast<std::uint8_t>(symbol(gradient.link_port->text).index);
@@ -648,8 +663,8 @@ ir::Module Lowerer::run() {
         }
         if (gradient.filter) {
             bindings_.push_back({"n", {Binding::Kind::Current, 0}});
-            out.filter = value_function("gradient " + gradient.name.text + ".where",
-                                        *gradient.filter, 0);
+            out.filter =
+                value_function("gradient " + gradient.name.text + ".where", *gradient.filter, 0);
             bindings_.pop_back();
         }
         m_.gradients.push_back(out);
@@ -658,7 +673,8 @@ ir::Module Lowerer::run() {
     for (const auto& init : g_.inits) {
         line_ = init.location.line;
         if (init.role) {
-            m_.init_role[symbol(init.role->text).index] = body_function("init " + init.role->text, init.body);
+            m_.init_role[symbol(init.role->text).index] =
+                body_function("init " + init.role->text, init.body);
         } else {
             m_.init_all = body_function("init", init.body);
         }
@@ -667,19 +683,21 @@ ir::Module Lowerer::run() {
         line_ = rule.name.location.line;
         std::uint8_t phase = rule.phase ? static_cast<std::uint8_t>(symbol(rule.phase->text).index)
                                         : ir::every_phase;
-        m_.rules.push_back({rule.name.text, body_function("rule " + rule.name.text, rule.body), phase});
+        m_.rules.push_back(
+            {rule.name.text, body_function("rule " + rule.name.text, rule.body), phase});
     }
     for (const auto& h : g_.handlers) {
         line_ = h.location.line;
         const Symbol& message = symbol(h.message.text);
         for (std::size_t i = 0; i < h.parameters.size(); ++i) {
-            bindings_.push_back({h.parameters[i].text, {Binding::Kind::Field, static_cast<int>(i)}});
+            bindings_.push_back(
+                {h.parameters[i].text, {Binding::Kind::Field, static_cast<int>(i)}});
         }
         if (h.sender) {
             bindings_.push_back({h.sender->text, {Binding::Kind::Sender, 0}});
         }
-        std::uint8_t phase = h.phase ? static_cast<std::uint8_t>(symbol(h.phase->text).index)
-                                     : ir::every_phase;
+        std::uint8_t phase =
+            h.phase ? static_cast<std::uint8_t>(symbol(h.phase->text).index) : ir::every_phase;
         std::uint16_t function = body_function("on " + h.message.text, h.body);
         bindings_.clear();
         m_.handlers.push_back({static_cast<std::uint8_t>(message.index), phase, function});

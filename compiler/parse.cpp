@@ -17,29 +17,6 @@ namespace {
 
 // ---------------------------------------------------------------- screening the raw text
 
-// Length of the valid UTF-8 sequence at `at`, or 0 when the bytes there are not valid UTF-8.
-std::size_t utf8_sequence_length(std::string_view text, std::size_t at) {
-    auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
-    unsigned char lead = byte(at);
-    if (lead < 0x80) {
-        return 1;
-    }
-    std::size_t length = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC2 ? 2 : 0;
-    if (length == 0 || lead > 0xF4 || at + length > text.size()) {
-        return 0;
-    }
-    for (std::size_t i = 1; i < length; ++i) {
-        if ((byte(at + i) & 0xC0) != 0x80) {
-            return 0;
-        }
-    }
-    unsigned char second = byte(at + 1);
-    bool overlong = (lead == 0xE0 && second < 0xA0) || (lead == 0xF0 && second < 0x90);
-    bool surrogate = lead == 0xED && second >= 0xA0;
-    bool too_large = lead == 0xF4 && second >= 0x90;
-    return overlong || surrogate || too_large ? 0 : length;
-}
-
 // Refuses text that the lexer cannot take: invalid UTF-8 and unterminated block comments.
 bool screen_text(const SourceFile& source, Diagnostics& diagnostics) {
     std::string_view text = source.text();
@@ -87,7 +64,18 @@ std::string describe_stray(const std::string& text) {
     if (first < 0x20 || first == 0x7F) {
         return fmt::format("control character 0x{:02X}", first);
     }
-    return fmt::format("character '{}'", text);
+    switch (first) {
+    case '&':
+        return "character '&' (write 'and')";
+    case '|':
+        return "character '|' (write 'or')";
+    case '!':
+        return "character '!' (write 'not', or '!=' to compare)";
+    case '#':
+        return "character '#' (comments start with '//')";
+    default:
+        return fmt::format("character '{}'", text);
+    }
 }
 
 // Refuses stray characters and nesting deep enough to exhaust the parser's stack.
@@ -95,8 +83,18 @@ bool screen_tokens(antlr4::CommonTokenStream& tokens, Diagnostics& diagnostics) 
     bool ok = true;
     int depth = 0;
     int prefix_run = 0;
+    int statement_tokens = 0;
+    antlr4::Token* previous_stray = nullptr;
     for (antlr4::Token* token : tokens.getTokens()) {
         std::size_t type = token->getType();
+        bool repeated =
+            previous_stray && previous_stray->getLine() == token->getLine() &&
+            previous_stray->getCharPositionInLine() + 1 == token->getCharPositionInLine() &&
+            previous_stray->getText() == token->getText();
+        previous_stray = type == GenomeLexer::STRAY ? token : nullptr;
+        if (type == GenomeLexer::STRAY && repeated) {
+            continue; // '&&' is one mistake, not two
+        }
         if (type == GenomeLexer::STRAY) {
             diagnostics.error(location_of(token), "stray-character", "unexpected {}",
                               describe_stray(token->getText()));
@@ -113,6 +111,13 @@ bool screen_tokens(antlr4::CommonTokenStream& tokens, Diagnostics& diagnostics) 
             --depth;
         }
         prefix_run = (text == "not" || text == "-") ? prefix_run + 1 : 0;
+        statement_tokens = (text == ";" || text == "{" || text == "}") ? 0 : statement_tokens + 1;
+        if (statement_tokens > max_statement_tokens) {
+            diagnostics.error(location_of(token), "statement-too-long",
+                              "a statement or declaration longer than {} tokens; split it",
+                              max_statement_tokens);
+            return false;
+        }
         if (depth > max_nesting_depth || prefix_run > max_nesting_depth) {
             diagnostics.error(location_of(token), "nesting-too-deep",
                               "nesting deeper than {} levels; split the expression",
@@ -167,7 +172,7 @@ std::string describe_expected(const antlr4::dfa::Vocabulary& vocabulary,
         return "a declaration (param, state, port, gradient, class, rule, ...)";
     }
     if (has("let") && has("if")) {
-        return "a statement";
+        return has("}") ? "a statement or '}'" : "a statement";
     }
     if (expected.contains(static_cast<std::size_t>(GenomeLexer::INT)) &&
         expected.contains(static_cast<std::size_t>(GenomeLexer::IDENT))) {
@@ -229,12 +234,19 @@ class SyntaxErrorReporter : public antlr4::DefaultErrorStrategy {
   private:
     void report(antlr4::Parser* parser, antlr4::Token* found,
                 const antlr4::misc::IntervalSet& expected) {
+        // After one syntax error, ANTLR's recovery often trips over the rest of the same
+        // construct; errors within the next two lines are taken as that cascade.
+        std::size_t line = found->getLine();
+        if (last_line_ != 0 && line <= last_line_ + 2) {
+            return;
+        }
+        last_line_ = line;
         const auto& vocabulary = parser->getVocabulary();
         std::string wanted = describe_expected(vocabulary, expected);
         auto* stream = parser->getTokenStream();
         // A missing ';', ')' or '}' belongs just after the token before it, as in clang.
-        bool closing = expected.size() == 1 &&
-                       (wanted == "';'" || wanted == "')'" || wanted == "'}'");
+        bool closing =
+            expected.size() == 1 && (wanted == "';'" || wanted == "')'" || wanted == "'}'");
         if (closing && found->getTokenIndex() > 0) {
             antlr4::Token* before = stream->get(found->getTokenIndex() - 1);
             Location after = location_of(before);
@@ -243,11 +255,16 @@ class SyntaxErrorReporter : public antlr4::DefaultErrorStrategy {
                                describe_token(before));
             return;
         }
-        diagnostics_.error(location_of(found), "syntax", "expected {}, found {}", wanted,
-                           describe_token(found));
+        bool in_condition =
+            wanted.find("'{'") != std::string::npos || wanted.find("'=='") != std::string::npos;
+        std::string hint =
+            found->getText() == "=" && in_condition ? " ('=' assigns; compare with '==')" : "";
+        diagnostics_.error(location_of(found), "syntax", "expected {}, found {}{}", wanted,
+                           describe_token(found), hint);
     }
 
     Diagnostics& diagnostics_;
+    std::size_t last_line_ = 0;
 };
 
 // ---------------------------------------------------------------- parse tree -> AST
@@ -267,7 +284,8 @@ class AstBuilder {
     ast::Identifier identifier(antlr4::tree::TerminalNode* node) {
         return identifier(node->getSymbol());
     }
-    std::vector<ast::Identifier> identifiers(const std::vector<antlr4::tree::TerminalNode*>& nodes) {
+    std::vector<ast::Identifier>
+    identifiers(const std::vector<antlr4::tree::TerminalNode*>& nodes) {
         std::vector<ast::Identifier> out;
         for (auto* node : nodes) {
             out.push_back(identifier(node));
@@ -324,8 +342,8 @@ void AstBuilder::declaration(P::DeclarationContext* d, ast::Genome& g) {
         g.enums.push_back(std::move(decl));
     } else if (auto* s = d->stateDecl()) {
         bool broadcast = s->visibility && s->visibility->getText() == "broadcast";
-        g.states.push_back({identifier(s->name), type_spec(s->typeSpec()), optional_expr(s->init),
-                            broadcast});
+        g.states.push_back(
+            {identifier(s->name), type_spec(s->typeSpec()), optional_expr(s->init), broadcast});
     } else if (auto* r = d->relayDecl()) {
         g.relays.push_back({identifier(r->name), type_spec(r->typeSpec()), optional_expr(r->init),
                             class_list(r->classList()), r->combine->getText() == "max"});
@@ -464,8 +482,8 @@ ast::Stmt AstBuilder::statement(P::StatementContext* s) {
     } else if (auto* assign = dynamic_cast<P::AssignStatementContext*>(s)) {
         out.node = ast::Assign{identifier(assign->target), expr(assign->value)};
     } else if (auto* open = dynamic_cast<P::OpenStatementContext*>(s)) {
-        out.node = ast::SetPort{true, identifier(open->portEnd()->port),
-                                port_end(open->portEnd()->end)};
+        out.node =
+            ast::SetPort{true, identifier(open->portEnd()->port), port_end(open->portEnd()->end)};
     } else if (auto* close = dynamic_cast<P::CloseStatementContext*>(s)) {
         out.node = ast::SetPort{false, identifier(close->portEnd()->port),
                                 port_end(close->portEnd()->end)};
@@ -476,8 +494,8 @@ ast::Stmt AstBuilder::statement(P::StatementContext* s) {
     } else if (auto* handover = dynamic_cast<P::HandoverStatementContext*>(s)) {
         out.node = ast::Handover{identifier(handover->gradient), expr(handover->target)};
     } else if (auto* send = dynamic_cast<P::SendStatementContext*>(s)) {
-        out.node = ast::Send{identifier(send->message), arguments(send->arguments()),
-                             expr(send->target)};
+        out.node =
+            ast::Send{identifier(send->message), arguments(send->arguments()), expr(send->target)};
     } else if (auto* cast = dynamic_cast<P::BroadcastStatementContext*>(s)) {
         out.node = ast::Broadcast{identifier(cast->message), arguments(cast->arguments()),
                                   class_list(cast->classList())};
@@ -512,12 +530,12 @@ std::vector<ast::ExprPtr> AstBuilder::arguments(P::ArgumentsContext* a) {
 
 ast::BinaryOp binary_op(const std::string& text) {
     static const std::pair<const char*, ast::BinaryOp> table[] = {
-        {"or", ast::BinaryOp::Or},         {"and", ast::BinaryOp::And},
-        {"==", ast::BinaryOp::Equal},      {"!=", ast::BinaryOp::NotEqual},
-        {"<", ast::BinaryOp::Less},        {"<=", ast::BinaryOp::LessEqual},
-        {">", ast::BinaryOp::Greater},     {">=", ast::BinaryOp::GreaterEqual},
-        {"+", ast::BinaryOp::Add},         {"-", ast::BinaryOp::Subtract},
-        {"*", ast::BinaryOp::Multiply},    {"/", ast::BinaryOp::Divide},
+        {"or", ast::BinaryOp::Or},      {"and", ast::BinaryOp::And},
+        {"==", ast::BinaryOp::Equal},   {"!=", ast::BinaryOp::NotEqual},
+        {"<", ast::BinaryOp::Less},     {"<=", ast::BinaryOp::LessEqual},
+        {">", ast::BinaryOp::Greater},  {">=", ast::BinaryOp::GreaterEqual},
+        {"+", ast::BinaryOp::Add},      {"-", ast::BinaryOp::Subtract},
+        {"*", ast::BinaryOp::Multiply}, {"/", ast::BinaryOp::Divide},
         {"%", ast::BinaryOp::Remainder}};
     for (const auto& [name, op] : table) {
         if (text == name) {
@@ -610,8 +628,8 @@ ast::ExprPtr AstBuilder::primary(P::PrimaryContext* p) {
                                         arguments(m->arguments())});
     }
     if (auto* s = dynamic_cast<P::PortStatePrimaryContext*>(p)) {
-        return make(at, ast::PortStateRef{identifier(s->subject), identifier(s->port),
-                                          port_end(s->end)});
+        return make(
+            at, ast::PortStateRef{identifier(s->subject), identifier(s->port), port_end(s->end)});
     }
     if (auto* m = dynamic_cast<P::MemberPrimaryContext*>(p)) {
         return make(at, ast::Member{identifier(m->subject), identifier(m->member)});
@@ -653,7 +671,8 @@ ast::ExprPtr AstBuilder::literal(P::PrimaryContext* p) {
         if (decimals.find_first_not_of('0', 3) != std::string::npos) {
             diagnostics_.error(at, "real-precision",
                                "real number {} has more than 3 decimals; reals are fixed-point "
-                               "in steps of 0.001", text);
+                               "in steps of 0.001",
+                               text);
         }
         kept.resize(3, '0');
         std::int64_t whole = parse_digits(text.substr(0, dot));
@@ -669,8 +688,10 @@ ast::ExprPtr AstBuilder::literal(P::PrimaryContext* p) {
         return make(at, ast::PhaseValue{});
     }
     static const std::pair<const char*, ast::Keyword> keywords[] = {
-        {"undefined", ast::Keyword::Undefined}, {"nobody", ast::Keyword::Nobody},
-        {"open", ast::Keyword::Open},           {"busy", ast::Keyword::Busy},
+        {"undefined", ast::Keyword::Undefined},
+        {"nobody", ast::Keyword::Nobody},
+        {"open", ast::Keyword::Open},
+        {"busy", ast::Keyword::Busy},
         {"closed", ast::Keyword::Closed}};
     for (const auto& [name, keyword] : keywords) {
         if (text == name) {

@@ -37,6 +37,12 @@ class SourceFile {
     std::vector<std::size_t> line_starts_;
 };
 
+// Length of the valid UTF-8 sequence starting at byte `at`, or 0 if the bytes there are invalid.
+std::size_t utf8_sequence_length(std::string_view text, std::size_t at);
+
+// Whether `text` is valid UTF-8 throughout.
+bool utf8_valid(std::string_view text);
+
 // Counts the code points of UTF-8 text (continuation bytes are not counted).
 std::size_t count_code_points(std::string_view text);
 

@@ -115,7 +115,7 @@ statement
     | 'handover' gradient=IDENT 'to' target=expr ';'                        # handoverStatement
     | 'send' message=IDENT '(' arguments? ')' 'to' target=expr ';'          # sendStatement
     | 'broadcast' message=IDENT '(' arguments? ')' ('over' classList)? ';' # broadcastStatement
-    | 'move' motion=IDENT ';'                                               # moveStatement
+    | 'move' motion=(IDENT | 'stop' | 'spring') ';'                                               # moveStatement
     ;
 
 portEnd : port=IDENT '.' end=('in' | 'out') ;

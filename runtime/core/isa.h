@@ -50,70 +50,72 @@ constexpr int operand_bytes(Format format) {
 }
 
 // X(NAME, FORMAT, POPS, PUSHES, MEANING). POPS = -1: the message's field count (+1 for SEND).
-#define DEVO_OPCODES(X)                                                                           \
-    X(PUSH, I32, 0, 1, "push the constant a")                                                     \
-    X(LOAD, U16, 0, 1, "push this agent's slot a")                                                \
-    X(STORE, U16, 1, 0, "pop into this agent's slot a, clamped to the slot's range")              \
-    X(PARAM, U16, 0, 1, "push parameter a (as set for this run)")                                \
-    X(LOCAL_GET, U8, 0, 1, "push local a")                                                        \
-    X(LOCAL_SET, U8, 1, 0, "pop into local a")                                                    \
-    X(NFIELD, U16, 1, 1, "pop a neighbour, push its last broadcast slot a (0 or UNDEFINED for NOBODY)") \
-    X(NDIST, None, 1, 1, "pop a neighbour, push its distance in thousandths (0 for NOBODY)")      \
-    X(NANGLE, None, 1, 1, "pop a neighbour, push its bearing in degrees -180..180")               \
-    X(CURRENT, U8, 0, 1, "push the neighbour of the query at depth a")                            \
+#define DEVO_OPCODES(X)                                                                            \
+    X(PUSH, I32, 0, 1, "push the constant a")                                                      \
+    X(LOAD, U16, 0, 1, "push this agent's slot a")                                                 \
+    X(STORE, U16, 1, 0, "pop into this agent's slot a, clamped to the slot's range")               \
+    X(PARAM, U16, 0, 1, "push parameter a (as set for this run)")                                  \
+    X(LOCAL_GET, U8, 0, 1, "push local a")                                                         \
+    X(LOCAL_SET, U8, 1, 0, "pop into local a")                                                     \
+    X(NFIELD, U16, 1, 1,                                                                           \
+      "pop a neighbour, push its last broadcast slot a (0 or UNDEFINED for NOBODY)")               \
+    X(NDIST, None, 1, 1, "pop a neighbour, push its distance in thousandths (0 for NOBODY)")       \
+    X(NANGLE, None, 1, 1, "pop a neighbour, push its bearing in degrees -180..180")                \
+    X(CURRENT, U8, 0, 1, "push the neighbour of the query at depth a")                             \
     X(SENDER, None, 0, 1, "push the sender of the message being handled (NOBODY if out of range)") \
-    X(FIELD, U8, 0, 1, "push field a of the message being handled")                               \
-    X(PHASE, None, 0, 1, "push the current phase")                                                \
-    X(ADD, None, 2, 1, "int +, wrapping")                                                         \
-    X(SUB, None, 2, 1, "int -, wrapping")                                                         \
-    X(MUL, None, 2, 1, "int *, wrapping")                                                         \
-    X(DIV, None, 2, 1, "int /, toward zero; x / 0 = 0")                                           \
-    X(MOD, None, 2, 1, "int %, sign of the dividend; x % 0 = 0")                                  \
-    X(NEG, None, 1, 1, "int unary -, wrapping")                                                   \
-    X(ABS, None, 1, 1, "int absolute value, wrapping")                                            \
-    X(MIN, None, 2, 1, "the smaller int")                                                         \
-    X(MAX, None, 2, 1, "the larger int")                                                          \
-    X(HADD, None, 2, 1, "+ on gradient values: UNDEFINED if either is")                           \
-    X(HSUB, None, 2, 1, "- on gradient values: UNDEFINED if either is")                           \
-    X(HMUL, None, 2, 1, "* on gradient values: UNDEFINED if either is")                           \
-    X(HDIV, None, 2, 1, "/ on gradient values: UNDEFINED if either is")                           \
-    X(HMOD, None, 2, 1, "% on gradient values: UNDEFINED if either is")                           \
-    X(HNEG, None, 1, 1, "unary - on a gradient value")                                            \
-    X(HABS, None, 1, 1, "absolute value of a gradient value")                                     \
-    X(HMIN, None, 2, 1, "the smaller gradient value: UNDEFINED if either is")                     \
-    X(HMAX, None, 2, 1, "the larger gradient value: UNDEFINED if either is")                      \
-    X(EQ, None, 2, 1, "a == b (UNDEFINED equals only UNDEFINED)")                                 \
-    X(NE, None, 2, 1, "a != b")                                                                   \
-    X(LT, None, 2, 1, "int a < b")                                                                \
-    X(LE, None, 2, 1, "int a <= b")                                                               \
-    X(GT, None, 2, 1, "int a > b")                                                                \
-    X(GE, None, 2, 1, "int a >= b")                                                               \
-    X(HLT, None, 2, 1, "a < b; false if either is UNDEFINED")                                     \
-    X(HLE, None, 2, 1, "a <= b; false if either is UNDEFINED")                                    \
-    X(HGT, None, 2, 1, "a > b; false if either is UNDEFINED")                                     \
-    X(HGE, None, 2, 1, "a >= b; false if either is UNDEFINED")                                    \
-    X(NOT, None, 1, 1, "bool not")                                                                \
-    X(DEFINED, None, 1, 1, "1 if the value is not UNDEFINED")                                     \
-    X(DEFINED_OR, None, 2, 1, "a if a is not UNDEFINED, else b")                                  \
-    X(IS_CLASS, U8, 1, 1, "pop a neighbour, push 1 if it is in class a")                          \
-    X(LINKED, U8, 1, 1, "pop a neighbour, push 1 if linked on port end selector a (0xFF any)")    \
-    X(RANDOM, None, 2, 1, "pop hi, lo; push a random int in lo..hi from the agent's generator")   \
-    X(QUERY, Query, 0, 1, "run a neighbour query (see QueryKind)")                                \
-    X(JUMP, I16, 0, 0, "jump forward by a")                                                       \
-    X(JUMP_IF_FALSE, I16, 1, 0, "pop; jump forward by a if zero")                                 \
-    X(JUMP_IF_TRUE, I16, 1, 0, "pop; jump forward by a if not zero")                              \
-    X(KEEP_IF_FALSE, I16, 1, 1, "if the top is zero jump forward by a, keeping it; else pop it") \
-    X(KEEP_IF_TRUE, I16, 1, 1, "if the top is not zero jump forward by a, keeping it; else pop it") \
-    X(POP, None, 1, 0, "drop the top value")                                                      \
-    X(PORT_OPEN, U8, 0, 0, "open port end a (2 * port + 0 for in, + 1 for out) if closed")        \
-    X(PORT_CLOSE, U8, 0, 0, "close port end a and break its links")                               \
-    X(SOURCE_BECOME, U8, 0, 0, "become a source of gradient a (its value is 0 at once)")          \
-    X(SOURCE_STOP, U8, 0, 0, "stop being a source of gradient a")                                 \
-    X(HANDOVER, U8, 1, 0, "pop a neighbour; hand the source of gradient a to it")                 \
-    X(SEND, U8, -1, 0, "pop the fields of message a, then the receiver; queue it")                \
+    X(FIELD, U8, 0, 1, "push field a of the message being handled")                                \
+    X(PHASE, None, 0, 1, "push the current phase")                                                 \
+    X(ADD, None, 2, 1, "int +, wrapping")                                                          \
+    X(SUB, None, 2, 1, "int -, wrapping")                                                          \
+    X(MUL, None, 2, 1, "int *, wrapping")                                                          \
+    X(DIV, None, 2, 1, "int /, toward zero; x / 0 = 0")                                            \
+    X(MOD, None, 2, 1, "int %, sign of the dividend; x % 0 = 0")                                   \
+    X(NEG, None, 1, 1, "int unary -, wrapping")                                                    \
+    X(ABS, None, 1, 1, "int absolute value, wrapping")                                             \
+    X(MIN, None, 2, 1, "the smaller int")                                                          \
+    X(MAX, None, 2, 1, "the larger int")                                                           \
+    X(HADD, None, 2, 1, "+ on gradient values: UNDEFINED if either is")                            \
+    X(HSUB, None, 2, 1, "- on gradient values: UNDEFINED if either is")                            \
+    X(HMUL, None, 2, 1, "* on gradient values: UNDEFINED if either is")                            \
+    X(HDIV, None, 2, 1, "/ on gradient values: UNDEFINED if either is")                            \
+    X(HMOD, None, 2, 1, "% on gradient values: UNDEFINED if either is")                            \
+    X(HNEG, None, 1, 1, "unary - on a gradient value")                                             \
+    X(HABS, None, 1, 1, "absolute value of a gradient value")                                      \
+    X(HMIN, None, 2, 1, "the smaller gradient value: UNDEFINED if either is")                      \
+    X(HMAX, None, 2, 1, "the larger gradient value: UNDEFINED if either is")                       \
+    X(EQ, None, 2, 1, "a == b (UNDEFINED equals only UNDEFINED)")                                  \
+    X(NE, None, 2, 1, "a != b")                                                                    \
+    X(LT, None, 2, 1, "int a < b")                                                                 \
+    X(LE, None, 2, 1, "int a <= b")                                                                \
+    X(GT, None, 2, 1, "int a > b")                                                                 \
+    X(GE, None, 2, 1, "int a >= b")                                                                \
+    X(HLT, None, 2, 1, "a < b; false if either is UNDEFINED")                                      \
+    X(HLE, None, 2, 1, "a <= b; false if either is UNDEFINED")                                     \
+    X(HGT, None, 2, 1, "a > b; false if either is UNDEFINED")                                      \
+    X(HGE, None, 2, 1, "a >= b; false if either is UNDEFINED")                                     \
+    X(NOT, None, 1, 1, "bool not")                                                                 \
+    X(DEFINED, None, 1, 1, "1 if the value is not UNDEFINED")                                      \
+    X(DEFINED_OR, None, 2, 1, "a if a is not UNDEFINED, else b")                                   \
+    X(IS_CLASS, U8, 1, 1, "pop a neighbour, push 1 if it is in class a")                           \
+    X(LINKED, U8, 1, 1, "pop a neighbour, push 1 if linked on port end selector a (0xFF any)")     \
+    X(RANDOM, None, 2, 1, "pop hi, lo; push a random int in lo..hi from the agent's generator")    \
+    X(QUERY, Query, 0, 1, "run a neighbour query (see QueryKind)")                                 \
+    X(JUMP, I16, 0, 0, "jump forward by a")                                                        \
+    X(JUMP_IF_FALSE, I16, 1, 0, "pop; jump forward by a if zero")                                  \
+    X(JUMP_IF_TRUE, I16, 1, 0, "pop; jump forward by a if not zero")                               \
+    X(KEEP_IF_FALSE, I16, 1, 1, "if the top is zero jump forward by a, keeping it; else pop it")   \
+    X(KEEP_IF_TRUE, I16, 1, 1,                                                                     \
+      "if the top is not zero jump forward by a, keeping it; else pop it")                         \
+    X(POP, None, 1, 0, "drop the top value")                                                       \
+    X(PORT_OPEN, U8, 0, 0, "open port end a (2 * port + 0 for in, + 1 for out) if closed")         \
+    X(PORT_CLOSE, U8, 0, 0, "close port end a and break its links")                                \
+    X(SOURCE_BECOME, U8, 0, 0, "become a source of gradient a (its value is 0 at once)")           \
+    X(SOURCE_STOP, U8, 0, 0, "stop being a source of gradient a")                                  \
+    X(HANDOVER, U8, 1, 0, "pop a neighbour; hand the source of gradient a to it")                  \
+    X(SEND, U8, -1, 0, "pop the fields of message a, then the receiver; queue it")                 \
     X(BROADCAST, U8U32, -1, 0, "pop the fields of message a; queue it to neighbours of classes b") \
-    X(MOVE, U8, 0, 0, "set this step's motion to a (see Motion)")                                 \
-    X(RETURN, None, 0, 0, "end a body function")                                                  \
+    X(MOVE, U8, 0, 0, "set this step's motion to a (see Motion)")                                  \
+    X(RETURN, None, 0, 0, "end a body function")                                                   \
     X(RETURN_VALUE, None, 1, 0, "end a value function with the top value")
 
 enum class Opcode : uint8_t {
@@ -132,7 +134,7 @@ struct OpcodeInfo {
 };
 
 inline constexpr OpcodeInfo opcode_table[] = {
-#define DEVO_OPCODE_INFO(name, format, pops, pushes, meaning)                                    \
+#define DEVO_OPCODE_INFO(name, format, pops, pushes, meaning)                                      \
     {#name, Format::format, pops, pushes, meaning},
     DEVO_OPCODES(DEVO_OPCODE_INFO)
 #undef DEVO_OPCODE_INFO
@@ -140,7 +142,9 @@ inline constexpr OpcodeInfo opcode_table[] = {
 
 inline constexpr int opcode_count = static_cast<int>(Opcode::Count);
 
-constexpr const OpcodeInfo& info(Opcode op) { return opcode_table[static_cast<int>(op)]; }
+constexpr const OpcodeInfo& info(Opcode op) {
+    return opcode_table[static_cast<int>(op)];
+}
 
 // The query kinds of QUERY.
 enum class QueryKind : uint8_t { Exists, Count, Min, Max, ArgMin, ArgMax };

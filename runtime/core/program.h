@@ -132,9 +132,9 @@ struct FunctionInfo {
     uint32_t code_offset;
     uint32_t code_bytes;
     FunctionKind kind;
-    uint16_t max_stack;      // computed by the verifier
-    uint32_t max_steps;      // worst-case instructions of one call, sub-queries included
-    uint32_t line_offset;    // into the image: this function's line entries
+    uint16_t max_stack;   // computed by the verifier
+    uint32_t max_steps;   // worst-case instructions of one call, sub-queries included
+    uint32_t line_offset; // into the image: this function's line entries
     uint16_t line_entries;
 };
 

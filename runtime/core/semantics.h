@@ -11,7 +11,9 @@ namespace devo::semantics {
 
 using isa::undefined_value;
 
-constexpr int32_t wrap(uint32_t bits) { return static_cast<int32_t>(bits); }
+constexpr int32_t wrap(uint32_t bits) {
+    return static_cast<int32_t>(bits);
+}
 
 constexpr int32_t add(int32_t a, int32_t b) {
     return wrap(static_cast<uint32_t>(a) + static_cast<uint32_t>(b));
@@ -22,7 +24,9 @@ constexpr int32_t sub(int32_t a, int32_t b) {
 constexpr int32_t mul(int32_t a, int32_t b) {
     return wrap(static_cast<uint32_t>(a) * static_cast<uint32_t>(b));
 }
-constexpr int32_t neg(int32_t a) { return wrap(0u - static_cast<uint32_t>(a)); }
+constexpr int32_t neg(int32_t a) {
+    return wrap(0u - static_cast<uint32_t>(a));
+}
 constexpr int32_t div(int32_t a, int32_t b) {
     if (b == 0) {
         return 0;
@@ -38,11 +42,19 @@ constexpr int32_t mod(int32_t a, int32_t b) {
     }
     return a % b;
 }
-constexpr int32_t abs(int32_t a) { return a < 0 ? neg(a) : a; }
-constexpr int32_t min(int32_t a, int32_t b) { return a < b ? a : b; }
-constexpr int32_t max(int32_t a, int32_t b) { return a > b ? a : b; }
+constexpr int32_t abs(int32_t a) {
+    return a < 0 ? neg(a) : a;
+}
+constexpr int32_t min(int32_t a, int32_t b) {
+    return a < b ? a : b;
+}
+constexpr int32_t max(int32_t a, int32_t b) {
+    return a > b ? a : b;
+}
 
-constexpr bool defined(int32_t a) { return a != undefined_value; }
+constexpr bool defined(int32_t a) {
+    return a != undefined_value;
+}
 
 // Gradient-value arithmetic: UNDEFINED in, UNDEFINED out.
 constexpr int32_t hops_add(int32_t a, int32_t b) {
@@ -60,8 +72,12 @@ constexpr int32_t hops_div(int32_t a, int32_t b) {
 constexpr int32_t hops_mod(int32_t a, int32_t b) {
     return defined(a) && defined(b) ? mod(a, b) : undefined_value;
 }
-constexpr int32_t hops_neg(int32_t a) { return defined(a) ? neg(a) : undefined_value; }
-constexpr int32_t hops_abs(int32_t a) { return defined(a) ? abs(a) : undefined_value; }
+constexpr int32_t hops_neg(int32_t a) {
+    return defined(a) ? neg(a) : undefined_value;
+}
+constexpr int32_t hops_abs(int32_t a) {
+    return defined(a) ? abs(a) : undefined_value;
+}
 constexpr int32_t hops_min(int32_t a, int32_t b) {
     return defined(a) && defined(b) ? min(a, b) : undefined_value;
 }
@@ -70,12 +86,22 @@ constexpr int32_t hops_max(int32_t a, int32_t b) {
 }
 
 // Ordering with gradient values: false when either side is UNDEFINED.
-constexpr bool hops_lt(int32_t a, int32_t b) { return defined(a) && defined(b) && a < b; }
-constexpr bool hops_le(int32_t a, int32_t b) { return defined(a) && defined(b) && a <= b; }
-constexpr bool hops_gt(int32_t a, int32_t b) { return defined(a) && defined(b) && a > b; }
-constexpr bool hops_ge(int32_t a, int32_t b) { return defined(a) && defined(b) && a >= b; }
+constexpr bool hops_lt(int32_t a, int32_t b) {
+    return defined(a) && defined(b) && a < b;
+}
+constexpr bool hops_le(int32_t a, int32_t b) {
+    return defined(a) && defined(b) && a <= b;
+}
+constexpr bool hops_gt(int32_t a, int32_t b) {
+    return defined(a) && defined(b) && a > b;
+}
+constexpr bool hops_ge(int32_t a, int32_t b) {
+    return defined(a) && defined(b) && a >= b;
+}
 
-constexpr int32_t defined_or(int32_t a, int32_t fallback) { return defined(a) ? a : fallback; }
+constexpr int32_t defined_or(int32_t a, int32_t fallback) {
+    return defined(a) ? a : fallback;
+}
 
 // Storing into a slot clamps to its declared range; UNDEFINED stays UNDEFINED in gradients.
 constexpr int32_t clamp(int32_t value, int32_t low, int32_t high) {

@@ -44,7 +44,9 @@ class Reader {
         return true;
     }
     uint8_t u8() { return take(1) ? bytes_[at_ - 1] : 0; }
-    uint16_t u16() { return take(2) ? static_cast<uint16_t>(bytes_[at_ - 2] | bytes_[at_ - 1] << 8) : 0; }
+    uint16_t u16() {
+        return take(2) ? static_cast<uint16_t>(bytes_[at_ - 2] | bytes_[at_ - 1] << 8) : 0;
+    }
     uint32_t u32() {
         if (!take(4)) {
             return 0;
@@ -84,7 +86,9 @@ struct Verifier {
 
     bool header();
     bool tables();
-    bool slot_index(uint32_t slot) { return slot < p.slot_count || fail("slot index out of range"); }
+    bool slot_index(uint32_t slot) {
+        return slot < p.slot_count || fail("slot index out of range");
+    }
     bool function_index(uint16_t f, bool optional, FunctionKind kind);
     bool functions();
     bool code(uint16_t f);
@@ -226,7 +230,8 @@ bool Verifier::tables() {
         if (!truncated()) {
             return false;
         }
-        bool bad_k = c.stiffness.is_param && (c.stiffness.value < 0 || c.stiffness.value >= p.param_count);
+        bool bad_k =
+            c.stiffness.is_param && (c.stiffness.value < 0 || c.stiffness.value >= p.param_count);
         bool bad_l = c.length.is_param && (c.length.value < 0 || c.length.value >= p.param_count);
         if (bad_k || bad_l) {
             return fail("spring parameter index out of range");
@@ -471,8 +476,8 @@ bool Verifier::code(uint16_t f) {
             }
             break;
         case Opcode::LINKED:
-            if (u8 != isa::any_port &&
-                ((u8 & isa::link_any_end_of) ? (u8 & 0x7F) >= p.port_count : u8 >= 2u * p.port_count)) {
+            if (u8 != isa::any_port && ((u8 & isa::link_any_end_of) ? (u8 & 0x7F) >= p.port_count
+                                                                    : u8 >= 2u * p.port_count)) {
                 return fail("port index out of range", f, pc);
             }
             break;
@@ -543,7 +548,8 @@ bool Verifier::code(uint16_t f) {
                 return fail("jump target outside the function", f, pc);
             }
             int after = depth - (op == Opcode::JUMP ? 0 : 1);
-            int at_target = (op == Opcode::KEEP_IF_FALSE || op == Opcode::KEEP_IF_TRUE) ? depth : after;
+            int at_target =
+                (op == Opcode::KEEP_IF_FALSE || op == Opcode::KEEP_IF_TRUE) ? depth : after;
             if (depth < pops) {
                 return fail("stack underflow", f, pc);
             }

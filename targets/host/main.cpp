@@ -1,6 +1,6 @@
 // The devo command line: one subcommand per job (check now; build, sim and test to come).
-#include "compiler/front_end.h"
 #include "compiler/bytecode.h"
+#include "compiler/front_end.h"
 #include "compiler/lower.h"
 
 #include <CLI/CLI.hpp>
@@ -55,7 +55,8 @@ int run_build(const BuildOptions& options) {
     if (!result.ok()) {
         return exit_genome_errors;
     }
-    devo::ir::Module module = devo::lower_genome(*result.genome, result.checked, result.source->text());
+    devo::ir::Module module =
+        devo::lower_genome(*result.genome, result.checked, result.source->text());
     if (options.emit == "ir") {
         std::fputs(devo::ir::dump(module).c_str(), stdout);
         return 0;

@@ -15,8 +15,7 @@ int main(int argc, char** argv) {
         std::error_code ec;
         std::filesystem::recursive_directory_iterator it(argv[i], ec);
         if (ec) {
-            std::fprintf(stderr, "run_corpus: cannot read %s: %s\n", argv[i],
-                         ec.message().c_str());
+            std::fprintf(stderr, "run_corpus: cannot read %s: %s\n", argv[i], ec.message().c_str());
             return 2;
         }
         for (const auto& entry : it) {

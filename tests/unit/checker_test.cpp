@@ -65,7 +65,7 @@ TEST(Checker, RangeAnalysisFindsConditionsThatNeverHold) {
                         "s <= 3 { s = 2; } }\n");
     EXPECT_FALSE(result.diagnostics->has_errors()) << rendered(result);
     EXPECT_EQ(result.diagnostics->warning_count(), 2u) << rendered(result);
-    EXPECT_NE(rendered(result).find("t.genome:5:15: warning: this condition can never be true"),
+    EXPECT_NE(rendered(result).find("t.genome:5:13: warning: this condition can never be true"),
               std::string::npos)
         << rendered(result);
 }
@@ -81,17 +81,18 @@ TEST(Checker, NeighbourFieldsNeedBroadcastState) {
     EXPECT_TRUE(result.ok()) << rendered(result);
     auto bad = check("state secret : int in 0..3;\n"
                      "rule r { if exists(n where n.secret > 0) { secret = 1; } }\n");
-    EXPECT_NE(rendered(bad).find("state 'secret' is private"), std::string::npos)
-        << rendered(bad);
+    EXPECT_NE(rendered(bad).find("state 'secret' is private"), std::string::npos) << rendered(bad);
 }
 
 TEST(Checker, QueryResultsMayBeUndefined) {
-    auto result = check("relay q : int in 0..9 over c by max;\nclass c(n) when true { spring off; }\n"
-                        "rule r { q = max(n in c : n.q); }\n");
+    auto result =
+        check("relay q : int in 0..9 over c by max;\nclass c(n) when true { spring off; }\n"
+              "rule r { q = max(n in c : n.q); }\n");
     EXPECT_NE(rendered(result).find("may be undefined; use defined_or"), std::string::npos)
         << rendered(result);
-    auto fixed = check("relay q : int in 0..9 over c by max;\nclass c(n) when true { spring off; }\n"
-                       "rule r { q = defined_or(max(n in c : n.q), 0); }\n");
+    auto fixed =
+        check("relay q : int in 0..9 over c by max;\nclass c(n) when true { spring off; }\n"
+              "rule r { q = defined_or(max(n in c : n.q), 0); }\n");
     EXPECT_TRUE(fixed.ok()) << rendered(fixed);
 }
 
@@ -124,8 +125,8 @@ TEST(ShippedGenomes, BranchedDeclaresAlgorithmOne) {
     for (const auto& c : g.classes) {
         classes.push_back(c.name.text);
     }
-    EXPECT_EQ(classes, (std::vector<std::string>{"linked_pair", "structure", "free_lab",
-                                                 "outside"}));
+    EXPECT_EQ(classes,
+              (std::vector<std::string>{"linked_pair", "structure", "free_lab", "outside"}));
     ASSERT_EQ(g.roles.size(), 2u);
     EXPECT_EQ(g.roles[0].text, "seed");
 }

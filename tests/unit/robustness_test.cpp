@@ -69,8 +69,8 @@ TEST(Robustness, NonAsciiOutsideCommentsIsAStrayCharacter) {
 }
 
 TEST(Robustness, HundredThousandNestedParentheses) {
-    std::string text = "genome p;\ndef d = " + std::string(100000, '(') + "1" +
-                       std::string(100000, ')') + ";\n";
+    std::string text =
+        "genome p;\ndef d = " + std::string(100000, '(') + "1" + std::string(100000, ')') + ";\n";
     auto result = devo::check_text("p.genome", text);
     EXPECT_TRUE(has_code(result, "nesting-too-deep")) << codes(result);
 }
@@ -102,6 +102,16 @@ TEST(Robustness, LongOperatorChain) {
     }
     text += ";\n";
     auto result = devo::check_text("c.genome", text);
+    EXPECT_TRUE(has_code(result, "statement-too-long")) << codes(result);
+}
+
+TEST(Robustness, DeepButShortOperatorChain) {
+    std::string text = "genome c;\ndef d = 1";
+    for (int i = 0; i < 3000; ++i) {
+        text += " + 1";
+    }
+    text += ";\n";
+    auto result = devo::check_text("c.genome", text);
     EXPECT_TRUE(has_code(result, "nesting-too-deep")) << codes(result);
 }
 
@@ -129,7 +139,8 @@ TEST(Robustness, MissingFileAndDirectory) {
 }
 
 TEST(Robustness, HugeIntegerLiteral) {
-    auto result = devo::check_text("i.genome", "genome i;\nparam p : int in 0..99999999999999999999999 = 1;\n");
+    auto result = devo::check_text("i.genome",
+                                   "genome i;\nparam p : int in 0..99999999999999999999999 = 1;\n");
     EXPECT_TRUE(has_code(result, "literal-too-large")) << codes(result);
 }
 
