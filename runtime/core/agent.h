@@ -1,0 +1,201 @@
+// The agent core: one robot's genome execution, identical in the simulator and the firmware.
+// It keeps the neighbour table, inbox and outbox, ports and links (with the handshake),
+// propagates gradients and relays, classifies neighbours, and turns springs into one motion
+// command. Freestanding: fixed capacities, no heap, no exceptions, no RTTI.
+#pragma once
+
+#include "runtime/core/fixed.h"
+#include "runtime/core/program.h"
+
+#include <stdint.h>
+
+#ifndef DEVO_MAX_NEIGHBOURS
+#define DEVO_MAX_NEIGHBOURS 16
+#endif
+#ifndef DEVO_MAX_MESSAGES
+#define DEVO_MAX_MESSAGES 32
+#endif
+#ifndef DEVO_MAX_LINKS
+#define DEVO_MAX_LINKS 8
+#endif
+
+namespace devo::core {
+
+struct CoreLimits {
+    static constexpr int neighbours = DEVO_MAX_NEIGHBOURS;
+    static constexpr int inbox = DEVO_MAX_MESSAGES;
+    static constexpr int outbox = DEVO_MAX_MESSAGES;
+    static constexpr int links = DEVO_MAX_LINKS;
+    static constexpr int link_gradients = 4; // gradients carried over one port
+    static constexpr int request_timeout = 3; // steps a link request waits for its answer
+};
+
+using AgentId = uint16_t;
+inline constexpr AgentId no_agent = 0xFFFF;
+
+// What a neighbour looks like to this agent: given by the world each step.
+struct Neighbour {
+    AgentId id;
+    int32_t angle;    // bearing in bau (1/65536 turn), relative to this agent's heading
+    int32_t distance; // thousandths of a world unit
+    uint8_t record[ProgramLimits::broadcast_bytes]; // its last broadcast
+    uint8_t neighbour_class;                        // set in the sense stage; 0xFF none
+};
+
+enum class MessageKind : uint8_t {
+    User,        // a genome message; `code` is its index
+    LinkRequest, // `code` is the port; fields[0..] are the requester's link gradients
+    LinkAccept,  // `code` is the port
+    LinkBreak,   // `code` is the port
+    Handover,    // `code` is the gradient
+};
+
+struct Message {
+    AgentId from;
+    AgentId to;
+    MessageKind kind;
+    uint8_t code;
+    int32_t fields[ProgramLimits::fields];
+};
+
+struct Link {
+    AgentId peer;
+    uint8_t port;
+    uint8_t end; // 0: on my P.in (the peer is my parent), 1: on my P.out
+    int32_t carried[CoreLimits::link_gradients]; // last values received over it (parent side)
+};
+
+// One step's motion: what the robot is asked to do.
+struct MotionCommand {
+    isa::Motion motion;
+    int32_t turn;     // bau, relative to the current heading (springs)
+    int32_t distance; // thousandths (springs)
+};
+
+enum class PortState : int32_t { Closed = 0, Open = 1, Busy = 2 };
+
+class Agent;
+
+// The one narrow interface through which genome code runs: the VM, the generated C++ and
+// the JIT each implement it. `call` runs function `function` of the program for `agent`
+// and returns its value (0 for body functions).
+class GenomeCode {
+  public:
+    virtual int32_t call(Agent& agent, uint16_t function) const = 0;
+
+  protected:
+    ~GenomeCode() = default;
+};
+
+class Agent {
+  public:
+    // Set-up: initial values, then `init` and `init ROLE`. `params` may be null (defaults).
+    void start(const Program& program, const GenomeCode& code, AgentId id, uint8_t role,
+               uint32_t seed, const int32_t* params);
+
+    // ---- what the world does around a step
+    // Replaces the neighbour table (sorted by id; at most CoreLimits::neighbours entries).
+    void set_neighbours(const Neighbour* neighbours, int count);
+    bool deliver(const Message& message); // false: the inbox is full and the message is lost
+    void set_phase(uint8_t phase);
+    void step();
+    // The broadcast record published at the end of the step.
+    const uint8_t* record() const { return record_; }
+    int outbox_size() const { return outbox_count_; }
+    const Message& outbox(int i) const { return outbox_[i]; }
+    const MotionCommand& motion() const { return motion_; }
+
+    // ---- observation (simulator, tests, traces)
+    AgentId id() const { return id_; }
+    int32_t slot(int index) const { return slots_[index]; }
+    uint8_t phase() const { return phase_; }
+    int neighbour_count() const { return neighbour_count_; }
+    const Neighbour& neighbour(int i) const { return neighbours_[i]; }
+    int link_count() const { return link_count_; }
+    const Link& link(int i) const { return links_[i]; }
+    const Program& program() const { return *program_; }
+    uint32_t lost_messages() const { return lost_messages_; }
+
+    // ---- what genome code reaches (the GenomeCode implementations call these)
+    int32_t load(uint16_t slot) const { return slots_[slot]; }
+    void store(uint16_t slot, int32_t value);
+    int32_t param(uint16_t index) const { return params_[index]; }
+    int32_t& local(uint8_t index) { return locals_[index]; }
+    int32_t neighbour_field(int32_t neighbour, uint16_t slot) const;
+    int32_t neighbour_distance(int32_t neighbour) const;
+    int32_t neighbour_angle(int32_t neighbour) const;
+    bool neighbour_in_class(int32_t neighbour, uint8_t cls) const;
+    bool linked_with(int32_t neighbour, uint8_t selector) const;
+    int32_t current(uint8_t depth) const { return current_[depth]; }
+    void set_current(uint8_t depth, int32_t neighbour) { current_[depth] = neighbour; }
+    int32_t sender() const { return sender_; }
+    int32_t field(uint8_t index) const { return handled_ ? handled_->fields[index] : 0; }
+    int32_t random(int32_t low, int32_t high);
+    void open_port(uint8_t end);
+    void close_port(uint8_t end);
+    void become_source(uint8_t gradient);
+    void stop_source(uint8_t gradient);
+    void handover(uint8_t gradient, int32_t neighbour);
+    void send(uint8_t message, int32_t neighbour, const int32_t* fields);
+    void broadcast(uint8_t message, uint32_t classes, const int32_t* fields);
+    void move(uint8_t motion) { motion_.motion = static_cast<isa::Motion>(motion); }
+
+  private:
+    // The stages of a step, in order.
+    void sense();
+    void fields();
+    void handlers();
+    void rules();
+    void links();
+    void motion();
+    void publish();
+
+    void update_gradient(const GradientInfo& gradient);
+    void update_relay(const RelayInfo& relay);
+    int32_t link_offer(Link& link, const GradientInfo& gradient, int carried_index);
+    int carried_index(uint8_t port, uint8_t gradient) const;
+    int find_neighbour(AgentId id) const;
+    int links_on(uint8_t end) const;
+    void add_link(AgentId peer, uint8_t port, uint8_t end, const int32_t* carried);
+    void remove_link(int index);
+    void refresh_port_state(uint8_t end);
+    void handle_link_message(const Message& m);
+    void request_links(uint8_t port);
+    void queue(const Message& m);
+    bool runs_in_phase(uint8_t phase) const { return phase == 0xFF || phase == phase_; }
+
+    const Program* program_ = nullptr;
+    const GenomeCode* code_ = nullptr;
+    AgentId id_ = no_agent;
+    uint32_t random_state_ = 1;
+    uint8_t phase_ = 0;
+    bool entered_ = false; // the current phase's `on enter` has run
+    int32_t slots_[ProgramLimits::slots];
+    int32_t params_[ProgramLimits::params];
+    int32_t locals_[ProgramLimits::locals];
+    int32_t current_[ProgramLimits::query_depth];
+    int32_t sender_ = isa::nobody;
+    const Message* handled_ = nullptr;
+
+    Neighbour neighbours_[CoreLimits::neighbours];
+    int neighbour_count_ = 0;
+    Message inbox_[CoreLimits::inbox];
+    int inbox_count_ = 0;
+    Message outbox_[CoreLimits::outbox];
+    int outbox_count_ = 0;
+    uint32_t lost_messages_ = 0;
+    Link links_[CoreLimits::links];
+    int link_count_ = 0;
+    // Per port: the neighbour asked for a link on P.out, and for how many steps.
+    AgentId asked_[ProgramLimits::ports];
+    uint8_t asked_age_[ProgramLimits::ports];
+    uint8_t record_[ProgramLimits::broadcast_bytes];
+    MotionCommand motion_{isa::Motion::Springs, 0, 0};
+};
+
+// Reads slot `slot` from a broadcast record (UNDEFINED for an undefined gradient value).
+int32_t read_record(const Program& program, const uint8_t* record, uint16_t slot);
+// Writes `value` into slot `slot` of a broadcast record.
+void write_record(const Program& program, uint8_t* record, uint16_t slot, int32_t value);
+
+} // namespace devo::core

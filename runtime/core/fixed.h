@@ -1,0 +1,107 @@
+// Integer geometry for the agent core: angles as 1/65536 turn, vectors in thousandths, sine,
+// cosine and atan2 by CORDIC. No floating point, so every platform computes the same motion.
+#pragma once
+
+#include <stdint.h>
+
+namespace devo::fixed {
+
+// 65536 binary angle units (bau) per turn; int32 so sums do not wrap early.
+inline constexpr int32_t full_turn = 65536;
+inline constexpr int32_t half_turn = 32768;
+
+// Wraps an angle into [-half_turn, half_turn).
+constexpr int32_t wrap_angle(int32_t angle) {
+    int32_t a = angle & (full_turn - 1);
+    return a >= half_turn ? a - full_turn : a;
+}
+
+constexpr int32_t degrees_to_bau(int32_t degrees) { return degrees * full_turn / 360; }
+
+// Rounded to the nearest whole degree, in -180..180.
+constexpr int32_t bau_to_degrees(int32_t angle) {
+    int32_t a = wrap_angle(angle);
+    return a >= 0 ? (a * 360 + half_turn) / full_turn : -((-a * 360 + half_turn) / full_turn);
+}
+
+namespace detail {
+// atan(2^-i) in bau.
+inline constexpr int32_t cordic_angles[15] = {8192, 4836, 2555, 1297, 651, 326, 163, 81,
+                                              41,   20,   10,   5,    3,   1,   1};
+inline constexpr int32_t cordic_gain_q16 = 39797; // prod 1/sqrt(1 + 2^-2i), Q16
+} // namespace detail
+
+struct Vector {
+    int32_t x;
+    int32_t y;
+};
+
+// The unit vector at `angle`, scaled by `length` (|length| < 2^24).
+constexpr Vector polar(int32_t angle, int32_t length) {
+    int32_t a = wrap_angle(angle);
+    bool flip = false;
+    if (a > half_turn / 2) { // rotate into [-90, 90] degrees
+        a -= half_turn;
+        flip = true;
+    } else if (a < -half_turn / 2) {
+        a += half_turn;
+        flip = true;
+    }
+    int64_t x = static_cast<int64_t>(length) * detail::cordic_gain_q16 >> 16;
+    int64_t y = 0;
+    for (int i = 0; i < 15; ++i) {
+        int64_t dx = y >> i;
+        int64_t dy = x >> i;
+        if (a >= 0) {
+            x -= dx;
+            y += dy;
+            a -= detail::cordic_angles[i];
+        } else {
+            x += dx;
+            y -= dy;
+            a += detail::cordic_angles[i];
+        }
+    }
+    if (flip) {
+        x = -x;
+        y = -y;
+    }
+    return {static_cast<int32_t>(x), static_cast<int32_t>(y)};
+}
+
+struct Polar {
+    int32_t angle;  // bau
+    int32_t length; // same unit as the vector
+};
+
+// The angle and length of (x, y) (|x|, |y| < 2^28).
+constexpr Polar to_polar(int32_t vx, int32_t vy) {
+    if (vx == 0 && vy == 0) {
+        return {0, 0};
+    }
+    int64_t x = vx;
+    int64_t y = vy;
+    int32_t angle = 0;
+    if (x < 0) { // rotate by 180 degrees into the right half-plane
+        x = -x;
+        y = -y;
+        angle = half_turn;
+    }
+    for (int i = 0; i < 15; ++i) {
+        int64_t dx = y >> i;
+        int64_t dy = x >> i;
+        if (y > 0) {
+            x += dx;
+            y -= dy;
+            angle += detail::cordic_angles[i];
+        } else {
+            x -= dx;
+            y += dy;
+            angle -= detail::cordic_angles[i];
+        }
+    }
+    int64_t length = x * detail::cordic_gain_q16 >> 16;
+    return {wrap_angle(angle), static_cast<int32_t>(length)};
+}
+
+} // namespace devo::fixed
