@@ -12,6 +12,12 @@ target_compile_options(front_end_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(front_end_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(front_end_tests DISCOVERY_TIMEOUT 30)
 
+add_executable(core_tests core/phenotype_test.cpp)
+target_link_libraries(core_tests PRIVATE devo_front devo_core GTest::gtest_main)
+target_compile_options(core_tests PRIVATE ${DEVO_WARNINGS})
+target_compile_definitions(core_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 30)
+
 # The fuzz target's entry point, built into a plain corpus runner for every build.
 add_library(devo_fuzz_front_end OBJECT fuzz/fuzz_front_end.cpp)
 target_link_libraries(devo_fuzz_front_end PUBLIC devo_front)

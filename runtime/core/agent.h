@@ -26,7 +26,7 @@ struct CoreLimits {
     static constexpr int inbox = DEVO_MAX_MESSAGES;
     static constexpr int outbox = DEVO_MAX_MESSAGES;
     static constexpr int links = DEVO_MAX_LINKS;
-    static constexpr int link_gradients = 4; // gradients carried over one port
+    static constexpr int link_gradients = 4;  // gradients carried over one port
     static constexpr int request_timeout = 3; // steps a link request waits for its answer
 };
 

@@ -16,7 +16,9 @@ constexpr int32_t wrap_angle(int32_t angle) {
     return a >= half_turn ? a - full_turn : a;
 }
 
-constexpr int32_t degrees_to_bau(int32_t degrees) { return degrees * full_turn / 360; }
+constexpr int32_t degrees_to_bau(int32_t degrees) {
+    return degrees * full_turn / 360;
+}
 
 // Rounded to the nearest whole degree, in -180..180.
 constexpr int32_t bau_to_degrees(int32_t angle) {

@@ -7,6 +7,9 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,6 +52,31 @@ struct BuildOptions {
     std::string emit;
 };
 
+// Loads an image file; a missing, unreadable or refused image is a one-line reason.
+bool load_image_file(const std::string& path, std::vector<std::uint8_t>& bytes,
+                     devo::core::Program& program, std::string& reason) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        reason = fmt::format("{}: cannot open", path);
+        return false;
+    }
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (bytes.size() > (1u << 20)) {
+        reason = fmt::format("{}: larger than 1 MB; not a devo image", path);
+        return false;
+    }
+    devo::core::VerifyError error =
+        devo::core::load_program(bytes.data(), static_cast<std::uint32_t>(bytes.size()), program);
+    if (!error.ok()) {
+        reason = error.function >= 0
+                     ? fmt::format("{}: refused: {} (function {}, byte {})", path, error.reason,
+                                   error.function, error.offset)
+                     : fmt::format("{}: refused: {} (byte {})", path, error.reason, error.offset);
+        return false;
+    }
+    return true;
+}
+
 int run_build(const BuildOptions& options) {
     devo::FrontEndResult result = devo::check_file(options.file);
     std::fputs(devo::render(*result.diagnostics).c_str(), stderr);
@@ -77,8 +105,45 @@ int run_build(const BuildOptions& options) {
         std::fputs(devo::disassemble(*program).c_str(), stdout);
         return 0;
     }
-    std::fputs(fmt::format("devo: --emit={} is not available yet\n", options.emit).c_str(), stderr);
-    return exit_usage;
+    if (options.emit == "ast") {
+        std::fputs("devo: --emit=ast is not available yet\n", stderr);
+        return exit_usage;
+    }
+    std::string output = options.output;
+    if (output.empty()) {
+        std::filesystem::path path(options.file);
+        output = path.replace_extension(".dvb").string();
+    }
+    std::ofstream out(output, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(image.data()),
+              static_cast<std::streamsize>(image.size()));
+    if (!out) {
+        std::fputs(fmt::format("devo: cannot write {}\n", output).c_str(), stderr);
+        return exit_genome_errors;
+    }
+    std::fputs(fmt::format("{}: {} bytes\n", output, image.size()).c_str(), stdout);
+    return 0;
+}
+
+int run_image_command(const std::string& path, bool list) {
+    std::vector<std::uint8_t> bytes;
+    auto program = std::make_unique<devo::core::Program>();
+    std::string reason;
+    if (!load_image_file(path, bytes, *program, reason)) {
+        std::fputs(fmt::format("devo: {}\n", reason).c_str(), stderr);
+        return exit_genome_errors;
+    }
+    if (list) {
+        std::fputs(devo::disassemble(*program).c_str(), stdout);
+    } else {
+        std::fputs(fmt::format("{}: valid image of genome {}, {} bytes\n", path,
+                               std::string(reinterpret_cast<const char*>(program->name),
+                                           program->name_length),
+                               bytes.size())
+                       .c_str(),
+                   stdout);
+    }
+    return 0;
 }
 
 } // namespace
@@ -98,8 +163,17 @@ int main(int argc, char** argv) {
     BuildOptions build;
     CLI::App* build_command = app.add_subcommand("build", "Compile a genome");
     build_command->add_option("file", build.file, "Genome file (.genome)")->required();
+    build_command->add_option("-o,--output", build.output, "Image file (default: FILE.dvb)");
     build_command->add_option("--emit", build.emit, "Print a stage instead of writing an image")
         ->check(CLI::IsMember({"ast", "ir", "asm"}));
+
+    std::string image_path;
+    CLI::App* disasm_command =
+        app.add_subcommand("disasm", "List a bytecode image with the genome lines");
+    disasm_command->add_option("image", image_path, "Image file (.dvb)")->required();
+    CLI::App* verify_command = app.add_subcommand(
+        "verify", "Run the bytecode verifier on an image; say why it is refused");
+    verify_command->add_option("image", image_path, "Image file (.dvb)")->required();
 
     try {
         app.parse(argc, argv);
@@ -120,6 +194,9 @@ int main(int argc, char** argv) {
     }
     if (build_command->parsed()) {
         return run_build(build);
+    }
+    if (disasm_command->parsed() || verify_command->parsed()) {
+        return run_image_command(image_path, disasm_command->parsed());
     }
     return exit_usage;
 }

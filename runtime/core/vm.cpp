@@ -1,0 +1,296 @@
+// The bytecode interpreter. The verifier has checked every operand, jump and stack depth of
+// the program, so the loop decodes without bounds checks of its own.
+#include "runtime/core/vm.h"
+
+#include "runtime/core/semantics.h"
+
+namespace devo::core {
+
+namespace {
+
+inline uint16_t read_u16(const uint8_t* p) {
+    return static_cast<uint16_t>(p[0] | p[1] << 8);
+}
+inline int32_t read_i32(const uint8_t* p) {
+    return static_cast<int32_t>(static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 |
+                                static_cast<uint32_t>(p[2]) << 16 |
+                                static_cast<uint32_t>(p[3]) << 24);
+}
+
+} // namespace
+
+// QUERY operands: kind u8, depth u8, classes u32, filter u16, value u16.
+int32_t Interpreter::query(Agent& agent, const uint8_t* a) const {
+    auto kind = static_cast<isa::QueryKind>(a[0]);
+    uint8_t depth = a[1];
+    uint32_t classes = static_cast<uint32_t>(read_i32(a + 2));
+    uint16_t filter = read_u16(a + 6);
+    uint16_t value_function = read_u16(a + 8);
+    int32_t saved = agent.current(depth);
+    int32_t count = 0;
+    int32_t best = isa::undefined_value;
+    int32_t best_neighbour = isa::nobody;
+    for (int n = 0; n < agent.neighbour_count(); ++n) {
+        uint8_t c = agent.neighbour(n).neighbour_class;
+        if (classes != isa::all_classes && (c == 0xFF || !(classes >> c & 1u))) {
+            continue;
+        }
+        agent.set_current(depth, n);
+        if (filter != isa::no_function && call(agent, filter) == 0) {
+            continue;
+        }
+        if (kind == isa::QueryKind::Exists) {
+            count = 1;
+            break;
+        }
+        if (kind == isa::QueryKind::Count) {
+            ++count;
+            continue;
+        }
+        int32_t v = call(agent, value_function);
+        if (v == isa::undefined_value) {
+            continue; // an undefined value never wins
+        }
+        bool lower = kind == isa::QueryKind::Min || kind == isa::QueryKind::ArgMin;
+        // Neighbours come in id order, so a strict comparison keeps the lowest id on ties.
+        if (best == isa::undefined_value || (lower ? v < best : v > best)) {
+            best = v;
+            best_neighbour = n;
+        }
+    }
+    agent.set_current(depth, saved);
+    switch (kind) {
+    case isa::QueryKind::Exists:
+    case isa::QueryKind::Count:
+        return count;
+    case isa::QueryKind::Min:
+    case isa::QueryKind::Max:
+        return best;
+    case isa::QueryKind::ArgMin:
+    case isa::QueryKind::ArgMax:
+        return best_neighbour;
+    }
+    return 0;
+}
+
+int32_t Interpreter::call(Agent& agent, uint16_t function) const {
+    using isa::Opcode;
+    namespace s = semantics;
+    const FunctionInfo& info = program_.functions[function];
+    const uint8_t* pc = program_.code + info.code_offset;
+    int32_t stack[ProgramLimits::stack];
+    int sp = 0; // next free entry
+    int32_t fields[ProgramLimits::fields];
+#define POP() (stack[--sp])
+#define PUSH(v) (stack[sp++] = (v))
+#define BINARY(expr)                                                                               \
+    {                                                                                              \
+        int32_t b = POP();                                                                         \
+        int32_t a = POP();                                                                         \
+        PUSH(expr);                                                                                \
+        break;                                                                                     \
+    }
+    for (;;) {
+        auto op = static_cast<Opcode>(*pc);
+        const uint8_t* operand = pc + 1;
+        pc = operand + isa::operand_bytes(isa::info(op).format);
+        switch (op) {
+        case Opcode::PUSH:
+            PUSH(read_i32(operand));
+            break;
+        case Opcode::LOAD:
+            PUSH(agent.load(read_u16(operand)));
+            break;
+        case Opcode::STORE:
+            agent.store(read_u16(operand), POP());
+            break;
+        case Opcode::PARAM:
+            PUSH(agent.param(read_u16(operand)));
+            break;
+        case Opcode::LOCAL_GET:
+            PUSH(agent.local(operand[0]));
+            break;
+        case Opcode::LOCAL_SET:
+            agent.local(operand[0]) = POP();
+            break;
+        case Opcode::NFIELD: {
+            int32_t n = POP();
+            PUSH(agent.neighbour_field(n, read_u16(operand)));
+            break;
+        }
+        case Opcode::NDIST: {
+            int32_t n = POP();
+            PUSH(agent.neighbour_distance(n));
+            break;
+        }
+        case Opcode::NANGLE: {
+            int32_t n = POP();
+            PUSH(agent.neighbour_angle(n));
+            break;
+        }
+        case Opcode::CURRENT:
+            PUSH(agent.current(operand[0]));
+            break;
+        case Opcode::SENDER:
+            PUSH(agent.sender());
+            break;
+        case Opcode::FIELD:
+            PUSH(agent.field(operand[0]));
+            break;
+        case Opcode::PHASE:
+            PUSH(agent.phase());
+            break;
+        case Opcode::ADD:
+            BINARY(s::add(a, b))
+        case Opcode::SUB:
+            BINARY(s::sub(a, b))
+        case Opcode::MUL:
+            BINARY(s::mul(a, b))
+        case Opcode::DIV:
+            BINARY(s::div(a, b))
+        case Opcode::MOD:
+            BINARY(s::mod(a, b))
+        case Opcode::NEG:
+            stack[sp - 1] = s::neg(stack[sp - 1]);
+            break;
+        case Opcode::ABS:
+            stack[sp - 1] = s::abs(stack[sp - 1]);
+            break;
+        case Opcode::MIN:
+            BINARY(s::min(a, b))
+        case Opcode::MAX:
+            BINARY(s::max(a, b))
+        case Opcode::HADD:
+            BINARY(s::hops_add(a, b))
+        case Opcode::HSUB:
+            BINARY(s::hops_sub(a, b))
+        case Opcode::HMUL:
+            BINARY(s::hops_mul(a, b))
+        case Opcode::HDIV:
+            BINARY(s::hops_div(a, b))
+        case Opcode::HMOD:
+            BINARY(s::hops_mod(a, b))
+        case Opcode::HNEG:
+            stack[sp - 1] = s::hops_neg(stack[sp - 1]);
+            break;
+        case Opcode::HABS:
+            stack[sp - 1] = s::hops_abs(stack[sp - 1]);
+            break;
+        case Opcode::HMIN:
+            BINARY(s::hops_min(a, b))
+        case Opcode::HMAX:
+            BINARY(s::hops_max(a, b))
+        case Opcode::EQ:
+            BINARY(a == b)
+        case Opcode::NE:
+            BINARY(a != b)
+        case Opcode::LT:
+            BINARY(a < b)
+        case Opcode::LE:
+            BINARY(a <= b)
+        case Opcode::GT:
+            BINARY(a > b)
+        case Opcode::GE:
+            BINARY(a >= b)
+        case Opcode::HLT:
+            BINARY(s::hops_lt(a, b))
+        case Opcode::HLE:
+            BINARY(s::hops_le(a, b))
+        case Opcode::HGT:
+            BINARY(s::hops_gt(a, b))
+        case Opcode::HGE:
+            BINARY(s::hops_ge(a, b))
+        case Opcode::NOT:
+            stack[sp - 1] = stack[sp - 1] == 0;
+            break;
+        case Opcode::DEFINED:
+            stack[sp - 1] = s::defined(stack[sp - 1]);
+            break;
+        case Opcode::DEFINED_OR:
+            BINARY(s::defined_or(a, b))
+        case Opcode::IS_CLASS:
+            stack[sp - 1] = agent.neighbour_in_class(stack[sp - 1], operand[0]);
+            break;
+        case Opcode::LINKED:
+            stack[sp - 1] = agent.linked_with(stack[sp - 1], operand[0]);
+            break;
+        case Opcode::RANDOM:
+            BINARY(agent.random(a, b))
+        case Opcode::QUERY:
+            PUSH(query(agent, operand));
+            break;
+        case Opcode::JUMP:
+            pc += static_cast<int16_t>(read_u16(operand));
+            break;
+        case Opcode::JUMP_IF_FALSE:
+            if (POP() == 0) {
+                pc += static_cast<int16_t>(read_u16(operand));
+            }
+            break;
+        case Opcode::JUMP_IF_TRUE:
+            if (POP() != 0) {
+                pc += static_cast<int16_t>(read_u16(operand));
+            }
+            break;
+        case Opcode::KEEP_IF_FALSE:
+            if (stack[sp - 1] == 0) {
+                pc += static_cast<int16_t>(read_u16(operand));
+            } else {
+                --sp;
+            }
+            break;
+        case Opcode::KEEP_IF_TRUE:
+            if (stack[sp - 1] != 0) {
+                pc += static_cast<int16_t>(read_u16(operand));
+            } else {
+                --sp;
+            }
+            break;
+        case Opcode::POP:
+            --sp;
+            break;
+        case Opcode::PORT_OPEN:
+            agent.open_port(operand[0]);
+            break;
+        case Opcode::PORT_CLOSE:
+            agent.close_port(operand[0]);
+            break;
+        case Opcode::SOURCE_BECOME:
+            agent.become_source(operand[0]);
+            break;
+        case Opcode::SOURCE_STOP:
+            agent.stop_source(operand[0]);
+            break;
+        case Opcode::HANDOVER:
+            agent.handover(operand[0], POP());
+            break;
+        case Opcode::SEND:
+        case Opcode::BROADCAST: {
+            int count = program_.messages[operand[0]].field_count;
+            for (int f = count - 1; f >= 0; --f) {
+                fields[f] = POP();
+            }
+            if (op == Opcode::SEND) {
+                agent.send(operand[0], POP(), fields);
+            } else {
+                agent.broadcast(operand[0], static_cast<uint32_t>(read_i32(operand + 1)), fields);
+            }
+            break;
+        }
+        case Opcode::MOVE:
+            agent.move(operand[0]);
+            break;
+        case Opcode::RETURN:
+            return 0;
+        case Opcode::RETURN_VALUE:
+            return stack[sp - 1];
+        case Opcode::Count:
+            return 0;
+        }
+    }
+#undef POP
+#undef PUSH
+#undef BINARY
+}
+
+} // namespace devo::core
