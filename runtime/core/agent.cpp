@@ -113,7 +113,7 @@ void Agent::step() {
     handlers();
     rules();
     links();
-    motion();
+    compute_motion();
     publish();
     inbox_count_ = 0;
 }
@@ -429,7 +429,7 @@ void Agent::links() {
 
 // Springs: each neighbour in a class with a spring pulls (d > L) or pushes (d < L) with
 // magnitude k * |d - L|; the agent averages them, turns to the result and drives its length.
-void Agent::motion() {
+void Agent::compute_motion() {
     if (motion_.motion != isa::Motion::Springs) {
         return;
     }

@@ -147,7 +147,7 @@ class Agent {
     void handlers();
     void rules();
     void links();
-    void motion();
+    void compute_motion();
     void publish();
 
     void update_gradient(const GradientInfo& gradient);

@@ -28,8 +28,8 @@ constexpr int32_t bau_to_degrees(int32_t angle) {
 
 namespace detail {
 // atan(2^-i) in bau.
-inline constexpr int32_t cordic_angles[15] = {8192, 4836, 2555, 1297, 651, 326, 163, 81,
-                                              41,   20,   10,   5,    3,   1,   1};
+inline constexpr int32_t cordic_angles[16] = {8192, 4836, 2555, 1297, 651, 326, 163, 81,
+                                              41,   20,   10,   5,    3,   1,   1,   0};
 inline constexpr int32_t cordic_gain_q16 = 39797; // prod 1/sqrt(1 + 2^-2i), Q16
 } // namespace detail
 
@@ -49,7 +49,8 @@ constexpr Vector polar(int32_t angle, int32_t length) {
         a += half_turn;
         flip = true;
     }
-    int64_t x = static_cast<int64_t>(length) * detail::cordic_gain_q16 >> 16;
+    // 16 extra fraction bits keep the shifts of small vectors exact enough.
+    int64_t x = static_cast<int64_t>(length) * detail::cordic_gain_q16;
     int64_t y = 0;
     for (int i = 0; i < 15; ++i) {
         int64_t dx = y >> i;
@@ -68,7 +69,8 @@ constexpr Vector polar(int32_t angle, int32_t length) {
         x = -x;
         y = -y;
     }
-    return {static_cast<int32_t>(x), static_cast<int32_t>(y)};
+    return {static_cast<int32_t>((x + (1 << 15)) >> 16),
+            static_cast<int32_t>((y + (1 << 15)) >> 16)};
 }
 
 struct Polar {
@@ -81,8 +83,8 @@ constexpr Polar to_polar(int32_t vx, int32_t vy) {
     if (vx == 0 && vy == 0) {
         return {0, 0};
     }
-    int64_t x = vx;
-    int64_t y = vy;
+    int64_t x = static_cast<int64_t>(vx) << 16; // extra fraction bits, as in polar()
+    int64_t y = static_cast<int64_t>(vy) << 16;
     int32_t angle = 0;
     if (x < 0) { // rotate by 180 degrees into the right half-plane
         x = -x;
@@ -102,7 +104,7 @@ constexpr Polar to_polar(int32_t vx, int32_t vy) {
             angle -= detail::cordic_angles[i];
         }
     }
-    int64_t length = x * detail::cordic_gain_q16 >> 16;
+    int64_t length = ((x >> 16) * detail::cordic_gain_q16 + (int64_t{1} << 15)) >> 16;
     return {wrap_angle(angle), static_cast<int32_t>(length)};
 }
 

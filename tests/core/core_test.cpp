@@ -1,0 +1,282 @@
+// Unit tests of the agent core on small hand-built neighbour graphs: gradients, the link
+// handshake, links across contact loss, source hand-over, messages, springs.
+#include "tests/core/static_world.h"
+
+namespace {
+
+using devo::testing::CompiledGenome;
+using devo::testing::StaticWorld;
+constexpr std::int32_t undefined = devo::isa::undefined_value;
+
+std::vector<StaticWorld::Position> on_a_line(int agents) {
+    std::vector<StaticWorld::Position> out;
+    for (int i = 0; i < agents; ++i) {
+        out.push_back({1.0 * i, 0.0});
+    }
+    return out;
+}
+
+std::vector<std::pair<int, int>> path_edges(int agents) {
+    std::vector<std::pair<int, int>> out;
+    for (int i = 0; i + 1 < agents; ++i) {
+        out.emplace_back(i, i + 1);
+    }
+    return out;
+}
+
+const char* hop_genome = R"(genome hops;
+role origin, plain;
+class any(n) when true { spring off; messages; }
+gradient g over any max 8;
+init origin { become source g; }
+rule stop_when_asked { if false { stop source g; } }
+)";
+
+std::vector<std::int32_t> values(StaticWorld& world, const std::string& slot) {
+    std::vector<std::int32_t> out;
+    for (int a = 0; a < world.size(); ++a) {
+        out.push_back(world.value(a, slot));
+    }
+    return out;
+}
+
+TEST(Gradient, HopCountAlongAChain) {
+    CompiledGenome g = devo::testing::compile_text("hops.genome", hop_genome);
+    std::vector<int> roles(5, g.role("plain"));
+    roles[0] = g.role("origin");
+    StaticWorld world(g, on_a_line(5), path_edges(5), roles);
+    world.run(10);
+    EXPECT_EQ(values(world, "g"), (std::vector<std::int32_t>{0, 1, 2, 3, 4}));
+}
+
+TEST(Gradient, RingTakesTheShorterWay) {
+    CompiledGenome g = devo::testing::compile_text("hops.genome", hop_genome);
+    std::vector<int> roles(6, g.role("plain"));
+    roles[0] = g.role("origin");
+    auto edges = path_edges(6);
+    edges.emplace_back(5, 0);
+    StaticWorld world(g, on_a_line(6), edges, roles);
+    world.run(10);
+    EXPECT_EQ(values(world, "g"), (std::vector<std::int32_t>{0, 1, 2, 3, 2, 1}));
+}
+
+TEST(Gradient, ResetsWhenSupportIsLostAndRecovers) {
+    CompiledGenome g = devo::testing::compile_text("hops.genome", hop_genome);
+    std::vector<int> roles(4, g.role("plain"));
+    roles[0] = g.role("origin");
+    StaticWorld world(g, on_a_line(4), path_edges(4), roles);
+    world.run(8);
+    ASSERT_EQ(values(world, "g"), (std::vector<std::int32_t>{0, 1, 2, 3}));
+    // Agents 1..3 lose the source. With the thesis's rule the stale values count up (each
+    // agent is briefly supported by a neighbour that still holds the old field) until they
+    // pass the gradient's max, and then the field is gone: max bounds the recovery time.
+    world.cut(0, 1);
+    world.run(12);
+    EXPECT_EQ(values(world, "g"), (std::vector<std::int32_t>{0, undefined, undefined, undefined}));
+    world.join(0, 1);
+    world.run(8);
+    EXPECT_EQ(values(world, "g"), (std::vector<std::int32_t>{0, 1, 2, 3}));
+}
+
+const char* link_genome = R"(genome links;
+role parent, child;
+port P capacity 1;
+gradient depth over link P;
+class any(n) when true { spring off; messages; }
+init parent { open P.out; become source depth; }
+init child { open P.in; }
+)";
+
+TEST(Handshake, TwoRequestersForOnePortGetOneLink) {
+    CompiledGenome g = devo::testing::compile_text("links.genome", link_genome);
+    // Agents 0 and 2 both ask agent 1 for its only P.in.
+    std::vector<int> roles{g.role("parent"), g.role("child"), g.role("parent")};
+    StaticWorld world(g, on_a_line(3), {{0, 1}, {1, 2}}, roles);
+    world.run(12);
+    ASSERT_EQ(world.linked(1, 0, 0).size(), 1u);
+    int parent = world.linked(1, 0, 0)[0];
+    EXPECT_EQ(parent, 0) << "the lower id wins a simultaneous request";
+    EXPECT_EQ(world.linked(0, 0, 1), std::vector<int>{1});
+    EXPECT_TRUE(world.linked(2, 0, 1).empty());
+    EXPECT_EQ(world.value(1, "P.in"), 2);  // busy
+    EXPECT_EQ(world.value(0, "P.out"), 2); // busy
+    EXPECT_EQ(world.value(2, "P.out"), 1); // still open, still asking
+    EXPECT_EQ(world.value(1, "depth"), 1);
+}
+
+TEST(Handshake, LinkPersistsAcrossContactLoss) {
+    CompiledGenome g = devo::testing::compile_text("links.genome", link_genome);
+    std::vector<int> roles{g.role("parent"), g.role("child")};
+    StaticWorld world(g, on_a_line(2), {{0, 1}}, roles);
+    world.run(6);
+    ASSERT_EQ(world.linked(1, 0, 0), std::vector<int>{0});
+    world.cut(0, 1);
+    world.run(20);
+    EXPECT_EQ(world.linked(1, 0, 0), std::vector<int>{0}) << "links are structural";
+    EXPECT_EQ(world.value(1, "depth"), 1) << "the link keeps carrying the last value";
+    world.join(0, 1);
+    world.run(3);
+    EXPECT_EQ(world.linked(0, 0, 1), std::vector<int>{1});
+}
+
+TEST(Handshake, ClosingAPortBreaksItsLinkOnBothEnds) {
+    CompiledGenome g = devo::testing::compile_text("cut.genome", R"(genome cut;
+role parent, child;
+param cut_at : int in 0..100 = 8;
+port P capacity 1;
+private state age : int in 0..100 = 0;
+class any(n) when true { spring off; messages; }
+init parent { open P.out; }
+init child { open P.in; }
+rule tick { age = age + 1; if age == cut_at and P.out == busy { close P.out; } }
+)");
+    std::vector<int> roles{g.role("parent"), g.role("child")};
+    StaticWorld world(g, on_a_line(2), {{0, 1}}, roles);
+    world.run(6);
+    ASSERT_EQ(world.linked(1, 0, 0), std::vector<int>{0});
+    world.run(6);
+    EXPECT_TRUE(world.linked(0, 0, 1).empty());
+    EXPECT_TRUE(world.linked(1, 0, 0).empty());
+    EXPECT_EQ(world.value(1, "P.in"), 1) << "the child's input is open again";
+}
+
+TEST(Handover, SourceMovesToTheChosenNeighbour) {
+    CompiledGenome g = devo::testing::compile_text("hop.genome", R"(genome hop;
+role start, plain;
+broadcast state rank : int in 0..9 = 0;
+class any(n) when true { spring off; messages; }
+gradient g over any;
+init start { become source g; }
+init { rank = 0; }
+init plain { rank = 5; }
+rule climb {
+    if is_source(g) {
+        let better = argmax(m where m.rank > rank : m.rank);
+        if better != nobody { handover g to better; }
+    }
+}
+)");
+    std::vector<int> roles{g.role("start"), g.role("plain"), g.role("plain")};
+    StaticWorld world(g, on_a_line(3), {{0, 1}, {1, 2}}, roles);
+    world.run(2);
+    EXPECT_EQ(world.value(0, "source g"), 0);
+    EXPECT_EQ(world.value(1, "source g"), 1);
+    world.run(6);
+    EXPECT_EQ(values(world, "g"), (std::vector<std::int32_t>{1, 0, 1}));
+}
+
+const char* message_genome(const char* messages) {
+    static std::string text;
+    text = std::string(R"(genome msg;
+role caller, callee;
+param big : int in 0..200 = 120;
+message hello(amount: int in 0..100, flag: bool);
+broadcast state got : int in 0..100 = 0;
+broadcast state from_caller : bool = false;
+private state calls : bool = false;
+class talk(n) when true { spring off; )") +
+           messages + R"( }
+init caller { calls = true; }
+rule greet {
+    if calls {
+        let target = argmin(n : 0);
+        if target != nobody { send hello(big, true) to target; }
+    }
+}
+on hello(amount, flag) from who {
+    got = amount;
+    from_caller = flag and who != nobody;
+}
+)";
+    return text.c_str();
+}
+
+TEST(Messages, DirectedMessageReachesItsHandlerWithFieldsAndSender) {
+    CompiledGenome g = devo::testing::compile_text("msg.genome", message_genome("messages;"));
+    std::vector<int> roles{g.role("caller"), g.role("callee")};
+    StaticWorld world(g, on_a_line(2), {{0, 1}}, roles);
+    world.run(3);
+    EXPECT_EQ(world.value(1, "got"), 100) << "120 is clamped to the field's range 0..100";
+    EXPECT_EQ(world.value(1, "from_caller"), 1);
+    EXPECT_EQ(world.value(0, "got"), 0);
+}
+
+TEST(Messages, DoNotFlowOverASilentClass) {
+    CompiledGenome g = devo::testing::compile_text("msg.genome", message_genome(""));
+    std::vector<int> roles{g.role("caller"), g.role("callee")};
+    StaticWorld world(g, on_a_line(2), {{0, 1}}, roles);
+    world.run(3);
+    EXPECT_EQ(world.value(1, "got"), 0);
+}
+
+const char* spring_genome = R"(genome springs;
+role one;
+param k : real in 0.0..10.0 = 1.0;
+param L : real in 0.0..10.0 = 2.0;
+class pair(n) when true { spring k, L; }
+)";
+
+std::vector<std::int32_t> spring_params(const CompiledGenome& g, std::int32_t k,
+                                        std::int32_t length) {
+    std::vector<std::int32_t> params(g.module.params.size());
+    params[g.param("k")] = k;
+    params[g.param("L")] = length;
+    return params;
+}
+
+TEST(Springs, ForcesCancelAtTheFreeLength) {
+    CompiledGenome g = devo::testing::compile_text("springs.genome", spring_genome);
+    StaticWorld world(g, {{0, 0}, {2, 0}}, {{0, 1}}, {0, 0}, spring_params(g, 1000, 2000));
+    world.run(2);
+    EXPECT_EQ(world.agent(0).motion().distance, 0);
+    // Three neighbours at the free length around the agent: still no motion.
+    StaticWorld star(g, {{0, 0}, {2, 0}, {-1, 1.7320508}, {-1, -1.7320508}},
+                     {{0, 1}, {0, 2}, {0, 3}}, {0, 0, 0, 0}, spring_params(g, 1000, 2000));
+    star.run(2);
+    EXPECT_LE(std::abs(star.agent(0).motion().distance), 2);
+}
+
+TEST(Springs, StretchedSpringPullsTowardTheNeighbour) {
+    CompiledGenome g = devo::testing::compile_text("springs.genome", spring_genome);
+    StaticWorld world(g, {{0, 0}, {0, 2}}, {{0, 1}}, {0, 0}, spring_params(g, 500, 1000));
+    world.run(2);
+    const auto& motion = world.agent(0).motion();
+    EXPECT_NEAR(motion.turn, 16384, 4) << "a quarter turn: the neighbour is at +90 degrees";
+    EXPECT_NEAR(motion.distance, 500, 2) << "k * (d - L) = 0.5 * (2 - 1)";
+    EXPECT_NEAR(world.agent(1).motion().turn, -16384, 4);
+}
+
+TEST(Springs, CompressedSpringPushesAway) {
+    CompiledGenome g = devo::testing::compile_text("springs.genome", spring_genome);
+    StaticWorld world(g, {{0, 0}, {1, 0}}, {{0, 1}}, {0, 0}, spring_params(g, 1000, 3000));
+    world.run(2);
+    const auto& motion = world.agent(0).motion();
+    EXPECT_NEAR(std::abs(motion.turn), 32768, 4) << "away from a neighbour straight ahead";
+    EXPECT_NEAR(motion.distance, 2000, 2);
+}
+
+TEST(Determinism, SameSeedSameRandomDraws) {
+    const char* text = R"(genome dice;
+role one;
+broadcast state roll : int in 0..1000 = 0;
+rule throw { roll = random(0, 1000); }
+)";
+    CompiledGenome g = devo::testing::compile_text("dice.genome", text);
+    auto draws = [&](std::uint32_t seed) {
+        StaticWorld world(g, on_a_line(3), path_edges(3), {0, 0, 0}, {}, seed);
+        std::vector<std::int32_t> out;
+        for (int i = 0; i < 20; ++i) {
+            world.step();
+            for (int a = 0; a < 3; ++a) {
+                out.push_back(world.value(a, "roll"));
+            }
+        }
+        return out;
+    };
+    EXPECT_EQ(draws(7), draws(7));
+    EXPECT_NE(draws(7), draws(8));
+    auto d = draws(7);
+    EXPECT_NE(d[0], d[1]) << "agents draw from their own generators";
+}
+
+} // namespace
