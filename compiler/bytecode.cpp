@@ -96,7 +96,8 @@ EncodedFunction encode_function(const ir::Function& f, const std::vector<std::ui
         case isa::Format::None:
             break;
         case isa::Format::U8:
-            w.u8(static_cast<std::uint32_t>(instr.a));
+        case isa::Format::I8:
+            w.u8(static_cast<std::uint32_t>(instr.a) & 0xFF);
             break;
         case isa::Format::U16:
             w.u16(static_cast<std::uint32_t>(instr.a));
@@ -285,6 +286,9 @@ std::string disassemble(const core::Program& p) {
                 break;
             case isa::Format::U8:
                 operands = fmt::format(" {}", a[0]);
+                break;
+            case isa::Format::I8:
+                operands = fmt::format(" {}", static_cast<std::int8_t>(a[0]));
                 break;
             case isa::Format::U16:
                 operands = fmt::format(" {}", u16(0));

@@ -40,6 +40,7 @@ std::string operands(const Instr& instr) {
     case Format::I16:
         return fmt::format(" L{}", instr.a);
     case Format::U8:
+    case Format::I8:
     case Format::U16:
     case Format::I32:
         return fmt::format(" {}", instr.a);

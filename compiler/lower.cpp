@@ -262,6 +262,9 @@ void Lowerer::end_function() {
 }
 
 void Lowerer::emit(Opcode op, std::int32_t a, std::uint32_t b) {
+    if (op == Opcode::PUSH && a >= -128 && a <= 127) {
+        op = Opcode::PUSH_SMALL; // most constants are small: 2 bytes instead of 5
+    }
     Instr instr{op, a, b};
     instr.line = line_;
     fn().code.push_back(instr);
@@ -313,13 +316,16 @@ void Lowerer::statement(const ast::Stmt& s) {
                 bindings_.push_back({node.name.text, {Binding::Kind::Local, local}});
             } else if constexpr (std::is_same_v<T, ast::If>) {
                 int end = new_label();
-                for (const auto& branch : node.branches) {
+                for (std::size_t i = 0; i < node.branches.size(); ++i) {
+                    const auto& branch = node.branches[i];
                     int next = new_label();
                     line_ = branch.condition->location.line;
                     expr(*branch.condition);
                     emit(Opcode::JUMP_IF_FALSE, next);
                     block(branch.body);
-                    emit(Opcode::JUMP, end);
+                    if (i + 1 < node.branches.size() || node.otherwise) {
+                        emit(Opcode::JUMP, end); // else the end is the very next instruction
+                    }
                     place(next);
                 }
                 if (node.otherwise) {

@@ -22,6 +22,7 @@ namespace devo::isa {
 enum class Format : uint8_t {
     None,  // -
     U8,    // a: u8
+    I8,    // a: i8
     U16,   // a: u16
     I16,   // a: i16 (a forward jump offset, relative to the next instruction)
     I32,   // a: i32
@@ -35,6 +36,7 @@ constexpr int operand_bytes(Format format) {
     case Format::None:
         return 0;
     case Format::U8:
+    case Format::I8:
         return 1;
     case Format::U16:
     case Format::I16:
@@ -52,6 +54,7 @@ constexpr int operand_bytes(Format format) {
 // X(NAME, FORMAT, POPS, PUSHES, MEANING). POPS = -1: the message's field count (+1 for SEND).
 #define DEVO_OPCODES(X)                                                                            \
     X(PUSH, I32, 0, 1, "push the constant a")                                                      \
+    X(PUSH_SMALL, I8, 0, 1, "push the constant a (-128..127)")                                     \
     X(LOAD, U16, 0, 1, "push this agent's slot a")                                                 \
     X(STORE, U16, 1, 0, "pop into this agent's slot a, clamped to the slot's range")               \
     X(PARAM, U16, 0, 1, "push parameter a (as set for this run)")                                  \

@@ -98,6 +98,9 @@ int32_t Interpreter::call(Agent& agent, uint16_t function) const {
         case Opcode::PUSH:
             PUSH(read_i32(operand));
             break;
+        case Opcode::PUSH_SMALL:
+            PUSH(static_cast<int8_t>(operand[0]));
+            break;
         case Opcode::LOAD:
             PUSH(agent.load(read_u16(operand)));
             break;
