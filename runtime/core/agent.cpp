@@ -17,13 +17,18 @@ int32_t spring_value(const int32_t* params, const SpringOperand& o) {
 
 // ---------------------------------------------------------------- broadcast records
 
+// A slot's bits, LOW-relative, little-endian within the record: at most 5 bytes to touch.
 int32_t read_record(const Program& p, const uint8_t* record, uint16_t slot) {
     const SlotInfo& s = p.slots[slot];
-    uint32_t raw = 0;
-    for (int bit = 0; bit < s.bit_width; ++bit) {
-        int at = s.bit_offset + bit;
-        raw |= static_cast<uint32_t>((record[at >> 3] >> (at & 7)) & 1u) << bit;
+    int shift = s.bit_offset & 7;
+    const uint8_t* at = record + (s.bit_offset >> 3);
+    int bytes = (shift + s.bit_width + 7) >> 3;
+    uint64_t word = 0;
+    for (int i = 0; i < bytes; ++i) {
+        word |= static_cast<uint64_t>(at[i]) << (8 * i);
     }
+    uint64_t mask = s.bit_width == 32 ? 0xFFFFFFFFull : (1ull << s.bit_width) - 1;
+    uint32_t raw = static_cast<uint32_t>(word >> shift & mask);
     if (s.kind == SlotKind::GradientValue) {
         return raw == 0 ? isa::undefined_value : static_cast<int32_t>(raw - 1) + s.low;
     }
@@ -38,11 +43,14 @@ void write_record(const Program& p, uint8_t* record, uint16_t slot, int32_t valu
     } else {
         raw = static_cast<uint32_t>(value) - static_cast<uint32_t>(s.low);
     }
-    for (int bit = 0; bit < s.bit_width; ++bit) {
-        int at = s.bit_offset + bit;
-        uint8_t mask = static_cast<uint8_t>(1u << (at & 7));
-        record[at >> 3] = static_cast<uint8_t>((raw >> bit & 1u) ? record[at >> 3] | mask
-                                                                 : record[at >> 3] & ~mask);
+    int shift = s.bit_offset & 7;
+    uint8_t* at = record + (s.bit_offset >> 3);
+    int bytes = (shift + s.bit_width + 7) >> 3;
+    uint64_t mask = (s.bit_width == 32 ? 0xFFFFFFFFull : (1ull << s.bit_width) - 1) << shift;
+    uint64_t bits = (static_cast<uint64_t>(raw) << shift) & mask;
+    for (int i = 0; i < bytes; ++i) {
+        uint8_t byte_mask = static_cast<uint8_t>(mask >> (8 * i));
+        at[i] = static_cast<uint8_t>((at[i] & ~byte_mask) | static_cast<uint8_t>(bits >> (8 * i)));
     }
 }
 
@@ -446,7 +454,7 @@ void Agent::compute_motion() {
         int32_t length = spring_value(params_, p.classes[c].length);
         int64_t stretch = static_cast<int64_t>(neighbours_[n].distance) - length;
         int32_t force = static_cast<int32_t>(stretch * k / 1000); // thousandths
-        fixed::Vector v = fixed::polar(neighbours_[n].angle, force);
+        fixed::Vector v = fixed::polar_fast(neighbours_[n].angle, force);
         fx += v.x;
         fy += v.y;
         ++springs;

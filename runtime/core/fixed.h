@@ -73,6 +73,47 @@ constexpr Vector polar(int32_t angle, int32_t length) {
             static_cast<int32_t>((y + (1 << 15)) >> 16)};
 }
 
+namespace detail {
+// sin over a quarter turn in 256 steps, Q15, computed at compile time by the CORDIC above:
+// a table lookup per spring instead of 15 iterations, and the same numbers everywhere.
+struct SineTable {
+    int16_t q15[257];
+};
+constexpr SineTable make_sine_table() {
+    SineTable table{};
+    for (int i = 0; i <= 256; ++i) {
+        Vector v = polar(i * (full_turn / 4) / 256, 32767);
+        table.q15[i] = static_cast<int16_t>(v.y);
+    }
+    return table;
+}
+inline constexpr SineTable sine_table = make_sine_table();
+
+// sin(angle) in Q15, linearly interpolated between table entries.
+constexpr int32_t sine_q15(int32_t angle) {
+    int32_t a = angle & (full_turn - 1);
+    int32_t quadrant = a >> 14;
+    int32_t within = a & 0x3FFF;
+    if (quadrant & 1) {
+        within = 0x4000 - within;
+    }
+    int32_t index = within >> 6;
+    int32_t fraction = within & 63;
+    int32_t low = sine_table.q15[index];
+    int32_t high = sine_table.q15[index < 256 ? index + 1 : 256];
+    int32_t value = low + ((high - low) * fraction + 32) / 64;
+    return quadrant >= 2 ? -value : value;
+}
+} // namespace detail
+
+// The vector of `length` at `angle` by table (|length| < 2^16 keeps it exact in 32 bits).
+constexpr Vector polar_fast(int32_t angle, int32_t length) {
+    int64_t x = static_cast<int64_t>(length) * detail::sine_q15(angle + full_turn / 4);
+    int64_t y = static_cast<int64_t>(length) * detail::sine_q15(angle);
+    return {static_cast<int32_t>((x + (1 << 14)) >> 15),
+            static_cast<int32_t>((y + (1 << 14)) >> 15)};
+}
+
 struct Polar {
     int32_t angle;  // bau
     int32_t length; // same unit as the vector

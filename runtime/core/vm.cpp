@@ -8,6 +8,19 @@ namespace devo::core {
 
 namespace {
 
+// Bytes taken by each opcode's operands, by opcode byte.
+struct OperandSizes {
+    uint8_t bytes[isa::opcode_count];
+};
+constexpr OperandSizes make_operand_sizes() {
+    OperandSizes sizes{};
+    for (int op = 0; op < isa::opcode_count; ++op) {
+        sizes.bytes[op] = static_cast<uint8_t>(isa::operand_bytes(isa::opcode_table[op].format));
+    }
+    return sizes;
+}
+constexpr OperandSizes operand_sizes = make_operand_sizes();
+
 inline uint16_t read_u16(const uint8_t* p) {
     return static_cast<uint16_t>(p[0] | p[1] << 8);
 }
@@ -93,7 +106,7 @@ int32_t Interpreter::call(Agent& agent, uint16_t function) const {
     for (;;) {
         auto op = static_cast<Opcode>(*pc);
         const uint8_t* operand = pc + 1;
-        pc = operand + isa::operand_bytes(isa::info(op).format);
+        pc = operand + operand_sizes.bytes[*pc];
         switch (op) {
         case Opcode::PUSH:
             PUSH(read_i32(operand));

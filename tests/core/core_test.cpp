@@ -2,6 +2,8 @@
 // handshake, links across contact loss, source hand-over, messages, springs.
 #include "tests/core/static_world.h"
 
+#include <gtest/gtest.h>
+
 namespace {
 
 using devo::testing::CompiledGenome;

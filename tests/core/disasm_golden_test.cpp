@@ -2,6 +2,8 @@
 // Set DEVO_UPDATE_GOLDEN=1 to rewrite tests/golden/disasm/*.asm, then read the diff.
 #include "tests/core/static_world.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -25,7 +27,8 @@ class GoldenDisassembly : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GoldenDisassembly, ListingMatches) {
     fs::path root(DEVO_SOURCE_DIR);
-    auto genome = devo::testing::compile_file((root / "genomes" / (GetParam() + ".genome")).string());
+    auto genome =
+        devo::testing::compile_file((root / "genomes" / (GetParam() + ".genome")).string());
     std::string actual = devo::disassemble(*genome.program);
     fs::path expected_path = root / "tests" / "golden" / "disasm" / (GetParam() + ".asm");
     if (std::getenv("DEVO_UPDATE_GOLDEN")) {

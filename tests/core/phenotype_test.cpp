@@ -2,6 +2,8 @@
 // link graph when run by the agent core alone on a fixed neighbour graph.
 #include "tests/core/static_world.h"
 
+#include <gtest/gtest.h>
+
 namespace {
 
 using devo::testing::CompiledGenome;

@@ -8,8 +8,6 @@
 #include "runtime/core/agent.h"
 #include "runtime/core/vm.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <map>

@@ -1,0 +1,96 @@
+// Agent steps per second on the VM: one whole core step (sense, fields, handlers, rules, links,
+// motion, broadcast) of a grown structure, each agent seeing 6 or 12 neighbours.
+#include "tests/core/static_world.h"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using devo::testing::CompiledGenome;
+using devo::testing::StaticWorld;
+
+// A clique of neighbours + 1 agents on a circle (so each sees `neighbours` others), grown for
+// 150 steps from one seed so that the benchmark times steady-state work.
+struct Setup {
+    CompiledGenome genome;
+    std::unique_ptr<StaticWorld> world;
+
+    Setup(const std::string& file, int neighbours, const std::vector<std::string>& roles) {
+        genome = devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/" + file);
+        int agents = neighbours + 1;
+        std::vector<StaticWorld::Position> positions;
+        std::vector<std::pair<int, int>> edges;
+        std::vector<int> role_of;
+        for (int i = 0; i < agents; ++i) {
+            double angle = 2 * M_PI * i / agents;
+            positions.push_back({1.5 * std::cos(angle), 1.5 * std::sin(angle)});
+            role_of.push_back(genome.role(roles[static_cast<std::size_t>(i) % roles.size()]));
+            for (int j = i + 1; j < agents; ++j) {
+                edges.emplace_back(i, j);
+            }
+        }
+        world = std::make_unique<StaticWorld>(genome, positions, edges, role_of);
+        world->run(150);
+    }
+};
+
+void agent_steps(benchmark::State& state, const std::string& file,
+                 const std::vector<std::string>& roles, int phase) {
+    Setup setup(file, static_cast<int>(state.range(0)), roles);
+    if (phase > 0) {
+        setup.world->set_phase(static_cast<std::uint8_t>(phase));
+        setup.world->run(50);
+    }
+    // Time the core alone: each agent keeps the neighbour table and inbox of its last round.
+    std::vector<devo::core::Agent> agents;
+    for (int a = 0; a < setup.world->size(); ++a) {
+        agents.push_back(setup.world->agent(a));
+    }
+    std::vector<std::vector<devo::core::Neighbour>> tables(agents.size());
+    for (std::size_t a = 0; a < agents.size(); ++a) {
+        for (int n = 0; n < agents[a].neighbour_count(); ++n) {
+            tables[a].push_back(agents[a].neighbour(n));
+        }
+    }
+    std::int64_t steps = 0;
+    for (auto _ : state) {
+        for (std::size_t a = 0; a < agents.size(); ++a) {
+            agents[a].set_neighbours(tables[a].data(), static_cast<int>(tables[a].size()));
+            agents[a].step();
+            benchmark::DoNotOptimize(agents[a].motion());
+        }
+        steps += static_cast<std::int64_t>(agents.size());
+    }
+    state.SetItemsProcessed(steps);
+    state.counters["agent_steps_per_s"] =
+        benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+
+void BM_BranchedVm(benchmark::State& state) {
+    agent_steps(state, "branched.genome",
+                {"seed", "free", "free", "free", "free", "free", "free", "free", "free", "free",
+                 "free", "free", "free"},
+                0);
+}
+void BM_BodyLimbsVmPhaseBody(benchmark::State& state) {
+    agent_steps(state, "body_limbs.genome",
+                {"north_source", "south_source", "east_source", "west_source", "body_bot",
+                 "body_bot", "limb_bot", "body_bot", "body_bot", "limb_bot", "body_bot", "body_bot",
+                 "limb_bot"},
+                0);
+}
+void BM_BodyLimbsVmPhaseLimbs(benchmark::State& state) {
+    agent_steps(state, "body_limbs.genome",
+                {"north_source", "south_source", "east_source", "west_source", "body_bot",
+                 "body_bot", "limb_bot", "body_bot", "body_bot", "limb_bot", "body_bot", "body_bot",
+                 "limb_bot"},
+                1);
+}
+
+BENCHMARK(BM_BranchedVm)->Arg(6)->Arg(12);
+BENCHMARK(BM_BodyLimbsVmPhaseBody)->Arg(6)->Arg(12);
+BENCHMARK(BM_BodyLimbsVmPhaseLimbs)->Arg(6)->Arg(12);
+
+} // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,1218 @@
+// Image robustness (issue 3): the images of every shipped genome, mutated (every single-bit
+// flip, every truncation, splices of two genomes, random multi-byte corruptions), are each
+// either refused by the verifier with a reason or, if accepted, run within their bounds on a
+// small world: no memory error (run this under the debug preset's ASan/UBSan), every slot in
+// its declared range (or UNDEFINED for gradient values), the published record carrying the
+// slots, outboxes and links within capacity and naming existing ports, messages and gradients.
+//
+// Every variant is tried twice: as is, where the size and the checksum must refuse it, and
+// with the size and checksum fixed up to match, so that the mutation reaches the tables and
+// the code. Hand-made corruptions of known instructions and table entries check that the
+// verifier names the precise reason, function and offset.
+#include "tests/core/static_world.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <optional>
+
+namespace {
+
+using namespace devo;
+using core::Program;
+using core::VerifyError;
+using isa::Opcode;
+
+constexpr int world_agents = 4;
+constexpr int world_steps = 6;
+
+void put_u16(std::vector<std::uint8_t>& v, std::size_t at, std::uint32_t value) {
+    v.at(at) = static_cast<std::uint8_t>(value);
+    v.at(at + 1) = static_cast<std::uint8_t>(value >> 8);
+}
+
+void put_u32(std::vector<std::uint8_t>& v, std::size_t at, std::uint32_t value) {
+    put_u16(v, at, value & 0xFFFF);
+    put_u16(v, at + 2, value >> 16);
+}
+
+std::uint32_t get_u32(const std::vector<std::uint8_t>& v, std::size_t at) {
+    return static_cast<std::uint32_t>(v.at(at)) | static_cast<std::uint32_t>(v.at(at + 1)) << 8 |
+           static_cast<std::uint32_t>(v.at(at + 2)) << 16 |
+           static_cast<std::uint32_t>(v.at(at + 3)) << 24;
+}
+
+// Makes the header's size and checksum match the bytes (what a corruption in transit would
+// not do, and what a mutation must do to reach the tables and the code).
+void fix_up(std::vector<std::uint8_t>& v) {
+    if (v.size() < static_cast<std::size_t>(core::image_fixed_header)) {
+        return;
+    }
+    auto size = static_cast<std::uint32_t>(v.size());
+    put_u32(v, 8, size);
+    put_u32(v, 16,
+            core::fnv1a(v.data() + core::image_fixed_header,
+                        size - static_cast<std::uint32_t>(core::image_fixed_header)));
+}
+
+VerifyError load(const std::vector<std::uint8_t>& v, Program& program) {
+    return core::load_program(v.data(), static_cast<std::uint32_t>(v.size()), program);
+}
+
+// ---------------------------------------------------------------- the shipped genomes
+
+// Where each table of an image starts, found by walking the format (program.h) the way the
+// loader does; used to aim hand-made corruptions.
+struct Layout {
+    std::size_t params = 0, slots = 0, broadcast_bits = 0, ports = 0, classes = 0, gradients = 0,
+                relays = 0, messages = 0, phases = 0, rules = 0, handlers = 0, locals = 0,
+                functions = 0, code = 0, lines = 0;
+};
+
+Layout walk(const std::vector<std::uint8_t>& v) {
+    Layout l;
+    std::size_t at = core::image_fixed_header;
+    at += 1 + v.at(at);
+    l.params = at;
+    at += 1 + 13u * v.at(at);
+    l.slots = at;
+    at += 1 + 17u * v.at(at);
+    l.broadcast_bits = at;
+    at += 2;
+    l.ports = at;
+    at += 1 + 3u * v.at(at);
+    l.classes = at;
+    at += 1 + 13u * v.at(at);
+    l.gradients = at;
+    at += 1 + 14u * v.at(at);
+    l.relays = at;
+    at += 1 + 6u * v.at(at);
+    l.messages = at;
+    for (int n = v.at(at++); n > 0; --n) {
+        at += 1 + 8u * v.at(at);
+    }
+    l.phases = at;
+    std::size_t phases = v.at(at);
+    std::size_t roles = v.at(at + 1);
+    at += 4 + 2 * roles + 2 * phases;
+    l.rules = at;
+    at += 1 + 3u * v.at(at);
+    l.handlers = at;
+    at += 1 + 4u * v.at(at);
+    l.locals = at;
+    at += 1;
+    l.functions = at;
+    at += 2 + 9u * (v.at(at) | v.at(at + 1) << 8);
+    l.code = at + 4;
+    at += 4 + get_u32(v, at);
+    l.lines = at;
+    return l;
+}
+
+struct Shipped {
+    std::string name;
+    std::vector<std::uint8_t> image;
+    std::unique_ptr<Program> program; // loaded from `image`
+    Layout layout;
+};
+
+const std::vector<Shipped>& shipped() {
+    static const std::vector<Shipped> genomes = [] {
+        std::vector<std::filesystem::path> paths;
+        for (const auto& entry :
+             std::filesystem::directory_iterator(std::string(DEVO_SOURCE_DIR) + "/genomes")) {
+            if (entry.path().extension() == ".genome") {
+                paths.push_back(entry.path());
+            }
+        }
+        std::sort(paths.begin(), paths.end());
+        std::vector<Shipped> out;
+        for (const auto& path : paths) {
+            testing::CompiledGenome g = testing::compile_file(path.string());
+            Shipped s{path.stem().string(), g.image, std::make_unique<Program>(), {}};
+            VerifyError error = load(s.image, *s.program);
+            if (!error.ok()) {
+                throw std::runtime_error(s.name + ": " + error.reason);
+            }
+            s.layout = walk(s.image);
+            out.push_back(std::move(s));
+        }
+        return out;
+    }();
+    return genomes;
+}
+
+const Shipped& genome(const std::string& name) {
+    for (const Shipped& s : shipped()) {
+        if (s.name == name) {
+            return s;
+        }
+    }
+    throw std::runtime_error("no shipped genome " + name);
+}
+
+// ---------------------------------------------------------------- running an accepted image
+
+// What an accepted program must keep: nullptr, or the first thing it broke.
+const char* table_violation(const Program& p) {
+    const std::uint8_t* begin = p.image;
+    const std::uint8_t* end = p.image + p.image_bytes;
+    if (p.name < begin || p.name + p.name_length > end) {
+        return "name outside the image";
+    }
+    if (p.code < begin + core::image_fixed_header || p.code + p.code_bytes > end) {
+        return "code section outside the image";
+    }
+    for (int f = 0; f < p.function_count; ++f) {
+        const core::FunctionInfo& info = p.functions[f];
+        if (info.code_offset > p.code_bytes || info.code_bytes > p.code_bytes - info.code_offset) {
+            return "function outside the code section";
+        }
+        if (info.line_offset + 4ull * info.line_entries > p.image_bytes) {
+            return "line entries outside the image";
+        }
+        if (info.max_stack > core::ProgramLimits::stack) {
+            return "function stack deeper than the target's";
+        }
+    }
+    return nullptr;
+}
+
+const char* agent_violation(const Program& p, const core::Agent& a) {
+    for (int s = 0; s < p.slot_count; ++s) {
+        const core::SlotInfo& info = p.slots[s];
+        std::int32_t v = a.slot(s);
+        if (info.kind == core::SlotKind::GradientValue && v == isa::undefined_value) {
+            continue;
+        }
+        if (v < info.low || v > info.high) {
+            return "slot value outside its declared range";
+        }
+        if (info.broadcast &&
+            core::read_record(p, a.record(), static_cast<std::uint16_t>(s)) != v) {
+            return "broadcast record does not carry the slot's value";
+        }
+    }
+    if (p.phase_count > 0 ? a.phase() >= p.phase_count : a.phase() != 0) {
+        return "phase out of range";
+    }
+    if (a.outbox_size() < 0 || a.outbox_size() > core::CoreLimits::outbox) {
+        return "outbox over capacity";
+    }
+    for (int i = 0; i < a.outbox_size(); ++i) {
+        const core::Message& m = a.outbox(i);
+        if (m.from != a.id()) {
+            return "outbox message from another agent";
+        }
+        switch (m.kind) {
+        case core::MessageKind::User: {
+            if (m.code >= p.message_count) {
+                return "message of an unknown kind";
+            }
+            const core::MessageInfo& info = p.messages[m.code];
+            for (int f = 0; f < info.field_count; ++f) {
+                if (m.fields[f] < info.low[f] || m.fields[f] > info.high[f]) {
+                    return "message field outside its range";
+                }
+            }
+            break;
+        }
+        case core::MessageKind::LinkRequest:
+        case core::MessageKind::LinkAccept:
+        case core::MessageKind::LinkBreak:
+            if (m.code >= p.port_count) {
+                return "link message for an unknown port";
+            }
+            break;
+        case core::MessageKind::Handover:
+            if (m.code >= p.gradient_count) {
+                return "handover of an unknown gradient";
+            }
+            break;
+        default:
+            return "message of an unknown core kind";
+        }
+    }
+    if (a.link_count() < 0 || a.link_count() > core::CoreLimits::links) {
+        return "links over capacity";
+    }
+    for (int l = 0; l < a.link_count(); ++l) {
+        if (a.link(l).port >= p.port_count || a.link(l).end > 1) {
+            return "link on an unknown port";
+        }
+    }
+    if (a.neighbour_count() > core::CoreLimits::neighbours) {
+        return "neighbour table over capacity";
+    }
+    if (static_cast<std::uint8_t>(a.motion().motion) >
+        static_cast<std::uint8_t>(isa::Motion::Halt)) {
+        return "unknown motion";
+    }
+    return nullptr;
+}
+
+// Four agents on a square with one diagonal (0-1-2-3-0, 0-2), run in synchronous rounds like
+// StaticWorld, with a phase change, mail delivered to whoever it names (sender NOBODY when out
+// of contact), and parameters at their defaults, low and high ends.
+const char* run_world(const Program& p, int steps) {
+    if (const char* v = table_violation(p)) {
+        return v;
+    }
+    static constexpr bool adjacent[world_agents][world_agents] = {
+        {false, true, true, true},
+        {true, false, true, false},
+        {true, true, false, true},
+        {true, false, true, false},
+    };
+    core::Interpreter vm(p);
+    std::vector<core::Agent> agents(world_agents);
+    std::int32_t low[core::ProgramLimits::params];
+    std::int32_t high[core::ProgramLimits::params];
+    for (int i = 0; i < p.param_count; ++i) {
+        low[i] = p.params[i].low;
+        high[i] = p.params[i].high;
+    }
+    const std::int32_t* params[world_agents] = {nullptr, nullptr, low, high};
+    for (int i = 0; i < world_agents; ++i) {
+        agents[i].start(p, vm, static_cast<core::AgentId>(i), static_cast<std::uint8_t>(i),
+                        p.source_hash, params[i]);
+        if (const char* v = agent_violation(p, agents[i])) {
+            return v;
+        }
+    }
+    std::vector<core::Neighbour> table;
+    std::vector<core::Message> mail;
+    for (int step = 0; step < steps; ++step) {
+        if (step == 2) {
+            for (auto& a : agents) {
+                a.set_phase(1);
+            }
+        } else if (step == 4) {
+            for (auto& a : agents) {
+                a.set_phase(static_cast<std::uint8_t>(p.phase_count - 1));
+            }
+        }
+        mail.clear();
+        for (const auto& a : agents) {
+            for (int m = 0; m < a.outbox_size(); ++m) {
+                mail.push_back(a.outbox(m));
+            }
+        }
+        for (int i = 0; i < world_agents; ++i) {
+            table.clear();
+            for (int j = 0; j < world_agents; ++j) {
+                if (!adjacent[i][j]) {
+                    continue;
+                }
+                core::Neighbour n{};
+                n.id = static_cast<core::AgentId>(j);
+                n.angle = (j - i) * 16384 + 1000;
+                n.distance = 800 + 350 * std::abs(j - i);
+                std::memcpy(n.record, agents[j].record(), sizeof n.record);
+                n.neighbour_class = 0xFF;
+                table.push_back(n);
+            }
+            agents[i].set_neighbours(table.data(), static_cast<int>(table.size()));
+        }
+        for (const auto& m : mail) {
+            if (m.to < world_agents) {
+                agents[m.to].deliver(m);
+            }
+        }
+        for (auto& a : agents) {
+            a.step();
+            if (const char* v = agent_violation(p, a)) {
+                return v;
+            }
+        }
+    }
+    return nullptr;
+}
+
+// ---------------------------------------------------------------- checking variants
+
+bool reason_is_transport(const char* reason) {
+    for (const char* word : {"checksum", "size", "truncated", "magic", "version"}) {
+        if (std::strstr(reason, word) != nullptr) {
+            return true;
+        }
+    }
+    return false;
+}
+
+// Counts, and the first few examples of whatever went wrong, by kind.
+class Findings {
+  public:
+    void add(const std::string& kind, const std::string& example) {
+        auto& [count, examples] = found_[kind];
+        ++count;
+        if (examples.size() < 4) {
+            examples.push_back(example);
+        }
+    }
+    bool empty() const { return found_.empty(); }
+    std::string report() const {
+        std::string out;
+        for (const auto& [kind, entry] : found_) {
+            out += kind + ": " + std::to_string(entry.first) + " variant(s), e.g.\n";
+            for (const auto& e : entry.second) {
+                out += "    " + e + "\n";
+            }
+        }
+        return out;
+    }
+
+  private:
+    std::map<std::string, std::pair<int, std::vector<std::string>>> found_;
+};
+
+struct Tally {
+    int variants = 0;
+    int refused_raw = 0;
+    int refused_fixed = 0;
+    int accepted_fixed = 0;
+    int disassembled = 0;
+};
+
+// Whether `v` is a shipped image but for the bytes nothing checks (the reserved u16 at 6 and
+// the source hash at 12): such a variant may be accepted without any fix-up.
+bool same_but_unchecked(const std::vector<std::uint8_t>& v) {
+    for (const Shipped& s : shipped()) {
+        if (s.image.size() != v.size()) {
+            continue;
+        }
+        bool same = true;
+        for (std::size_t i = 0; i < v.size() && same; ++i) {
+            bool unchecked = i == 6 || i == 7 || (i >= 12 && i < 16);
+            same = unchecked || v[i] == s.image[i];
+        }
+        if (same) {
+            return true;
+        }
+    }
+    return false;
+}
+
+// Tries `v` as is and fixed up; records anything that breaks the rules.
+void try_variant(std::vector<std::uint8_t> v, const std::string& what, Tally& tally,
+                 Findings& findings) {
+    ++tally.variants;
+    auto program = std::make_unique<Program>();
+    VerifyError raw = load(v, *program);
+    if (raw.ok()) {
+        if (!same_but_unchecked(v)) {
+            findings.add("accepted without a size/checksum fix-up", what);
+        }
+    } else {
+        ++tally.refused_raw;
+        if (!reason_is_transport(raw.reason)) {
+            findings.add(std::string("refused without fix-up for a non-transport reason '") +
+                             raw.reason + "'",
+                         what);
+        }
+    }
+    fix_up(v);
+    VerifyError fixed = load(v, *program);
+    if (!fixed.ok()) {
+        ++tally.refused_fixed;
+        if (fixed.reason[0] == '\0') {
+            findings.add("refused without a reason", what);
+        }
+        return;
+    }
+    ++tally.accepted_fixed;
+    if (const char* violation = run_world(*program, world_steps)) {
+        findings.add(std::string("accepted, then: ") + violation, what);
+    }
+    // The disassembler walks every accepted image too (a sample: it formats a lot).
+    if (tally.accepted_fixed % 16 == 1) {
+        ++tally.disassembled;
+        EXPECT_FALSE(disassemble(*program).empty()) << what;
+    }
+}
+
+class Timer {
+  public:
+    explicit Timer(std::string name) : name_(std::move(name)) {}
+    ~Timer() {
+        auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                      std::chrono::steady_clock::now() - start_)
+                      .count();
+        std::printf("[ timing   ] %s: %lld ms\n", name_.c_str(), static_cast<long long>(ms));
+    }
+
+  private:
+    std::string name_;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+void summarize(const char* test, const Tally& t) {
+    std::printf("[ variants ] %s: %d variants; as is %d refused; fixed up %d refused, %d accepted "
+                "and run %d steps on %d agents (%d disassembled)\n",
+                test, t.variants, t.refused_raw, t.refused_fixed, t.accepted_fixed, world_steps,
+                world_agents, t.disassembled);
+}
+
+// A deterministic generator (splitmix64), so that the random corruptions are the same on
+// every platform and standard library.
+class Random {
+  public:
+    explicit Random(std::uint64_t seed) : state_(seed) {}
+    std::uint64_t next() {
+        std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    }
+    std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
+
+  private:
+    std::uint64_t state_;
+};
+
+// ---------------------------------------------------------------- the mutation tests
+
+TEST(ImageMutation, ShippedImagesRunWithinBounds) {
+    ASSERT_EQ(shipped().size(), 4u);
+    for (const Shipped& s : shipped()) {
+        EXPECT_EQ(run_world(*s.program, 40), nullptr) << s.name;
+        EXPECT_EQ(s.layout.code, static_cast<std::size_t>(s.program->code - s.image.data()))
+            << s.name;
+    }
+}
+
+TEST(ImageMutation, EverySingleBitFlip) {
+    Timer timer("EverySingleBitFlip");
+    Tally tally;
+    Findings findings;
+    for (const Shipped& s : shipped()) {
+        for (std::size_t byte = 0; byte < s.image.size(); ++byte) {
+            for (int bit = 0; bit < 8; ++bit) {
+                std::vector<std::uint8_t> v = s.image;
+                v[byte] = static_cast<std::uint8_t>(v[byte] ^ (1u << bit));
+                try_variant(std::move(v),
+                            s.name + ": flip bit " + std::to_string(bit) + " of byte " +
+                                std::to_string(byte),
+                            tally, findings);
+            }
+        }
+    }
+    summarize("EverySingleBitFlip", tally);
+    EXPECT_TRUE(findings.empty()) << findings.report();
+}
+
+TEST(ImageMutation, EveryTruncation) {
+    Timer timer("EveryTruncation");
+    Tally tally;
+    Findings findings;
+    for (const Shipped& s : shipped()) {
+        for (std::size_t length = 0; length < s.image.size(); ++length) {
+            std::vector<std::uint8_t> v(s.image.begin(),
+                                        s.image.begin() + static_cast<std::ptrdiff_t>(length));
+            try_variant(std::move(v), s.name + ": first " + std::to_string(length) + " bytes",
+                        tally, findings);
+        }
+        // One byte too many, and a whole second copy appended.
+        std::vector<std::uint8_t> longer = s.image;
+        longer.push_back(0);
+        try_variant(longer, s.name + ": one zero byte appended", tally, findings);
+        longer = s.image;
+        longer.insert(longer.end(), s.image.begin(), s.image.end());
+        try_variant(longer, s.name + ": appended to itself", tally, findings);
+    }
+    summarize("EveryTruncation", tally);
+    EXPECT_TRUE(findings.empty()) << findings.report();
+}
+
+TEST(ImageMutation, Splices) {
+    Timer timer("Splices");
+    Tally tally;
+    Findings findings;
+    const auto& all = shipped();
+    for (const Shipped& a : all) {
+        for (const Shipped& b : all) {
+            // Cut points: in the header, in the tables, in the code, in the line table.
+            std::set<std::size_t> cuts = {0, 1, 4, 8, 12, 16, 20, 21, 22, 24, 32, 48, 64, 96, 128};
+            for (std::size_t at : {a.layout.slots, a.layout.classes, a.layout.functions,
+                                   a.layout.code, a.layout.lines}) {
+                cuts.insert(at);
+                cuts.insert(at + 1);
+            }
+            for (int quarter = 1; quarter < 4; ++quarter) {
+                cuts.insert(a.image.size() * static_cast<std::size_t>(quarter) / 4);
+            }
+            cuts.insert(a.image.size() - 1);
+            for (std::size_t k : cuts) {
+                if (k > a.image.size()) {
+                    continue;
+                }
+                // A's first k bytes, then B from k (aligned), and from a few other places.
+                for (std::size_t from : {k, k + 1, k / 2, b.layout.code, b.layout.lines}) {
+                    if (from > b.image.size() || (&a == &b && from == k)) {
+                        continue;
+                    }
+                    std::vector<std::uint8_t> v(a.image.begin(),
+                                                a.image.begin() + static_cast<std::ptrdiff_t>(k));
+                    v.insert(v.end(), b.image.begin() + static_cast<std::ptrdiff_t>(from),
+                             b.image.end());
+                    try_variant(std::move(v),
+                                a.name + "[0," + std::to_string(k) + ") + " + b.name + "[" +
+                                    std::to_string(from) + ",end)",
+                                tally, findings);
+                }
+            }
+        }
+    }
+    summarize("Splices", tally);
+    EXPECT_TRUE(findings.empty()) << findings.report();
+}
+
+TEST(ImageMutation, RandomCorruptions) {
+    Timer timer("RandomCorruptions");
+    Tally tally;
+    Findings findings;
+    Random random(0xDEC0DE5EEDull);
+    constexpr int per_genome = 4000;
+    for (const Shipped& s : shipped()) {
+        for (int n = 0; n < per_genome; ++n) {
+            std::vector<std::uint8_t> v = s.image;
+            std::string what = s.name + ": variant " + std::to_string(n) + ":";
+            int edits = 1 + static_cast<int>(random.below(8));
+            for (int e = 0; e < edits && !v.empty(); ++e) {
+                std::size_t at = random.below(v.size());
+                switch (random.below(6)) {
+                case 0: // a random byte
+                    v[at] = static_cast<std::uint8_t>(random.next());
+                    what += " set " + std::to_string(at);
+                    break;
+                case 1: // an interesting byte
+                    v[at] =
+                        std::array<std::uint8_t, 6>{0, 1, 0x7F, 0x80, 0xFE, 0xFF}[random.below(6)];
+                    what += " edge " + std::to_string(at);
+                    break;
+                case 2: { // a run of random bytes
+                    std::size_t run = 1 + random.below(16);
+                    for (std::size_t i = at; i < v.size() && i < at + run; ++i) {
+                        v[i] = static_cast<std::uint8_t>(random.next());
+                    }
+                    what += " run " + std::to_string(at) + "+" + std::to_string(run);
+                    break;
+                }
+                case 3: // a byte inserted
+                    v.insert(v.begin() + static_cast<std::ptrdiff_t>(at),
+                             static_cast<std::uint8_t>(random.next()));
+                    what += " insert " + std::to_string(at);
+                    break;
+                case 4: // a byte deleted
+                    v.erase(v.begin() + static_cast<std::ptrdiff_t>(at));
+                    what += " delete " + std::to_string(at);
+                    break;
+                default: { // a copy of other bytes of the image (an instruction elsewhere)
+                    std::size_t from = random.below(v.size());
+                    std::size_t run = 1 + random.below(12);
+                    for (std::size_t i = 0; i < run && at + i < v.size() && from + i < v.size();
+                         ++i) {
+                        v[at + i] = v[from + i];
+                    }
+                    what += " copy " + std::to_string(from) + "->" + std::to_string(at) + "+" +
+                            std::to_string(run);
+                    break;
+                }
+                }
+            }
+            try_variant(std::move(v), what, tally, findings);
+        }
+    }
+    summarize("RandomCorruptions", tally);
+    EXPECT_TRUE(findings.empty()) << findings.report();
+}
+
+// ---------------------------------------------------------------- precise refusals
+
+struct Instruction {
+    std::uint16_t function;
+    std::uint32_t pc;
+    Opcode op;
+    std::uint32_t size;
+};
+
+std::vector<Instruction> decode(const Shipped& s, std::uint16_t f) {
+    const core::FunctionInfo& info = s.program->functions[f];
+    const std::uint8_t* code = s.program->code + info.code_offset;
+    std::vector<Instruction> out;
+    for (std::uint32_t pc = 0; pc < info.code_bytes;) {
+        auto op = static_cast<Opcode>(code[pc]);
+        auto size = 1 + static_cast<std::uint32_t>(isa::operand_bytes(isa::info(op).format));
+        out.push_back({f, pc, op, size});
+        pc += size;
+    }
+    return out;
+}
+
+// The first instruction (over every shipped genome, in order) that `match` accepts.
+struct Found {
+    const Shipped* genome;
+    Instruction instr;
+    std::vector<Instruction> function; // the whole function it is in
+};
+
+std::optional<Found> find(const std::function<bool(const Shipped&, const Instruction&,
+                                                   const std::vector<Instruction>&)>& match) {
+    for (const Shipped& s : shipped()) {
+        for (std::uint16_t f = 0; f < s.program->function_count; ++f) {
+            std::vector<Instruction> code = decode(s, f);
+            for (const Instruction& i : code) {
+                if (match(s, i, code)) {
+                    return Found{&s, i, code};
+                }
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+std::optional<Found> find_op(Opcode op) {
+    return find([op](const Shipped&, const Instruction& i, const auto&) { return i.op == op; });
+}
+
+std::size_t code_at(const Shipped& s, std::uint16_t f, std::uint32_t pc) {
+    return s.layout.code + s.program->functions[f].code_offset + pc;
+}
+
+struct Refusal {
+    std::string reason; // empty: accepted
+    std::uint32_t offset;
+    std::int32_t function;
+};
+
+// Loads `v` (fixed up) and says why it was refused.
+Refusal refusal(std::vector<std::uint8_t> v, bool fix = true) {
+    if (fix) {
+        fix_up(v);
+    }
+    Program program;
+    VerifyError error = load(v, program);
+    return {error.ok() ? "" : error.reason, error.offset, error.function};
+}
+
+// `g`'s image with `bytes` written over the code of function `f` at `pc`.
+std::vector<std::uint8_t> patch_code(const Shipped& g, std::uint16_t f, std::uint32_t pc,
+                                     std::initializer_list<std::uint8_t> bytes) {
+    std::vector<std::uint8_t> v = g.image;
+    std::size_t at = code_at(g, f, pc);
+    for (std::uint8_t b : bytes) {
+        v.at(at++) = b;
+    }
+    return v;
+}
+
+std::uint8_t lo(std::uint32_t v) {
+    return static_cast<std::uint8_t>(v & 0xFF);
+}
+std::uint8_t hi(std::uint32_t v) {
+    return static_cast<std::uint8_t>(v >> 8 & 0xFF);
+}
+std::uint8_t op_byte(Opcode op) {
+    return static_cast<std::uint8_t>(op);
+}
+
+bool is_jump(Opcode op) {
+    return op == Opcode::JUMP || op == Opcode::JUMP_IF_FALSE || op == Opcode::JUMP_IF_TRUE ||
+           op == Opcode::KEEP_IF_FALSE || op == Opcode::KEEP_IF_TRUE;
+}
+
+std::int32_t jump_offset(const Found& at) {
+    std::size_t b = code_at(*at.genome, at.instr.function, at.instr.pc);
+    return static_cast<std::int16_t>(at.genome->image[b + 1] | at.genome->image[b + 2] << 8);
+}
+
+#define EXPECT_REFUSED_AT(r, text, f, off)                                                         \
+    do {                                                                                           \
+        const Refusal& refusal_ = (r);                                                             \
+        EXPECT_EQ(refusal_.reason, (text));                                                        \
+        EXPECT_EQ(refusal_.function, static_cast<std::int32_t>(f));                                \
+        EXPECT_EQ(refusal_.offset, static_cast<std::uint32_t>(off));                               \
+    } while (false)
+
+TEST(ImageVerifier, RefusesBackwardJump) {
+    auto at = find_op(Opcode::JUMP);
+    ASSERT_TRUE(at);
+    std::uint32_t back = static_cast<std::uint16_t>(-3); // to the jump itself
+    auto v = patch_code(*at->genome, at->instr.function, at->instr.pc + 1, {lo(back), hi(back)});
+    EXPECT_REFUSED_AT(refusal(v), "backward jump (genome code has no loops)", at->instr.function,
+                      at->instr.pc);
+    auto cond = find_op(Opcode::JUMP_IF_TRUE);
+    ASSERT_TRUE(cond);
+    back = static_cast<std::uint16_t>(-100);
+    v = patch_code(*cond->genome, cond->instr.function, cond->instr.pc + 1, {lo(back), hi(back)});
+    EXPECT_REFUSED_AT(refusal(v), "backward jump (genome code has no loops)", cond->instr.function,
+                      cond->instr.pc);
+}
+
+TEST(ImageVerifier, RefusesJumpIntoTheMiddleOfAnInstruction) {
+    // A forward jump whose target follows a multi-byte instruction after the jump: one byte
+    // short of the target lands on that instruction's last operand byte.
+    bool tried = false;
+    for (const Shipped& s : shipped()) {
+        for (std::uint16_t f = 0; f < s.program->function_count && !tried; ++f) {
+            std::vector<Instruction> code = decode(s, f);
+            for (std::size_t j = 0; j < code.size() && !tried; ++j) {
+                const Instruction& jump = code[j];
+                if (!is_jump(jump.op)) {
+                    continue;
+                }
+                Found found{&s, jump, code};
+                std::uint32_t target = jump.pc + 3 + static_cast<std::uint32_t>(jump_offset(found));
+                for (std::size_t k = j + 1; k + 1 < code.size(); ++k) {
+                    if (code[k + 1].pc == target && code[k].size > 1) {
+                        std::uint32_t off = static_cast<std::uint32_t>(jump_offset(found) - 1);
+                        auto v = patch_code(s, f, jump.pc + 1, {lo(off), hi(off)});
+                        EXPECT_REFUSED_AT(refusal(v), "jump into the middle of an instruction", f,
+                                          target - 1);
+                        tried = true;
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    EXPECT_TRUE(tried);
+}
+
+TEST(ImageVerifier, RefusesJumpOutsideTheFunction) {
+    auto at = find_op(Opcode::JUMP_IF_FALSE);
+    ASSERT_TRUE(at);
+    std::uint32_t length = at->genome->program->functions[at->instr.function].code_bytes;
+    // Exactly to the end of the function (one past its last instruction), and far beyond.
+    std::uint32_t to_end = length - (at->instr.pc + 3);
+    auto v =
+        patch_code(*at->genome, at->instr.function, at->instr.pc + 1, {lo(to_end), hi(to_end)});
+    EXPECT_REFUSED_AT(refusal(v), "jump target outside the function", at->instr.function,
+                      at->instr.pc);
+    v = patch_code(*at->genome, at->instr.function, at->instr.pc + 1, {0xFF, 0x7F});
+    EXPECT_REFUSED_AT(refusal(v), "jump target outside the function", at->instr.function,
+                      at->instr.pc);
+}
+
+TEST(ImageVerifier, RefusesStackUnderflow) {
+    // Any function's first instruction replaced by ADD (nothing is on the stack yet).
+    const Shipped& g = genome("chain");
+    for (std::uint16_t f = 0; f < g.program->function_count; ++f) {
+        auto v = patch_code(g, f, 0, {op_byte(Opcode::ADD)});
+        EXPECT_REFUSED_AT(refusal(v), "stack underflow", f, 0);
+    }
+    // A conditional jump with nothing to pop: the first instruction of a function that starts
+    // with a 3-byte instruction, replaced by JUMP_IF_FALSE +0.
+    auto at = find(
+        [](const Shipped&, const Instruction& i, const auto&) { return i.pc == 0 && i.size == 3; });
+    ASSERT_TRUE(at);
+    auto v = patch_code(*at->genome, at->instr.function, 0, {op_byte(Opcode::JUMP_IF_FALSE), 0, 0});
+    EXPECT_REFUSED_AT(refusal(v), "stack underflow", at->instr.function, 0);
+    // A SEND without its receiver and fields.
+    const Shipped& limbs = genome("body_limbs");
+    ASSERT_GT(limbs.program->message_count, 0);
+    for (std::uint16_t f = 0; f < limbs.program->function_count; ++f) {
+        std::vector<Instruction> code = decode(limbs, f);
+        if (code[0].size >= 2) {
+            v = patch_code(limbs, f, 0, {op_byte(Opcode::SEND), 0});
+            EXPECT_REFUSED_AT(refusal(v), "stack underflow", f, 0);
+            break;
+        }
+    }
+}
+
+TEST(ImageVerifier, RefusesStackDepthDifferingBetweenPaths) {
+    // A KEEP_IF_x turned into JUMP_IF_x: the jump now arrives with one value fewer than the
+    // path that falls through to the same target.
+    bool tried = false;
+    for (const Shipped& s : shipped()) {
+        for (std::uint16_t f = 0; f < s.program->function_count && !tried; ++f) {
+            std::vector<Instruction> code = decode(s, f);
+            for (std::size_t j = 0; j < code.size() && !tried; ++j) {
+                const Instruction& keep = code[j];
+                if (keep.op != Opcode::KEEP_IF_FALSE && keep.op != Opcode::KEEP_IF_TRUE) {
+                    continue;
+                }
+                Found found{&s, keep, code};
+                std::uint32_t target = keep.pc + 3 + static_cast<std::uint32_t>(jump_offset(found));
+                for (std::size_t k = j + 1; k < code.size(); ++k) {
+                    if (code[k].pc != target) {
+                        continue;
+                    }
+                    Opcode before = code[k - 1].op;
+                    if (before == Opcode::JUMP || before == Opcode::RETURN ||
+                        before == Opcode::RETURN_VALUE) {
+                        break; // nothing falls through to the target
+                    }
+                    Opcode replaced = keep.op == Opcode::KEEP_IF_FALSE ? Opcode::JUMP_IF_FALSE
+                                                                       : Opcode::JUMP_IF_TRUE;
+                    auto v = patch_code(s, f, keep.pc, {op_byte(replaced)});
+                    EXPECT_REFUSED_AT(refusal(v), "stack depth differs between paths", f, target);
+                    tried = true;
+                    break;
+                }
+            }
+        }
+    }
+    EXPECT_TRUE(tried);
+}
+
+TEST(ImageVerifier, RefusesUnknownOpcode) {
+    const Shipped& g = genome("t_shape");
+    for (std::uint8_t byte :
+         {static_cast<std::uint8_t>(isa::opcode_count), std::uint8_t{0xC3}, std::uint8_t{0xFF}}) {
+        auto v = patch_code(g, 3, 0, {byte});
+        EXPECT_REFUSED_AT(refusal(v), "unknown opcode", 3, 0);
+    }
+    // Also mid-function, right after an instruction.
+    std::vector<Instruction> code = decode(g, 4);
+    ASSERT_GE(code.size(), 2u);
+    auto v = patch_code(g, 4, code[1].pc, {static_cast<std::uint8_t>(isa::opcode_count)});
+    EXPECT_REFUSED_AT(refusal(v), "unknown opcode", 4, code[1].pc);
+}
+
+TEST(ImageVerifier, RefusesSlotIndexOutOfRange) {
+    for (Opcode op : {Opcode::LOAD, Opcode::STORE, Opcode::NFIELD}) {
+        auto at = find_op(op);
+        ASSERT_TRUE(at) << isa::info(op).name;
+        std::uint32_t slots = at->genome->program->slot_count;
+        for (std::uint32_t slot : {slots, slots + 1, 0xFFFFu}) {
+            auto v =
+                patch_code(*at->genome, at->instr.function, at->instr.pc + 1, {lo(slot), hi(slot)});
+            EXPECT_REFUSED_AT(refusal(v), "slot index out of range", at->instr.function,
+                              at->instr.pc)
+                << isa::info(op).name << " " << slot;
+        }
+    }
+}
+
+TEST(ImageVerifier, RefusesNeighbourFieldOfAPrivateSlot) {
+    const Shipped& g = genome("body_limbs");
+    int private_slot = -1;
+    for (int s = 0; s < g.program->slot_count && private_slot < 0; ++s) {
+        private_slot = g.program->slots[s].broadcast ? -1 : s;
+    }
+    ASSERT_GE(private_slot, 0);
+    auto at = find([](const Shipped& s, const Instruction& i, const auto&) {
+        return s.name == "body_limbs" && i.op == Opcode::NFIELD;
+    });
+    ASSERT_TRUE(at);
+    auto slot = static_cast<std::uint32_t>(private_slot);
+    auto v = patch_code(g, at->instr.function, at->instr.pc + 1, {lo(slot), hi(slot)});
+    EXPECT_REFUSED_AT(refusal(v), "reads a private slot of a neighbour", at->instr.function,
+                      at->instr.pc);
+}
+
+TEST(ImageVerifier, RefusesStoreIntoACoreSlot) {
+    const Shipped& g = genome("body_limbs");
+    auto at = find([](const Shipped& s, const Instruction& i, const auto&) {
+        return s.name == "body_limbs" && i.op == Opcode::STORE;
+    });
+    ASSERT_TRUE(at);
+    for (int s = 0; s < g.program->slot_count; ++s) {
+        core::SlotKind kind = g.program->slots[s].kind;
+        if (kind == core::SlotKind::State || kind == core::SlotKind::Relay) {
+            continue;
+        }
+        auto slot = static_cast<std::uint32_t>(s);
+        auto v = patch_code(g, at->instr.function, at->instr.pc + 1, {lo(slot), hi(slot)});
+        EXPECT_REFUSED_AT(refusal(v), "stores into a slot the core owns", at->instr.function,
+                          at->instr.pc)
+            << "slot " << s;
+    }
+}
+
+TEST(ImageVerifier, RefusesQueryFunctionNotEarlierThanItsCaller) {
+    auto at = find([](const Shipped&, const Instruction& i, const auto&) {
+        return i.op == Opcode::QUERY && i.function > 0;
+    });
+    ASSERT_TRUE(at);
+    const Shipped& g = *at->genome;
+    std::uint16_t f = at->instr.function;
+    std::size_t operands = code_at(g, f, at->instr.pc) + 1;
+    std::size_t filter = operands + 6;
+    std::size_t value = operands + 8;
+    auto expect = [&](std::vector<std::uint8_t> v, const char* why) {
+        EXPECT_REFUSED_AT(refusal(v), "query function must be an earlier value function", f,
+                          at->instr.pc)
+            << why;
+    };
+    // The filter: the caller itself, a later function, an earlier body function.
+    std::vector<std::uint8_t> v = g.image;
+    put_u16(v, filter, f);
+    expect(v, "filter = the caller");
+    if (f + 1 < g.program->function_count) {
+        v = g.image;
+        put_u16(v, filter, f + 1u);
+        expect(v, "filter = a later function");
+    }
+    v = g.image;
+    put_u16(v, filter, g.program->function_count);
+    expect(v, "filter = past the last function");
+    for (std::uint16_t body = 0; body < f; ++body) {
+        if (g.program->functions[body].kind == core::FunctionKind::Body) {
+            v = g.image;
+            put_u16(v, filter, body);
+            expect(v, "filter = an earlier body function");
+            break;
+        }
+    }
+    // The value function of a min/max query.
+    for (const Shipped& s : shipped()) {
+        for (std::uint16_t q = 0; q < s.program->function_count; ++q) {
+            for (const Instruction& i : decode(s, q)) {
+                std::size_t o = code_at(s, q, i.pc) + 1;
+                if (i.op != Opcode::QUERY ||
+                    s.image[o] < static_cast<std::uint8_t>(isa::QueryKind::Min)) {
+                    continue;
+                }
+                v = s.image;
+                put_u16(v, o + 8, q);
+                EXPECT_REFUSED_AT(refusal(v), "query function must be an earlier value function", q,
+                                  i.pc)
+                    << s.name << " value = the caller";
+                // And a count query given a value function, a min query without one.
+                v = s.image;
+                v[o] = static_cast<std::uint8_t>(isa::QueryKind::Count);
+                EXPECT_REFUSED_AT(refusal(v), "query value function missing or unexpected", q,
+                                  i.pc);
+                v = s.image;
+                put_u16(v, o + 8, isa::no_function);
+                EXPECT_REFUSED_AT(refusal(v), "query value function missing or unexpected", q,
+                                  i.pc);
+                return;
+            }
+        }
+    }
+    ADD_FAILURE() << "no shipped genome has a min/max query";
+}
+
+TEST(ImageVerifier, RefusesBadQueryOperands) {
+    auto at = find_op(Opcode::QUERY);
+    ASSERT_TRUE(at);
+    std::size_t o = code_at(*at->genome, at->instr.function, at->instr.pc) + 1;
+    std::vector<std::uint8_t> v = at->genome->image;
+    v[o] = 6;
+    EXPECT_REFUSED_AT(refusal(v), "unknown query kind", at->instr.function, at->instr.pc);
+    v = at->genome->image;
+    v[o + 1] = core::ProgramLimits::query_depth;
+    EXPECT_REFUSED_AT(refusal(v), "queries nested too deeply", at->instr.function, at->instr.pc);
+}
+
+TEST(ImageVerifier, RefusesOperandIndicesOutOfRange) {
+    struct Case {
+        Opcode op;
+        std::function<std::uint32_t(const Program&)> bad;
+        const char* reason;
+    };
+    const std::vector<Case> cases = {
+        {Opcode::PARAM, [](const Program& p) { return p.param_count; },
+         "parameter index out of range"},
+        {Opcode::LOCAL_GET, [](const Program& p) { return p.locals; }, "local index out of range"},
+        {Opcode::LOCAL_SET, [](const Program& p) { return p.locals; }, "local index out of range"},
+        {Opcode::CURRENT, [](const Program&) { return core::ProgramLimits::query_depth; },
+         "query depth out of range"},
+        {Opcode::FIELD, [](const Program&) { return core::ProgramLimits::fields; },
+         "message field index out of range"},
+        {Opcode::LINKED, [](const Program& p) { return 2u * p.port_count; },
+         "port index out of range"},
+        {Opcode::PORT_OPEN, [](const Program& p) { return 2u * p.port_count; },
+         "port end out of range"},
+        {Opcode::PORT_CLOSE, [](const Program& p) { return 2u * p.port_count; },
+         "port end out of range"},
+        {Opcode::SOURCE_BECOME, [](const Program& p) { return p.gradient_count; },
+         "gradient index out of range"},
+        {Opcode::SOURCE_STOP, [](const Program& p) { return p.gradient_count; },
+         "gradient index out of range"},
+        {Opcode::HANDOVER, [](const Program& p) { return p.gradient_count; },
+         "gradient index out of range"},
+        {Opcode::SEND, [](const Program& p) { return p.message_count; },
+         "message index out of range"},
+        {Opcode::MOVE, [](const Program&) { return 5u; }, "unknown motion"},
+    };
+    for (const Case& c : cases) {
+        auto at = find_op(c.op);
+        ASSERT_TRUE(at) << isa::info(c.op).name;
+        std::uint32_t bad = c.bad(*at->genome->program);
+        ASSERT_LT(bad, 256u);
+        auto v = patch_code(*at->genome, at->instr.function, at->instr.pc + 1, {lo(bad)});
+        EXPECT_REFUSED_AT(refusal(v), c.reason, at->instr.function, at->instr.pc)
+            << isa::info(c.op).name;
+    }
+    // LINKED on "any end of port P" with P past the last port.
+    auto linked = find_op(Opcode::LINKED);
+    ASSERT_TRUE(linked);
+    std::uint32_t bad = isa::link_any_end_of | linked->genome->program->port_count;
+    auto v = patch_code(*linked->genome, linked->instr.function, linked->instr.pc + 1, {lo(bad)});
+    EXPECT_REFUSED_AT(refusal(v), "port index out of range", linked->instr.function,
+                      linked->instr.pc);
+}
+
+TEST(ImageVerifier, RefusesReturnsOfTheWrongKindOrMissing) {
+    const Shipped& g = genome("chain");
+    int left_on_stack = 0;
+    for (std::uint16_t f = 0; f < g.program->function_count; ++f) {
+        std::vector<Instruction> code = decode(g, f);
+        const Instruction& last = code.back();
+        bool value = g.program->functions[f].kind == core::FunctionKind::Value;
+        ASSERT_EQ(last.op, value ? Opcode::RETURN_VALUE : Opcode::RETURN);
+        auto v =
+            patch_code(g, f, last.pc, {op_byte(value ? Opcode::RETURN : Opcode::RETURN_VALUE)});
+        EXPECT_REFUSED_AT(refusal(v), value ? "return of the wrong kind" : "stack underflow", f,
+                          last.pc);
+        if (!value) {
+            // SENDER instead of the final RETURN: runs off the end.
+            v = patch_code(g, f, last.pc, {op_byte(Opcode::SENDER)});
+            EXPECT_REFUSED_AT(refusal(v), "function does not end with a return", f,
+                              g.program->functions[f].code_bytes);
+        } else {
+            // Extra values on the stack at the return: `LOAD/PARAM/PUSH x; RETURN_VALUE`
+            // with the first instruction's bytes all PHASE (each pushes one value).
+            if (code.size() == 2) {
+                v = g.image;
+                for (std::uint32_t b = 0; b < code[0].size; ++b) {
+                    v.at(code_at(g, f, b)) = op_byte(Opcode::PHASE);
+                }
+                EXPECT_REFUSED_AT(refusal(v), "values left on the stack at return", f, last.pc);
+                ++left_on_stack;
+            }
+        }
+    }
+}
+
+TEST(ImageVerifier, RefusesBadHeaders) {
+    const Shipped& g = genome("branched");
+    std::vector<std::uint8_t> v = g.image;
+    v[0] = 'X';
+    EXPECT_EQ(refusal(v, false).reason, "not a devo image (bad magic)");
+    v = g.image;
+    put_u16(v, 4, 2);
+    EXPECT_EQ(refusal(v, false).reason, "unsupported image format version");
+    v = g.image;
+    put_u32(v, 8, static_cast<std::uint32_t>(v.size() + 1));
+    EXPECT_EQ(refusal(v, false).reason, "image size does not match its header");
+    v = g.image;
+    v[16] ^= 1;
+    EXPECT_EQ(refusal(v, false).reason, "image checksum mismatch (corrupted in transit?)");
+    v = g.image;
+    v.back() ^= 0x40;
+    EXPECT_EQ(refusal(v, false).reason, "image checksum mismatch (corrupted in transit?)");
+    for (std::size_t length : {0, 3, 4, 19}) {
+        v.assign(g.image.begin(), g.image.begin() + static_cast<std::ptrdiff_t>(length));
+        Refusal r = refusal(v, false);
+        EXPECT_EQ(r.reason, "image truncated") << length;
+        EXPECT_EQ(r.offset, 0u);
+    }
+    v.assign(g.image.begin(), g.image.end() - 1);
+    EXPECT_EQ(refusal(v, false).reason, "image size does not match its header");
+    EXPECT_EQ(refusal(v).reason, "line table truncated");
+    v = g.image;
+    v.push_back(0);
+    EXPECT_EQ(refusal(v).reason, "trailing bytes after the line table");
+    // A name longer than the image.
+    v.assign(g.image.begin(), g.image.begin() + 22);
+    v[20] = 200;
+    EXPECT_EQ(refusal(v).reason, "image truncated");
+}
+
+TEST(ImageVerifier, RefusesBadTables) {
+    const Shipped& g = genome("body_limbs");
+    const Layout& l = g.layout;
+    const Program& p = *g.program;
+    auto with = [&](std::size_t at, std::initializer_list<std::uint8_t> bytes) {
+        std::vector<std::uint8_t> v = g.image;
+        for (std::uint8_t b : bytes) {
+            v.at(at++) = b;
+        }
+        return refusal(v).reason;
+    };
+    EXPECT_EQ(with(l.params, {core::ProgramLimits::params + 1}),
+              "too many parameters for this target");
+    EXPECT_EQ(with(l.slots, {core::ProgramLimits::slots + 1}), "too many slots for this target");
+    // Parameter 0's default one past its high end.
+    std::uint32_t past = static_cast<std::uint32_t>(p.params[0].high) + 1;
+    EXPECT_EQ(with(l.params + 2, {lo(past), hi(past), lo(past >> 16), hi(past >> 16)}),
+              "parameter default outside its range");
+    // Slot 0: an unknown kind, low above high, an initial value outside the range, too wide.
+    EXPECT_EQ(with(l.slots + 1, {9}), "bad slot");
+    EXPECT_EQ(with(l.slots + 1 + 2, {0xFF, 0xFF, 0xFF, 0x7F}), "bad slot");
+    const std::size_t slot1 = l.slots + 1 + 17;
+    if (p.slots[1].kind == core::SlotKind::State) {
+        std::uint32_t above = static_cast<std::uint32_t>(p.slots[1].high) + 1;
+        EXPECT_EQ(with(slot1 + 10, {lo(above), hi(above), lo(above >> 16), hi(above >> 16)}),
+                  "slot initial value outside its range");
+    }
+    EXPECT_EQ(with(slot1 + 16, {33}), "slot wider than 32 bits");
+    // A broadcast slot one bit too narrow, one bit past the record.
+    int broadcast = -1;
+    for (int s = 0; s < p.slot_count && broadcast < 0; ++s) {
+        broadcast = p.slots[s].broadcast && p.slots[s].bit_width > 1 ? s : -1;
+    }
+    ASSERT_GE(broadcast, 0);
+    const std::size_t bslot = l.slots + 1 + 17u * static_cast<std::size_t>(broadcast);
+    EXPECT_EQ(with(bslot + 16, {static_cast<std::uint8_t>(p.slots[broadcast].bit_width - 1)}),
+              "broadcast slot too narrow for its range");
+    std::uint32_t off = p.broadcast_bits - p.slots[broadcast].bit_width + 1u;
+    EXPECT_EQ(with(bslot + 14, {lo(off), hi(off)}), "broadcast slot outside the record");
+    EXPECT_EQ(with(l.broadcast_bits, {0x01, 0x02}), "broadcast record too large for this target");
+    // Messages, handlers, rules, functions.
+    ASSERT_GT(p.message_count, 0);
+    EXPECT_EQ(with(l.messages, {core::ProgramLimits::messages + 1}),
+              "too many messages for this target");
+    EXPECT_EQ(with(l.messages + 1, {core::ProgramLimits::fields + 1}),
+              "too many message fields for this target");
+    ASSERT_GT(p.handler_count, 0);
+    EXPECT_EQ(with(l.handlers + 1, {p.message_count}), "handler for an unknown message");
+    EXPECT_EQ(with(l.handlers + 2, {p.phase_count}), "handler in an unknown phase");
+    ASSERT_GT(p.rule_count, 0);
+    EXPECT_EQ(with(l.rules + 3, {p.phase_count}), "rule in an unknown phase");
+    EXPECT_EQ(with(l.rules + 1, {lo(p.function_count), hi(p.function_count)}),
+              "function index out of range");
+    EXPECT_EQ(with(l.rules + 1, {0xFF, 0xFF}), "required function missing");
+    // A rule calling a value function; a class condition calling a body function.
+    std::uint16_t value_fn = 0, body_fn = 0;
+    while (p.functions[value_fn].kind != core::FunctionKind::Value) {
+        ++value_fn;
+    }
+    while (p.functions[body_fn].kind != core::FunctionKind::Body) {
+        ++body_fn;
+    }
+    EXPECT_EQ(with(l.rules + 1, {lo(value_fn), hi(value_fn)}), "function of the wrong kind");
+    EXPECT_EQ(with(l.classes + 1, {lo(body_fn), hi(body_fn)}), "function of the wrong kind");
+    EXPECT_EQ(with(l.phases, {core::ProgramLimits::phases + 1}),
+              "too many phases or roles for this target");
+    EXPECT_EQ(with(l.locals, {core::ProgramLimits::locals + 1}), "too many locals for this target");
+    EXPECT_EQ(with(l.functions, {lo(core::ProgramLimits::functions + 1),
+                                 hi(core::ProgramLimits::functions + 1)}),
+              "too many functions for this target");
+    EXPECT_EQ(with(l.functions + 2 + 8, {2}), "bad function kind");
+    // Function 0's code one byte longer than the code section holds after it.
+    std::uint32_t longer = p.code_bytes - p.functions[0].code_offset + 1;
+    EXPECT_EQ(
+        with(l.functions + 2 + 4, {lo(longer), hi(longer), lo(longer >> 16), hi(longer >> 16)}),
+        "function code outside the code section");
+    EXPECT_EQ(with(l.functions + 2 + 4, {0, 0, 0, 0}), "function code outside the code section");
+    // Spring parameter and gradient/relay/port cross references.
+    EXPECT_EQ(with(l.classes + 1 + 3, {1, p.param_count, 0, 0, 0}),
+              "spring parameter index out of range");
+    ASSERT_GT(p.gradient_count, 0);
+    EXPECT_EQ(with(l.gradients + 1, {p.slot_count}), "slot index out of range");
+    EXPECT_EQ(with(l.gradients + 1, {p.gradients[0].source_slot}), "bad gradient");
+    EXPECT_EQ(with(l.gradients + 1 + 10, {0, 0, 0, 0}), "bad gradient"); // limit 0
+    ASSERT_GT(p.relay_count, 0);
+    EXPECT_EQ(with(l.relays + 1, {p.gradients[0].value_slot}), "bad relay");
+    const Shipped& chain = genome("chain");
+    std::vector<std::uint8_t> v = chain.image;
+    v.at(chain.layout.ports + 1) = 0; // capacity 0
+    EXPECT_EQ(refusal(v).reason, "bad port");
+    v = chain.image;
+    v.at(chain.layout.ports + 1 + 1) = chain.program->gradients[0].value_slot; // not a port end
+    EXPECT_EQ(refusal(v).reason, "bad port");
+}
+
+} // namespace
