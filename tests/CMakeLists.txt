@@ -12,7 +12,7 @@ target_compile_options(front_end_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(front_end_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(front_end_tests DISCOVERY_TIMEOUT 30)
 
-add_executable(core_tests core/phenotype_test.cpp core/core_test.cpp core/disasm_golden_test.cpp)
+add_executable(core_tests core/phenotype_test.cpp core/core_test.cpp core/disasm_golden_test.cpp core/bounds_test.cpp)
 target_link_libraries(core_tests PRIVATE devo_front devo_core GTest::gtest_main)
 target_compile_options(core_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(core_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -53,3 +53,28 @@ set_tests_properties(cli.no_subcommand cli.unknown_subcommand cli.check_without_
                      PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(cli.check_missing_file PROPERTIES
                      FAIL_REGULAR_EXPRESSION "Segmentation|terminate|Aborted")
+
+# Image robustness (issue 3): every shipped genome's image, mutated (bit flips, truncations,
+# splices, random corruptions), is refused with a reason or runs within its bounds; hand-made
+# corruptions are refused with the precise reason.
+add_executable(image_tests core/image_mutation_test.cpp)
+target_link_libraries(image_tests PRIVATE devo_front devo_core GTest::gtest_main)
+target_compile_options(image_tests PRIVATE ${DEVO_WARNINGS})
+target_compile_definitions(image_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(image_tests DISCOVERY_TIMEOUT 30)
+
+# The image fuzz target (load + verify + run), and its corpus as a test in every other build.
+add_library(devo_fuzz_image OBJECT fuzz/fuzz_image.cpp)
+target_link_libraries(devo_fuzz_image PUBLIC devo_core)
+target_compile_options(devo_fuzz_image PRIVATE ${DEVO_WARNINGS})
+
+if(DEVO_FUZZ)
+  add_executable(fuzz_image $<TARGET_OBJECTS:devo_fuzz_image>)
+  target_link_libraries(fuzz_image PRIVATE devo_core -fsanitize=fuzzer)
+else()
+  add_executable(fuzz_corpus_image fuzz/run_corpus.cpp $<TARGET_OBJECTS:devo_fuzz_image>)
+  target_link_libraries(fuzz_corpus_image PRIVATE devo_core)
+  target_compile_options(fuzz_corpus_image PRIVATE ${DEVO_WARNINGS})
+  add_test(NAME fuzz_corpus.image
+           COMMAND fuzz_corpus_image ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/image)
+endif()

@@ -1,4 +1,5 @@
 // The devo command line: one subcommand per job (check now; build, sim and test to come).
+#include "compiler/bounds.h"
 #include "compiler/bytecode.h"
 #include "compiler/front_end.h"
 #include "compiler/lower.h"
@@ -50,6 +51,8 @@ struct BuildOptions {
     std::string file;
     std::string output;
     std::string emit;
+    std::string profile = "host";
+    bool stats = false;
 };
 
 // Loads an image file; a missing, unreadable or refused image is a one-line reason.
@@ -99,6 +102,21 @@ int run_build(const BuildOptions& options) {
                                error.reason, error.function, error.offset)
                        .c_str(),
                    stderr);
+        return exit_genome_errors;
+    }
+    const devo::TargetProfile& profile = *devo::find_profile(options.profile);
+    devo::StaticBounds bounds = devo::compute_bounds(*program, profile);
+    if (options.stats) {
+        std::fputs(devo::describe_bounds(bounds, profile).c_str(), stdout);
+    }
+    std::vector<std::string> over = devo::over_limits(bounds, profile);
+    for (const std::string& reason : over) {
+        std::fputs(fmt::format("{}: error: does not fit profile {}: {}\n", options.file,
+                               profile.name, reason)
+                       .c_str(),
+                   stderr);
+    }
+    if (!over.empty()) {
         return exit_genome_errors;
     }
     if (options.emit == "asm") {
@@ -166,6 +184,9 @@ int main(int argc, char** argv) {
     build_command->add_option("-o,--output", build.output, "Image file (default: FILE.dvb)");
     build_command->add_option("--emit", build.emit, "Print a stage instead of writing an image")
         ->check(CLI::IsMember({"ast", "ir", "asm"}));
+    build_command->add_flag("--stats", build.stats, "Print the genome's static bounds");
+    build_command->add_option("--profile", build.profile, "Target whose limits the genome must fit")
+        ->check(CLI::IsMember(devo::profile_names()));
 
     std::string image_path;
     CLI::App* disasm_command =

@@ -1,0 +1,157 @@
+// Static bounds of a compiled genome, computed from its verified image.
+#include "compiler/bounds.h"
+
+#include "runtime/core/agent.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <functional>
+
+namespace devo {
+
+namespace {
+
+const TargetProfile profiles[] = {
+    {"host", 64, 64, 100'000'000, core::ProgramLimits::stack, 4 * core::ProgramLimits::slots,
+     core::ProgramLimits::broadcast_bytes, 64, 1 << 20},
+    // 96 MHz Cortex-M3 without FPU; a step every 100 ms at ~60 cycles per VM instruction; the
+    // station relays every robot's record at 115200 baud, so records and messages stay small.
+    {"psiswarm", 12, 16, 150'000, core::ProgramLimits::stack, 256, 24, 28, 6144},
+};
+
+// Worst-case instructions of one call of `f`: every instruction of the function (jumps only go
+// forward, so no path runs one twice) plus, per query, its sub-functions once per neighbour.
+std::uint64_t function_steps(const core::Program& p, std::uint16_t f, int neighbours, int& nesting,
+                             int depth = 0) {
+    nesting = std::max(nesting, depth);
+    const core::FunctionInfo& info = p.functions[f];
+    const std::uint8_t* code = p.code + info.code_offset;
+    std::uint64_t steps = 0;
+    for (std::uint32_t pc = 0; pc < info.code_bytes;) {
+        auto op = static_cast<isa::Opcode>(code[pc]);
+        ++steps;
+        if (op == isa::Opcode::QUERY) {
+            const std::uint8_t* a = code + pc + 1;
+            for (int offset : {6, 8}) {
+                auto sub = static_cast<std::uint16_t>(a[offset] | a[offset + 1] << 8);
+                if (sub != isa::no_function) {
+                    steps += static_cast<std::uint64_t>(neighbours) *
+                             function_steps(p, sub, neighbours, nesting, depth + 1);
+                }
+            }
+        }
+        pc += 1 + static_cast<std::uint32_t>(isa::operand_bytes(isa::info(op).format));
+    }
+    return steps;
+}
+
+} // namespace
+
+const TargetProfile* find_profile(const std::string& name) {
+    for (const TargetProfile& p : profiles) {
+        if (p.name == name) {
+            return &p;
+        }
+    }
+    return nullptr;
+}
+
+std::vector<std::string> profile_names() {
+    std::vector<std::string> out;
+    for (const TargetProfile& p : profiles) {
+        out.push_back(p.name);
+    }
+    return out;
+}
+
+StaticBounds compute_bounds(const core::Program& p, const TargetProfile& profile) {
+    StaticBounds b{};
+    int nesting = 0;
+    auto steps = [&](std::uint16_t f) -> std::uint64_t {
+        return f == isa::no_function ? 0 : function_steps(p, f, profile.neighbours, nesting);
+    };
+    std::uint64_t total = 0;
+    for (int c = 0; c < p.class_count; ++c) { // sense: every class tried for every neighbour
+        total += static_cast<std::uint64_t>(profile.neighbours) * steps(p.classes[c].condition);
+    }
+    for (int g = 0; g < p.gradient_count; ++g) { // fields
+        total +=
+            static_cast<std::uint64_t>(profile.neighbours) * (1 + steps(p.gradients[g].filter));
+    }
+    std::uint64_t enter = 0;
+    for (int i = 0; i < p.phase_count; ++i) {
+        enter = std::max(enter, steps(p.enter_phase[i]));
+    }
+    std::uint64_t handler = 0;
+    for (int h = 0; h < p.handler_count; ++h) {
+        handler = std::max(handler, steps(p.handlers[h].function));
+    }
+    total += enter + static_cast<std::uint64_t>(profile.inbox) * handler;
+    for (int r = 0; r < p.rule_count; ++r) {
+        total += steps(p.rules[r].function);
+    }
+    b.instructions_per_step = total;
+    for (int f = 0; f < p.function_count; ++f) {
+        b.stack = std::max<int>(b.stack, p.functions[f].max_stack);
+    }
+    b.query_nesting = nesting;
+    b.state_bytes = 4 * p.slot_count;
+    b.broadcast_bytes = p.broadcast_bytes();
+    int fields = 0;
+    for (int m = 0; m < p.message_count; ++m) {
+        fields = std::max<int>(fields, p.messages[m].field_count);
+    }
+    b.message_bytes = p.message_count == 0 ? 0 : 4 + 4 * fields; // ids, kind, code, fields
+    b.image_bytes = static_cast<int>(p.image_bytes);
+    return b;
+}
+
+namespace {
+
+struct Row {
+    const char* what;
+    std::uint64_t value;
+    std::uint64_t limit;
+};
+
+std::vector<Row> rows(const StaticBounds& b, const TargetProfile& t) {
+    return {
+        {"instructions per step", b.instructions_per_step, t.instructions_per_step},
+        {"stack entries", static_cast<std::uint64_t>(b.stack), static_cast<std::uint64_t>(t.stack)},
+        {"state bytes", static_cast<std::uint64_t>(b.state_bytes),
+         static_cast<std::uint64_t>(t.state_bytes)},
+        {"broadcast bytes", static_cast<std::uint64_t>(b.broadcast_bytes),
+         static_cast<std::uint64_t>(t.broadcast_bytes)},
+        {"message bytes", static_cast<std::uint64_t>(b.message_bytes),
+         static_cast<std::uint64_t>(t.message_bytes)},
+        {"image bytes", static_cast<std::uint64_t>(b.image_bytes),
+         static_cast<std::uint64_t>(t.image_bytes)}};
+}
+
+} // namespace
+
+std::string describe_bounds(const StaticBounds& b, const TargetProfile& t) {
+    std::string out =
+        fmt::format("static bounds for profile {} ({} neighbours, {} messages per step):\n", t.name,
+                    t.neighbours, t.inbox);
+    for (const Row& r : rows(b, t)) {
+        out += fmt::format("  {:<22} {:>10}   limit {:>10}{}\n", r.what, r.value, r.limit,
+                           r.value > r.limit ? "   OVER" : "");
+    }
+    out += fmt::format("  {:<22} {:>10}\n", "query nesting", b.query_nesting);
+    return out;
+}
+
+std::vector<std::string> over_limits(const StaticBounds& b, const TargetProfile& t) {
+    std::vector<std::string> out;
+    for (const Row& r : rows(b, t)) {
+        if (r.value > r.limit) {
+            out.push_back(fmt::format("{} {} exceed the {} limit {} by {}", r.what, r.value, t.name,
+                                      r.limit, r.value - r.limit));
+        }
+    }
+    return out;
+}
+
+} // namespace devo
