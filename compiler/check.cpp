@@ -517,6 +517,7 @@ void Checker::check_params() {
         }
         if (type.is(TypeKind::Real)) {
             auto value = constant_real(p.value, "a real parameter's default");
+            p.value->type = Type::of(TypeKind::Real);
             if (value && (*value < range.low || *value > range.high)) {
                 d_.error(p.value->location, "out-of-range",
                          "default {:.3f} of '{}' is outside its range {:.3f}..{:.3f}",

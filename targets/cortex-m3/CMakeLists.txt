@@ -153,3 +153,14 @@ devo_m3_firmware(size_probe lpc1768.ld size_probe.cpp)
 devo_m3_firmware(qemu_probe lm3s6965.ld qemu_probe.cpp)
 target_compile_definitions(qemu_probe PRIVATE DEVO_M3_PAINT_STACK
                            DEVO_PROBE_STEPS=${DEVO_PROBE_STEPS})
+
+# What run_qemu.sh needs to build the same scene on the host and run QEMU.
+string(REPLACE ";" " " DEVO_M3_CAPACITIES_WORDS "${DEVO_M3_CAPACITIES}")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/probe_config.sh"
+"# Written by targets/cortex-m3/CMakeLists.txt at configure time.
+DEVO_ROOT='${DEVO_ROOT}'
+DEVO_M3_CAPACITIES='${DEVO_M3_CAPACITIES_WORDS}'
+DEVO_PROBE_STEPS='${DEVO_PROBE_STEPS}'
+DEVO_GENOME_SOURCE='${DEVO_GENOME_SOURCE}'
+DEVO_GENOME_NAME='${DEVO_GENOME_NAME}'
+")

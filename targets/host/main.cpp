@@ -1,4 +1,5 @@
 // The devo command line: one subcommand per job (check now; build, sim and test to come).
+#include "compiler/ast_dump.h"
 #include "compiler/bounds.h"
 #include "compiler/bytecode.h"
 #include "compiler/front_end.h"
@@ -86,6 +87,10 @@ int run_build(const BuildOptions& options) {
     if (!result.ok()) {
         return exit_genome_errors;
     }
+    if (options.emit == "ast") {
+        std::fputs(devo::dump_ast(*result.genome).c_str(), stdout);
+        return 0;
+    }
     devo::ir::Module module =
         devo::lower_genome(*result.genome, result.checked, result.source->text());
     if (options.emit == "ir") {
@@ -122,10 +127,6 @@ int run_build(const BuildOptions& options) {
     if (options.emit == "asm") {
         std::fputs(devo::disassemble(*program).c_str(), stdout);
         return 0;
-    }
-    if (options.emit == "ast") {
-        std::fputs("devo: --emit=ast is not available yet\n", stderr);
-        return exit_usage;
     }
     std::string output = options.output;
     if (output.empty()) {
