@@ -196,6 +196,7 @@ int main(int argc, char** argv) {
     CLI::App* verify_command = app.add_subcommand(
         "verify", "Run the bytecode verifier on an image; say why it is refused");
     verify_command->add_option("image", image_path, "Image file (.dvb)")->required();
+    CLI::App* isa_command = app.add_subcommand("isa", "Print the instruction set table");
 
     try {
         app.parse(argc, argv);
@@ -216,6 +217,23 @@ int main(int argc, char** argv) {
     }
     if (build_command->parsed()) {
         return run_build(build);
+    }
+    if (isa_command->parsed()) {
+        std::fputs(fmt::format("{:<4} {:<14} {:<7} {:>4} {:>6}  {}\n", "byte", "opcode", "format",
+                               "pops", "pushes", "meaning")
+                       .c_str(),
+                   stdout);
+        static const char* formats[] = {"-", "u8", "i8", "u16", "i16", "i32", "u8 u32", "query"};
+        for (int op = 0; op < devo::isa::opcode_count; ++op) {
+            const auto& info = devo::isa::opcode_table[op];
+            std::string pops = info.pops < 0 ? "n" : std::to_string(info.pops);
+            std::fputs(fmt::format("{:<4} {:<14} {:<7} {:>4} {:>6}  {}\n", op, info.name,
+                                   formats[static_cast<int>(info.format)], pops, info.pushes,
+                                   info.meaning)
+                           .c_str(),
+                       stdout);
+        }
+        return 0;
     }
     if (disasm_command->parsed() || verify_command->parsed()) {
         return run_image_command(image_path, disasm_command->parsed());
