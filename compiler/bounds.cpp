@@ -98,11 +98,23 @@ StaticBounds compute_bounds(const core::Program& p, const TargetProfile& profile
     b.query_nesting = nesting;
     b.state_bytes = 4 * p.slot_count;
     b.broadcast_bytes = p.broadcast_bytes();
-    int fields = 0;
+    // On the wire a message is sender and receiver ids (2 + 2 bytes), kind and code (1 byte),
+    // and its fields packed to their ranges.
     for (int m = 0; m < p.message_count; ++m) {
-        fields = std::max<int>(fields, p.messages[m].field_count);
+        int bits = 0;
+        for (int f = 0; f < p.messages[m].field_count; ++f) {
+            auto values =
+                static_cast<std::uint64_t>(static_cast<std::int64_t>(p.messages[m].high[f]) -
+                                           p.messages[m].low[f]) +
+                1;
+            int field_bits = 0;
+            while ((std::uint64_t{1} << field_bits) < values && field_bits < 32) {
+                ++field_bits;
+            }
+            bits += field_bits;
+        }
+        b.message_bytes = std::max(b.message_bytes, 5 + (bits + 7) / 8);
     }
-    b.message_bytes = p.message_count == 0 ? 0 : 4 + 4 * fields; // ids, kind, code, fields
     b.image_bytes = static_cast<int>(p.image_bytes);
     return b;
 }

@@ -58,12 +58,12 @@ endif()
 set(DEVO_M3_CXX_FLAGS
     -std=c++20 ${DEVO_M3_ARCH_FLAGS} -Os
     -ffreestanding -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit
-    -ffunction-sections -fdata-sections
+    -nostdlib -ffunction-sections -fdata-sections
     -nostdinc -nostdinc++ -isystem ${DEVO_M3_GCC_INCLUDE} -I${DEVO_M3_INCLUDE_ROOT}
     ${DEVO_M3_CAPACITIES})
 set(DEVO_M3_C_FLAGS
-    -std=gnu11 ${DEVO_M3_ARCH_FLAGS} -Os -ffreestanding -ffunction-sections -fdata-sections
-    -nostdinc -isystem ${DEVO_M3_GCC_INCLUDE})
+    -std=gnu11 ${DEVO_M3_ARCH_FLAGS} -Os -ffreestanding -nostdlib -ffunction-sections
+    -fdata-sections -nostdinc -isystem ${DEVO_M3_GCC_INCLUDE} -Wall -Wextra)
 
 # CMake's own flags (CMAKE_CXX_FLAGS, build types) are not used: the lists above are all.
 set(CMAKE_CXX_FLAGS "")

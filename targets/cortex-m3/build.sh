@@ -57,6 +57,8 @@ cmake -S "$here" -B "$build" "${generator[@]}" \
     -DDEVO_HOST_TOOL="$(cd "$(dirname "$host_tool")" && pwd)/$(basename "$host_tool")" \
     -DDEVO_GENOME="$(cd "$(dirname "$genome")" && pwd)/$(basename "$genome")" \
     > "$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; fail "configure failed"; }
+# Always relink the probes and rerun the header check, so the log shows their output.
+rm -f "$build/size_probe.elf" "$build/qemu_probe.elf" "$build/header_check/header_check.ok"
 cmake --build "$build" > "$build/build.log" 2>&1 || { cat "$build/build.log" >&2; fail "build failed"; }
 if grep -q "warning:" "$build/build.log"; then
     grep "warning:" "$build/build.log" | sort -u >&2
@@ -66,13 +68,7 @@ fi
 [ -f "$build/header_check/header_check.ok" ] || fail "the negative header check did not run"
 refused=$(grep -c "refused (good)" "$build/build.log" || true)
 allowed=$(grep -c "compiles (allowed)" "$build/build.log" || true)
-if [ "$refused" -eq 0 ]; then # up to date from an earlier run: run it again, visibly
-    cmake -DFLAGS_FILE="$build/freestanding_flags.cmake" -DWORK_DIR="$build/header_check" \
-        -P "$here/check_headers.cmake" > "$build/header_check.log" 2>&1 ||
-        { cat "$build/header_check.log" >&2; fail "header check failed"; }
-    refused=$(grep -c "refused (good)" "$build/header_check.log")
-    allowed=$(grep -c "compiles (allowed)" "$build/header_check.log")
-fi
+[ "$refused" -gt 0 ] && [ "$allowed" -gt 0 ] || fail "the negative header check printed nothing"
 echo "cortex-m3: header check: $refused host headers refused, $allowed freestanding headers compile"
 
 # ---------------------------------------------------------------- sizes
@@ -93,7 +89,8 @@ ram=$((data + bss))
 echo "cortex-m3: arm-none-eabi-size $(basename "$elf"):"
 arm-none-eabi-size "$elf" | sed 's/^/    /'
 echo "cortex-m3: sections: text $text (+ exidx $exidx, init_array $init), data $data, bss $bss, stack $stack (reserved)"
-grep -A3 "^Memory region" "$build/build.log" | head -3 | sed 's/^/    /'
+echo "cortex-m3: ld --print-memory-usage (RAM includes the stack):"
+awk '/^Memory region/ { n = 3 } n > 0 { print "    " $0; n-- }' "$build/build.log" | head -3
 
 # Per component, from the linker map (input sections kept after --gc-sections).
 echo "cortex-m3: flash / ram by component:"

@@ -47,7 +47,8 @@ int32_t scene_value(int k, const devo::core::SlotInfo& s, uint32_t n) {
     default: {
         uint32_t span = static_cast<uint32_t>(s.high) - static_cast<uint32_t>(s.low) + 1u;
         uint32_t walk = n / 4 + static_cast<uint32_t>(k);
-        return static_cast<int32_t>(static_cast<uint32_t>(s.low) + (span == 0 ? walk : walk % span));
+        return static_cast<int32_t>(static_cast<uint32_t>(s.low) +
+                                    (span == 0 ? walk : walk % span));
     }
     }
 }
@@ -66,7 +67,8 @@ void build_scene(uint32_t n) {
         }
         for (uint16_t s = 0; s < program.slot_count; ++s) {
             if (program.slots[s].broadcast) {
-                devo::core::write_record(program, nb.record, s, scene_value(k, program.slots[s], n));
+                devo::core::write_record(program, nb.record, s,
+                                         scene_value(k, program.slots[s], n));
             }
         }
     }
@@ -105,7 +107,8 @@ void deliver_replies() {
 } // namespace
 
 const char* setup() {
-    devo::core::VerifyError error = devo::core::load_program(genome_image, genome_image_size, program);
+    devo::core::VerifyError error =
+        devo::core::load_program(genome_image, genome_image_size, program);
     if (!error.ok()) {
         return error.reason;
     }

@@ -11,6 +11,10 @@
 // verifier names the precise reason, function and offset.
 #include "tests/core/static_world.h"
 
+#include <gtest/gtest.h>
+
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -133,7 +137,7 @@ const std::vector<Shipped>& shipped() {
         std::sort(paths.begin(), paths.end());
         std::vector<Shipped> out;
         for (const auto& path : paths) {
-            testing::CompiledGenome g = testing::compile_file(path.string());
+            devo::testing::CompiledGenome g = devo::testing::compile_file(path.string());
             Shipped s{path.stem().string(), g.image, std::make_unique<Program>(), {}};
             VerifyError error = load(s.image, *s.program);
             if (!error.ok()) {
@@ -154,6 +158,101 @@ const Shipped& genome(const std::string& name) {
         }
     }
     throw std::runtime_error("no shipped genome " + name);
+}
+
+const char* slot_kind_name(core::SlotKind kind) {
+    switch (kind) {
+    case core::SlotKind::State:
+        return "state";
+    case core::SlotKind::Relay:
+        return "relay";
+    case core::SlotKind::GradientValue:
+        return "gradient value";
+    case core::SlotKind::SourceFlag:
+        return "source flag";
+    case core::SlotKind::PortEnd:
+        return "port end";
+    }
+    return "?";
+}
+
+// Which field of `s`'s image byte `at` belongs to, e.g. "slot low (gradient value)"; the
+// index of the entry goes to `index`.
+std::string describe_offset(const Shipped& s, std::size_t at, int& index) {
+    const Layout& l = s.layout;
+    const Program& p = *s.program;
+    index = -1;
+    struct Table {
+        std::size_t start;
+        std::size_t entry;
+        int count;
+        const char* name;
+        std::vector<std::pair<std::size_t, const char*>> fields;
+    };
+    const std::vector<Table> tables = {
+        {l.params + 1, 13, p.param_count, "param", {{0, "kind"}, {1, "value"}, {5, "low"}, {9, "high"}}},
+        {l.slots + 1, 17, p.slot_count, "slot",
+         {{0, "kind"}, {1, "broadcast"}, {2, "low"}, {6, "high"}, {10, "init"}, {14, "bit_offset"},
+          {16, "bit_width"}}},
+        {l.ports + 1, 3, p.port_count, "port", {{0, "capacity"}, {1, "in_slot"}, {2, "out_slot"}}},
+        {l.classes + 1, 13, p.class_count, "class",
+         {{0, "condition"}, {2, "flags"}, {3, "k_is_param"}, {4, "k"}, {8, "L_is_param"}, {9, "L"}}},
+        {l.gradients + 1, 14, p.gradient_count, "gradient",
+         {{0, "value_slot"}, {1, "source_slot"}, {2, "over_link"}, {3, "port"}, {4, "classes"},
+          {8, "filter"}, {10, "limit"}}},
+        {l.relays + 1, 6, p.relay_count, "relay", {{0, "slot"}, {1, "classes"}, {5, "by_max"}}},
+        {l.functions + 2, 9, p.function_count, "function",
+         {{0, "code_offset"}, {4, "code_bytes"}, {8, "kind"}}},
+    };
+    for (const Table& t : tables) {
+        if (at >= t.start && at < t.start + t.entry * static_cast<std::size_t>(t.count)) {
+            index = static_cast<int>((at - t.start) / t.entry);
+            std::size_t in = (at - t.start) % t.entry;
+            const char* field = "?";
+            for (const auto& [offset, name] : t.fields) {
+                field = in >= offset ? name : field;
+            }
+            std::string out = std::string(t.name) + " " + field;
+            if (std::string(t.name) == "slot") {
+                out += std::string(" (") + slot_kind_name(p.slots[index].kind) + ")";
+            }
+            return out;
+        }
+    }
+    if (at >= l.code && at < l.lines) {
+        std::size_t pc = at - l.code;
+        for (std::uint16_t f = 0; f < p.function_count; ++f) {
+            const core::FunctionInfo& info = p.functions[f];
+            if (pc >= info.code_offset && pc < info.code_offset + info.code_bytes) {
+                index = f;
+                const std::uint8_t* code = p.code + info.code_offset;
+                for (std::uint32_t i = 0; i < info.code_bytes;) {
+                    auto op = static_cast<Opcode>(code[i]);
+                    auto size =
+                        1 + static_cast<std::uint32_t>(isa::operand_bytes(isa::info(op).format));
+                    if (pc - info.code_offset < i + size) {
+                        return std::string("code ") + isa::info(op).name +
+                               (pc - info.code_offset == i ? " opcode" : " operand");
+                    }
+                    i += size;
+                }
+            }
+        }
+        return "code";
+    }
+    const std::vector<std::pair<std::size_t, const char*>> regions = {
+        {0, "magic"}, {4, "version"}, {6, "reserved"}, {8, "size"}, {12, "source hash"},
+        {16, "checksum"}, {20, "name"}, {l.params, "params"}, {l.slots, "slots"},
+        {l.broadcast_bits, "broadcast bits"}, {l.ports, "ports"}, {l.classes, "classes"},
+        {l.gradients, "gradients"}, {l.relays, "relays"}, {l.messages, "messages"},
+        {l.phases, "phases, roles, init and enter functions"}, {l.rules, "rules"},
+        {l.handlers, "handlers"}, {l.locals, "locals"}, {l.functions, "functions"},
+        {l.code - 4, "code bytes"}, {l.lines, "line table"}};
+    const char* name = "?";
+    for (const auto& [start, region] : regions) {
+        name = at >= start ? region : name;
+    }
+    return name;
 }
 
 // ---------------------------------------------------------------- running an accepted image
@@ -183,6 +282,18 @@ const char* table_violation(const Program& p) {
     return nullptr;
 }
 
+// Details of the last violation found (which slot, which value), for the failure message.
+std::string violation_detail;
+
+
+std::string describe_slot(const Program& p, int s, std::int32_t value) {
+    const core::SlotInfo& info = p.slots[s];
+    return "slot " + std::to_string(s) + " (" + slot_kind_name(info.kind) + ", " +
+           std::to_string(info.low) + ".." + std::to_string(info.high) + ", bits " +
+           std::to_string(info.bit_offset) + "+" + std::to_string(info.bit_width) +
+           (info.broadcast ? "" : ", private") + ") = " + std::to_string(value);
+}
+
 const char* agent_violation(const Program& p, const core::Agent& a) {
     for (int s = 0; s < p.slot_count; ++s) {
         const core::SlotInfo& info = p.slots[s];
@@ -191,10 +302,16 @@ const char* agent_violation(const Program& p, const core::Agent& a) {
             continue;
         }
         if (v < info.low || v > info.high) {
+            violation_detail = describe_slot(p, s, v);
             return "slot value outside its declared range";
         }
-        if (info.broadcast &&
-            core::read_record(p, a.record(), static_cast<std::uint16_t>(s)) != v) {
+        if (!info.broadcast) {
+            continue; // (its bits are not in the record: reading them could be out of bounds)
+        }
+        std::int32_t published = core::read_record(p, a.record(), static_cast<std::uint16_t>(s));
+        if (published != v) {
+            violation_detail =
+                describe_slot(p, s, v) + ", published as " + std::to_string(published);
             return "broadcast record does not carry the slot's value";
         }
     }
@@ -282,6 +399,7 @@ const char* run_world(const Program& p, int steps) {
         agents[i].start(p, vm, static_cast<core::AgentId>(i), static_cast<std::uint8_t>(i),
                         p.source_hash, params[i]);
         if (const char* v = agent_violation(p, agents[i])) {
+            violation_detail += ", agent " + std::to_string(i) + " after start";
             return v;
         }
     }
@@ -327,6 +445,8 @@ const char* run_world(const Program& p, int steps) {
         for (auto& a : agents) {
             a.step();
             if (const char* v = agent_violation(p, a)) {
+                violation_detail += ", agent " + std::to_string(a.id()) + " after step " +
+                                    std::to_string(step + 1);
                 return v;
             }
         }
@@ -348,27 +468,33 @@ bool reason_is_transport(const char* reason) {
 // Counts, and the first few examples of whatever went wrong, by kind.
 class Findings {
   public:
-    void add(const std::string& kind, const std::string& example) {
-        auto& [count, examples] = found_[kind];
-        ++count;
-        if (examples.size() < 4) {
-            examples.push_back(example);
+    // `where` groups the examples: up to 12 distinct places per kind are listed.
+    void add(const std::string& kind, const std::string& example, const std::string& where = "") {
+        Entry& e = found_[kind];
+        ++e.count;
+        if (e.examples.size() < 12 && e.places.insert(where).second) {
+            e.examples.push_back(example);
         }
     }
     bool empty() const { return found_.empty(); }
     std::string report() const {
         std::string out;
-        for (const auto& [kind, entry] : found_) {
-            out += kind + ": " + std::to_string(entry.first) + " variant(s), e.g.\n";
-            for (const auto& e : entry.second) {
-                out += "    " + e + "\n";
+        for (const auto& [kind, e] : found_) {
+            out += kind + ": " + std::to_string(e.count) + " variant(s), e.g.\n";
+            for (const auto& example : e.examples) {
+                out += "    " + example + "\n";
             }
         }
         return out;
     }
 
   private:
-    std::map<std::string, std::pair<int, std::vector<std::string>>> found_;
+    struct Entry {
+        int count = 0;
+        std::set<std::string> places;
+        std::vector<std::string> examples;
+    };
+    std::map<std::string, Entry> found_;
 };
 
 struct Tally {
@@ -400,7 +526,7 @@ bool same_but_unchecked(const std::vector<std::uint8_t>& v) {
 
 // Tries `v` as is and fixed up; records anything that breaks the rules.
 void try_variant(std::vector<std::uint8_t> v, const std::string& what, Tally& tally,
-                 Findings& findings) {
+                 Findings& findings, const std::string& where = "") {
     ++tally.variants;
     auto program = std::make_unique<Program>();
     VerifyError raw = load(v, *program);
@@ -426,8 +552,10 @@ void try_variant(std::vector<std::uint8_t> v, const std::string& what, Tally& ta
         return;
     }
     ++tally.accepted_fixed;
+    violation_detail.clear();
     if (const char* violation = run_world(*program, world_steps)) {
-        findings.add(std::string("accepted, then: ") + violation, what);
+        findings.add(std::string("accepted, then: ") + violation, what + ": " + violation_detail,
+                     where.empty() ? what : where);
     }
     // The disassembler walks every accepted image too (a sample: it formats a lot).
     if (tally.accepted_fixed % 16 == 1) {
@@ -495,10 +623,13 @@ TEST(ImageMutation, EverySingleBitFlip) {
             for (int bit = 0; bit < 8; ++bit) {
                 std::vector<std::uint8_t> v = s.image;
                 v[byte] = static_cast<std::uint8_t>(v[byte] ^ (1u << bit));
+                int index = -1;
+                std::string field = describe_offset(s, byte, index);
                 try_variant(std::move(v),
                             s.name + ": flip bit " + std::to_string(bit) + " of byte " +
-                                std::to_string(byte),
-                            tally, findings);
+                                std::to_string(byte) + " (" + field + " " +
+                                std::to_string(index) + ")",
+                            tally, findings, s.name + field);
             }
         }
     }
@@ -731,12 +862,14 @@ std::int32_t jump_offset(const Found& at) {
     return static_cast<std::int16_t>(at.genome->image[b + 1] | at.genome->image[b + 2] << 8);
 }
 
-#define EXPECT_REFUSED_AT(r, text, f, off)                                                         \
+// Expects `r` to be the refusal `reason` found in function `f` at code offset `offset`.
+#define EXPECT_REFUSED_AT(got, text, fn, at, ...)                                                 \
     do {                                                                                           \
-        const Refusal& refusal_ = (r);                                                             \
+        SCOPED_TRACE(::testing::Message() << "" __VA_ARGS__);                                      \
+        const Refusal& refusal_ = (got);                                                           \
         EXPECT_EQ(refusal_.reason, (text));                                                        \
-        EXPECT_EQ(refusal_.function, static_cast<std::int32_t>(f));                                \
-        EXPECT_EQ(refusal_.offset, static_cast<std::uint32_t>(off));                               \
+        EXPECT_EQ(refusal_.function, static_cast<std::int32_t>(fn));                               \
+        EXPECT_EQ(refusal_.offset, static_cast<std::uint32_t>(at));                                \
     } while (false)
 
 TEST(ImageVerifier, RefusesBackwardJump) {
@@ -746,7 +879,7 @@ TEST(ImageVerifier, RefusesBackwardJump) {
     auto v = patch_code(*at->genome, at->instr.function, at->instr.pc + 1, {lo(back), hi(back)});
     EXPECT_REFUSED_AT(refusal(v), "backward jump (genome code has no loops)", at->instr.function,
                       at->instr.pc);
-    auto cond = find_op(Opcode::JUMP_IF_TRUE);
+    auto cond = find_op(Opcode::KEEP_IF_TRUE);
     ASSERT_TRUE(cond);
     back = static_cast<std::uint16_t>(-100);
     v = patch_code(*cond->genome, cond->instr.function, cond->instr.pc + 1, {lo(back), hi(back)});
@@ -885,8 +1018,8 @@ TEST(ImageVerifier, RefusesSlotIndexOutOfRange) {
             auto v =
                 patch_code(*at->genome, at->instr.function, at->instr.pc + 1, {lo(slot), hi(slot)});
             EXPECT_REFUSED_AT(refusal(v), "slot index out of range", at->instr.function,
-                              at->instr.pc)
-                << isa::info(op).name << " " << slot;
+                              at->instr.pc,
+                << isa::info(op).name << " " << slot);
         }
     }
 }
@@ -922,8 +1055,8 @@ TEST(ImageVerifier, RefusesStoreIntoACoreSlot) {
         auto slot = static_cast<std::uint32_t>(s);
         auto v = patch_code(g, at->instr.function, at->instr.pc + 1, {lo(slot), hi(slot)});
         EXPECT_REFUSED_AT(refusal(v), "stores into a slot the core owns", at->instr.function,
-                          at->instr.pc)
-            << "slot " << s;
+                          at->instr.pc,
+            << "slot " << s);
     }
 }
 
@@ -936,11 +1069,10 @@ TEST(ImageVerifier, RefusesQueryFunctionNotEarlierThanItsCaller) {
     std::uint16_t f = at->instr.function;
     std::size_t operands = code_at(g, f, at->instr.pc) + 1;
     std::size_t filter = operands + 6;
-    std::size_t value = operands + 8;
     auto expect = [&](std::vector<std::uint8_t> v, const char* why) {
         EXPECT_REFUSED_AT(refusal(v), "query function must be an earlier value function", f,
-                          at->instr.pc)
-            << why;
+                          at->instr.pc,
+            << why);
     };
     // The filter: the caller itself, a later function, an earlier body function.
     std::vector<std::uint8_t> v = g.image;
@@ -974,8 +1106,8 @@ TEST(ImageVerifier, RefusesQueryFunctionNotEarlierThanItsCaller) {
                 v = s.image;
                 put_u16(v, o + 8, q);
                 EXPECT_REFUSED_AT(refusal(v), "query function must be an earlier value function", q,
-                                  i.pc)
-                    << s.name << " value = the caller";
+                                  i.pc,
+                    << s.name << " value = the caller");
                 // And a count query given a value function, a min query without one.
                 v = s.image;
                 v[o] = static_cast<std::uint8_t>(isa::QueryKind::Count);
@@ -1041,8 +1173,8 @@ TEST(ImageVerifier, RefusesOperandIndicesOutOfRange) {
         std::uint32_t bad = c.bad(*at->genome->program);
         ASSERT_LT(bad, 256u);
         auto v = patch_code(*at->genome, at->instr.function, at->instr.pc + 1, {lo(bad)});
-        EXPECT_REFUSED_AT(refusal(v), c.reason, at->instr.function, at->instr.pc)
-            << isa::info(c.op).name;
+        EXPECT_REFUSED_AT(refusal(v), c.reason, at->instr.function, at->instr.pc,
+            << isa::info(c.op).name);
     }
     // LINKED on "any end of port P" with P past the last port.
     auto linked = find_op(Opcode::LINKED);
@@ -1083,6 +1215,7 @@ TEST(ImageVerifier, RefusesReturnsOfTheWrongKindOrMissing) {
             }
         }
     }
+    EXPECT_GT(left_on_stack, 0);
 }
 
 TEST(ImageVerifier, RefusesBadHeaders) {
