@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev    # unit and golden tests, benchmarks
   clang-14 libclang-rt-14-dev                    # libFuzzer for the fuzz targets
   clang-format                                   # the style check run by CI
+  gcc-arm-none-eabi qemu-system-arm              # Cortex-M3 firmware build and its emulated run
 )
 
 missing=()

@@ -2,6 +2,7 @@
 #include "compiler/bounds.h"
 
 #include "runtime/core/agent.h"
+#include "targets/psiswarm/capacities.h"
 
 #include <fmt/format.h>
 
@@ -12,12 +13,52 @@ namespace devo {
 
 namespace {
 
+using Limits = core::ProgramLimits;
+
 const TargetProfile profiles[] = {
-    {"host", 64, 64, 100'000'000, core::ProgramLimits::stack, 4 * core::ProgramLimits::slots,
-     core::ProgramLimits::broadcast_bytes, 64, 1 << 20},
+    {"host",
+     64,
+     64,
+     100'000'000,
+     Limits::stack,
+     4 * Limits::slots,
+     Limits::broadcast_bytes,
+     64,
+     1 << 20,
+     Limits::params,
+     Limits::slots,
+     Limits::classes,
+     Limits::gradients,
+     Limits::relays,
+     Limits::messages,
+     Limits::fields,
+     Limits::rules,
+     Limits::handlers,
+     Limits::functions,
+     Limits::locals},
     // 96 MHz Cortex-M3 without FPU; a step every 100 ms at ~60 cycles per VM instruction; the
     // station relays every robot's record at 115200 baud, so records and messages stay small.
-    {"psiswarm", 12, 16, 150'000, core::ProgramLimits::stack, 256, 24, 28, 6144},
+    // Capacities: targets/psiswarm/capacities.h, the same numbers the firmware is built with.
+    {"psiswarm",
+     DEVO_PSISWARM_NEIGHBOURS,
+     DEVO_PSISWARM_MESSAGES,
+     150'000,
+     Limits::stack,
+     4 * DEVO_PSISWARM_SLOTS,
+     DEVO_PSISWARM_BROADCAST_BYTES,
+     28,
+     6144,
+     DEVO_PSISWARM_PARAMS,
+     DEVO_PSISWARM_SLOTS,
+     DEVO_PSISWARM_CLASSES,
+     DEVO_PSISWARM_GRADIENTS,
+     DEVO_PSISWARM_RELAYS,
+     DEVO_PSISWARM_MESSAGE_KINDS,
+     DEVO_PSISWARM_FIELDS,
+     DEVO_PSISWARM_RULES,
+     DEVO_PSISWARM_HANDLERS,
+     DEVO_PSISWARM_FUNCTIONS,
+     DEVO_PSISWARM_LOCALS},
 };
 
 // Worst-case instructions of one call of `f`: every instruction of the function (jumps only go
@@ -116,6 +157,19 @@ StaticBounds compute_bounds(const core::Program& p, const TargetProfile& profile
         b.message_bytes = std::max(b.message_bytes, 5 + (bits + 7) / 8);
     }
     b.image_bytes = static_cast<int>(p.image_bytes);
+    b.params = p.param_count;
+    b.slots = p.slot_count;
+    b.classes = p.class_count;
+    b.gradients = p.gradient_count;
+    b.relays = p.relay_count;
+    b.message_kinds = p.message_count;
+    for (int m = 0; m < p.message_count; ++m) {
+        b.fields = std::max<int>(b.fields, p.messages[m].field_count);
+    }
+    b.rules = p.rule_count;
+    b.handlers = p.handler_count;
+    b.functions = p.function_count;
+    b.locals = p.locals;
     return b;
 }
 
@@ -127,18 +181,28 @@ struct Row {
     std::uint64_t limit;
 };
 
+std::uint64_t u(int value) {
+    return static_cast<std::uint64_t>(value);
+}
+
 std::vector<Row> rows(const StaticBounds& b, const TargetProfile& t) {
-    return {
-        {"instructions per step", b.instructions_per_step, t.instructions_per_step},
-        {"stack entries", static_cast<std::uint64_t>(b.stack), static_cast<std::uint64_t>(t.stack)},
-        {"state bytes", static_cast<std::uint64_t>(b.state_bytes),
-         static_cast<std::uint64_t>(t.state_bytes)},
-        {"broadcast bytes", static_cast<std::uint64_t>(b.broadcast_bytes),
-         static_cast<std::uint64_t>(t.broadcast_bytes)},
-        {"message bytes", static_cast<std::uint64_t>(b.message_bytes),
-         static_cast<std::uint64_t>(t.message_bytes)},
-        {"image bytes", static_cast<std::uint64_t>(b.image_bytes),
-         static_cast<std::uint64_t>(t.image_bytes)}};
+    return {{"instructions per step", b.instructions_per_step, t.instructions_per_step},
+            {"stack entries", u(b.stack), u(t.stack)},
+            {"state bytes", u(b.state_bytes), u(t.state_bytes)},
+            {"broadcast bytes", u(b.broadcast_bytes), u(t.broadcast_bytes)},
+            {"message bytes", u(b.message_bytes), u(t.message_bytes)},
+            {"image bytes", u(b.image_bytes), u(t.image_bytes)},
+            {"parameters", u(b.params), u(t.params)},
+            {"slots", u(b.slots), u(t.slots)},
+            {"neighbour classes", u(b.classes), u(t.classes)},
+            {"gradients", u(b.gradients), u(t.gradients)},
+            {"relays", u(b.relays), u(t.relays)},
+            {"message kinds", u(b.message_kinds), u(t.message_kinds)},
+            {"message fields", u(b.fields), u(t.fields)},
+            {"rules", u(b.rules), u(t.rules)},
+            {"handlers", u(b.handlers), u(t.handlers)},
+            {"functions", u(b.functions), u(t.functions)},
+            {"locals", u(b.locals), u(t.locals)}};
 }
 
 } // namespace

@@ -20,6 +20,9 @@ struct TargetProfile {
     int broadcast_bytes; // one broadcast record (sent every step)
     int message_bytes;   // one directed message
     int image_bytes;
+    // Table capacities of the target's agent core (its ProgramLimits).
+    int params, slots, classes, gradients, relays, message_kinds, fields, rules, handlers,
+        functions, locals;
 };
 
 // `host` (generous) and `psiswarm` (LPC1768, Bluetooth brokered by the tracking station).
@@ -34,6 +37,8 @@ struct StaticBounds {
     int broadcast_bytes;
     int message_bytes;
     int image_bytes;
+    int params, slots, classes, gradients, relays, message_kinds, fields, rules, handlers,
+        functions, locals;
 };
 
 StaticBounds compute_bounds(const core::Program& program, const TargetProfile& profile);

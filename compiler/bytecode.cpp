@@ -270,9 +270,9 @@ std::string disassemble(const core::Program& p) {
                        p.code_bytes);
     for (std::uint16_t f = 0; f < p.function_count; ++f) {
         const core::FunctionInfo& info = p.functions[f];
-        out += fmt::format("\nf{}: ; {} function, stack {}, at most {} steps\n", f,
-                           info.kind == core::FunctionKind::Body ? "body" : "value", info.max_stack,
-                           info.max_steps);
+        out += fmt::format("\nf{}: ; {} function, stack {}, queries nested {}\n", f,
+                           info.kind == core::FunctionKind::Body ? "body" : "value",
+                           info.max_stack, info.query_height);
         const std::uint8_t* code = p.code + info.code_offset;
         for (std::uint32_t pc = 0; pc < info.code_bytes;) {
             const auto& oi = isa::info(static_cast<Opcode>(code[pc]));
@@ -314,7 +314,8 @@ std::string disassemble(const core::Program& p) {
                 break;
             }
             }
-            std::string text = fmt::format("  {:04}  {}{}", pc, oi.name, operands);
+            std::string text = fmt::format("  {:04}  {}{}", pc,
+                                           isa::name(static_cast<Opcode>(code[pc])), operands);
             out += fmt::format("{:<56}; {}:{}\n", text, name, p.line_of(f, pc));
             pc = next;
         }

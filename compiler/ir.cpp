@@ -127,7 +127,7 @@ std::string dump(const Module& m) {
                 out += fmt::format("  L{}:\n", instr.a);
                 continue;
             }
-            out += fmt::format("    {}{}    ; line {}\n", isa::info(instr.op).name, operands(instr),
+            out += fmt::format("    {}{}    ; line {}\n", isa::name(instr.op), operands(instr),
                                instr.line);
         }
     }

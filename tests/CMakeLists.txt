@@ -62,11 +62,15 @@ target_link_libraries(image_tests PRIVATE devo_front devo_core GTest::gtest_main
 target_compile_options(image_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(image_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(image_tests DISCOVERY_TIMEOUT 30)
+# devo_core has no RTTI, so UBSan's vptr check (which needs the core classes' typeinfo) cannot
+# link against it; every other check of -fsanitize=undefined stays on.
+set(DEVO_NO_VPTR_CHECK -fno-sanitize=vptr)
+target_compile_options(image_tests PRIVATE ${DEVO_NO_VPTR_CHECK})
 
 # The image fuzz target (load + verify + run), and its corpus as a test in every other build.
 add_library(devo_fuzz_image OBJECT fuzz/fuzz_image.cpp)
 target_link_libraries(devo_fuzz_image PUBLIC devo_core)
-target_compile_options(devo_fuzz_image PRIVATE ${DEVO_WARNINGS})
+target_compile_options(devo_fuzz_image PRIVATE ${DEVO_WARNINGS} ${DEVO_NO_VPTR_CHECK})
 
 if(DEVO_FUZZ)
   add_executable(fuzz_image $<TARGET_OBJECTS:devo_fuzz_image>)

@@ -70,7 +70,7 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
         params_[i] = params ? params[i] : program.params[i].value;
     }
     for (int i = 0; i < program.slot_count; ++i) {
-        slots_[i] = program.slots[i].init;
+        slots_[i] = program.slot_init(i);
     }
     for (int i = 0; i < ProgramLimits::ports; ++i) {
         asked_[i] = no_agent;
@@ -442,18 +442,24 @@ void Agent::compute_motion() {
         return;
     }
     const Program& p = *program_;
-    int64_t fx = 0;
-    int64_t fy = 0;
+    // 32-bit sums: a force is clamped to +-2^23 thousandths, and 16 of them fit in int32.
+    // (64-bit division would pull in a library routine on the robot.)
+    int32_t fx = 0;
+    int32_t fy = 0;
     int springs = 0;
+    constexpr int32_t largest_force = 1 << 23;
     for (int n = 0; n < neighbour_count_; ++n) {
         uint8_t c = neighbours_[n].neighbour_class;
         if (c == no_class || !p.classes[c].spring) {
             continue;
         }
-        int32_t k = spring_value(params_, p.classes[c].stiffness);
+        int32_t k = semantics::clamp(spring_value(params_, p.classes[c].stiffness), 0, 100000);
         int32_t length = spring_value(params_, p.classes[c].length);
-        int64_t stretch = static_cast<int64_t>(neighbours_[n].distance) - length;
-        int32_t force = static_cast<int32_t>(stretch * k / 1000); // thousandths
+        int32_t stretch =
+            semantics::clamp(neighbours_[n].distance - length, -largest_force, largest_force);
+        // k * stretch / 1000 in 32 bits: k is clamped to 100.0 (100000 thousandths).
+        int32_t force = static_cast<int32_t>(semantics::clamp(
+            stretch / 1000 * k + (stretch % 1000) * k / 1000, -largest_force, largest_force));
         fixed::Vector v = fixed::polar_fast(neighbours_[n].angle, force);
         fx += v.x;
         fy += v.y;

@@ -29,6 +29,8 @@ struct CoreLimits {
     static constexpr int link_gradients = 4;  // gradients carried over one port
     static constexpr int request_timeout = 3; // steps a link request waits for its answer
 };
+static_assert(CoreLimits::link_gradients <= ProgramLimits::fields,
+              "a link request carries the link gradients in its fields");
 
 using AgentId = uint16_t;
 inline constexpr AgentId no_agent = 0xFFFF;

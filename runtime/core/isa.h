@@ -128,25 +128,39 @@ enum class Opcode : uint8_t {
         Count
 };
 
+// What the core needs of an opcode. Names and meanings are separate arrays that only host
+// tools use, so the firmware carries none of their strings.
 struct OpcodeInfo {
-    const char* name;
     Format format;
     int8_t pops;
     int8_t pushes;
-    const char* meaning;
 };
 
 inline constexpr OpcodeInfo opcode_table[] = {
-#define DEVO_OPCODE_INFO(name, format, pops, pushes, meaning)                                      \
-    {#name, Format::format, pops, pushes, meaning},
+#define DEVO_OPCODE_INFO(name, format, pops, pushes, meaning) {Format::format, pops, pushes},
     DEVO_OPCODES(DEVO_OPCODE_INFO)
 #undef DEVO_OPCODE_INFO
+};
+
+inline constexpr const char* opcode_names[] = {
+#define DEVO_OPCODE_NAME(name, format, pops, pushes, meaning) #name,
+    DEVO_OPCODES(DEVO_OPCODE_NAME)
+#undef DEVO_OPCODE_NAME
+};
+
+inline constexpr const char* opcode_meanings[] = {
+#define DEVO_OPCODE_MEANING(name, format, pops, pushes, meaning) meaning,
+    DEVO_OPCODES(DEVO_OPCODE_MEANING)
+#undef DEVO_OPCODE_MEANING
 };
 
 inline constexpr int opcode_count = static_cast<int>(Opcode::Count);
 
 constexpr const OpcodeInfo& info(Opcode op) {
     return opcode_table[static_cast<int>(op)];
+}
+constexpr const char* name(Opcode op) {
+    return opcode_names[static_cast<int>(op)];
 }
 
 // The query kinds of QUERY.

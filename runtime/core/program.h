@@ -32,24 +32,63 @@
 namespace devo::core {
 
 // Capacities of one loaded program; an image that needs more is refused by the verifier.
+// Capacities of one loaded program; an image that needs more is refused by the verifier.
+// A target sets its own with -D (the robot's are far smaller than the host's).
+#ifndef DEVO_PROGRAM_PARAMS
+#define DEVO_PROGRAM_PARAMS 32
+#endif
+#ifndef DEVO_PROGRAM_SLOTS
+#define DEVO_PROGRAM_SLOTS 96
+#endif
+#ifndef DEVO_PROGRAM_CLASSES
+#define DEVO_PROGRAM_CLASSES 16
+#endif
+#ifndef DEVO_PROGRAM_GRADIENTS
+#define DEVO_PROGRAM_GRADIENTS 16
+#endif
+#ifndef DEVO_PROGRAM_RULES
+#define DEVO_PROGRAM_RULES 48
+#endif
+#ifndef DEVO_PROGRAM_FUNCTIONS
+#define DEVO_PROGRAM_FUNCTIONS 160
+#endif
+#ifndef DEVO_PROGRAM_RELAYS
+#define DEVO_PROGRAM_RELAYS 8
+#endif
+#ifndef DEVO_PROGRAM_MESSAGES
+#define DEVO_PROGRAM_MESSAGES 8
+#endif
+#ifndef DEVO_PROGRAM_HANDLERS
+#define DEVO_PROGRAM_HANDLERS 16
+#endif
+#ifndef DEVO_PROGRAM_FIELDS
+#define DEVO_PROGRAM_FIELDS 6
+#endif
+#ifndef DEVO_PROGRAM_LOCALS
+#define DEVO_PROGRAM_LOCALS 32
+#endif
+#ifndef DEVO_PROGRAM_BROADCAST_BYTES
+#define DEVO_PROGRAM_BROADCAST_BYTES 64
+#endif
+
 struct ProgramLimits {
-    static constexpr int params = 32;
-    static constexpr int slots = 96;
+    static constexpr int params = DEVO_PROGRAM_PARAMS;
+    static constexpr int slots = DEVO_PROGRAM_SLOTS;
     static constexpr int ports = 4;
-    static constexpr int classes = 16;
-    static constexpr int gradients = 16;
-    static constexpr int relays = 8;
-    static constexpr int messages = 8;
-    static constexpr int fields = 6;
+    static constexpr int classes = DEVO_PROGRAM_CLASSES;
+    static constexpr int gradients = DEVO_PROGRAM_GRADIENTS;
+    static constexpr int relays = DEVO_PROGRAM_RELAYS;
+    static constexpr int messages = DEVO_PROGRAM_MESSAGES;
+    static constexpr int fields = DEVO_PROGRAM_FIELDS;
     static constexpr int phases = 8;
     static constexpr int roles = 8;
-    static constexpr int rules = 48;
-    static constexpr int handlers = 16;
-    static constexpr int functions = 160;
-    static constexpr int locals = 32;
+    static constexpr int rules = DEVO_PROGRAM_RULES;
+    static constexpr int handlers = DEVO_PROGRAM_HANDLERS;
+    static constexpr int functions = DEVO_PROGRAM_FUNCTIONS;
+    static constexpr int locals = DEVO_PROGRAM_LOCALS;
     static constexpr int stack = 32;
     static constexpr int query_depth = 3;
-    static constexpr int broadcast_bytes = 64;
+    static constexpr int broadcast_bytes = DEVO_PROGRAM_BROADCAST_BYTES;
 };
 
 inline constexpr uint8_t image_magic[4] = {'D', 'E', 'V', 'O'};
@@ -59,14 +98,15 @@ inline constexpr int image_fixed_header = 20;
 enum class SlotKind : uint8_t { State, Relay, GradientValue, SourceFlag, PortEnd };
 enum class FunctionKind : uint8_t { Body, Value };
 
+// 16 bytes: the robot keeps one per slot in RAM. Initial values stay in the image
+// (Program::slot_init reads them at set-up).
 struct SlotInfo {
     SlotKind kind;
     bool broadcast;
+    uint8_t bit_width;
+    uint16_t bit_offset;
     int32_t low;
     int32_t high;
-    int32_t init;
-    uint16_t bit_offset;
-    uint8_t bit_width;
 };
 
 struct ParamInfo {
@@ -128,19 +168,21 @@ struct HandlerInfo {
     uint16_t function;
 };
 
+// Kept small: the robot holds one per function in RAM.
 struct FunctionInfo {
-    uint32_t code_offset;
-    uint32_t code_bytes;
+    uint16_t code_offset;
+    uint16_t code_bytes;
     FunctionKind kind;
-    uint16_t max_stack;   // computed by the verifier
-    uint32_t max_steps;   // worst-case instructions of one call, sub-queries included
-    uint32_t line_offset; // into the image: this function's line entries
+    uint8_t max_stack;    // computed by the verifier
+    uint8_t query_height; // queries nested below this function (verifier), at most query_depth
+    uint16_t line_offset; // into the image: this function's line entries
     uint16_t line_entries;
 };
 
 // Why an image was refused; `offset` is the byte (or code offset) where it was found.
 struct VerifyError {
     const char* reason = nullptr; // null: accepted
+    uint16_t site = 0;            // the verifier's source line of the failed check
     uint32_t offset = 0;
     int32_t function = -1;
 
@@ -158,6 +200,7 @@ struct Program {
     ParamInfo params[ProgramLimits::params];
     uint8_t slot_count = 0;
     SlotInfo slots[ProgramLimits::slots];
+    uint32_t slot_table = 0; // image offset of the slot records (17 bytes each)
     uint16_t broadcast_bits = 0;
     uint8_t port_count = 0;
     PortInfo ports[ProgramLimits::ports];
@@ -185,6 +228,13 @@ struct Program {
     uint32_t code_bytes = 0;
 
     uint16_t broadcast_bytes() const { return static_cast<uint16_t>((broadcast_bits + 7) / 8); }
+    // The initial value of slot `s`, read from the image.
+    int32_t slot_init(int s) const {
+        const uint8_t* p = image + slot_table + 17 * s + 10;
+        return static_cast<int32_t>(static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 |
+                                    static_cast<uint32_t>(p[2]) << 16 |
+                                    static_cast<uint32_t>(p[3]) << 24);
+    }
     // The line of the instruction at `pc` in function `f`, 0 if unknown.
     uint32_t line_of(uint16_t f, uint32_t pc) const;
 };

@@ -2,6 +2,18 @@
 // run safely. Freestanding.
 #include "runtime/core/program.h"
 
+// Every refusal names the check that failed: its source line (`site`, kept on the robot) and,
+// where the text is compiled in (hosts; DEVO_VERIFIER_TEXT=0 on the robot saves ~2 KB of
+// flash), the reason in words. The host tool re-verifies an image to read the words.
+#ifndef DEVO_VERIFIER_TEXT
+#define DEVO_VERIFIER_TEXT 1
+#endif
+#if DEVO_VERIFIER_TEXT
+#define DEVO_FAIL(text, ...) fail(text, __LINE__ __VA_OPT__(, ) __VA_ARGS__)
+#else
+#define DEVO_FAIL(text, ...) fail("refused (see site)", __LINE__ __VA_OPT__(, ) __VA_ARGS__)
+#endif
+
 namespace devo::core {
 
 uint32_t fnv1a(const uint8_t* bytes, uint32_t size, uint32_t hash) {
@@ -74,20 +86,22 @@ struct Verifier {
     Reader r{bytes, size};
     VerifyError error{};
 
-    bool fail(const char* reason, int32_t function = -1, uint32_t offset = 0xFFFFFFFFu) {
+    bool fail(const char* reason, uint16_t site, int32_t function = -1,
+              uint32_t offset = 0xFFFFFFFFu) {
         if (error.ok()) {
             error.reason = reason;
+            error.site = site;
             error.offset = offset == 0xFFFFFFFFu ? r.at() : offset;
             error.function = function;
         }
         return false;
     }
-    bool truncated() { return r.failed() ? fail("image truncated") : true; }
+    bool truncated() { return r.failed() ? DEVO_FAIL("image truncated") : true; }
 
     bool header();
     bool tables();
     bool slot_index(uint32_t slot) {
-        return slot < p.slot_count || fail("slot index out of range");
+        return slot < p.slot_count || DEVO_FAIL("slot index out of range");
     }
     bool function_index(uint16_t f, bool optional, FunctionKind kind);
     bool functions();
@@ -98,7 +112,7 @@ struct Verifier {
 bool Verifier::header() {
     for (int i = 0; i < 4; ++i) {
         if (r.u8() != image_magic[i]) {
-            return truncated() && fail("not a devo image (bad magic)");
+            return truncated() && DEVO_FAIL("not a devo image (bad magic)");
         }
     }
     uint16_t version = r.u16();
@@ -110,13 +124,13 @@ bool Verifier::header() {
         return false;
     }
     if (version != image_version) {
-        return fail("unsupported image format version");
+        return DEVO_FAIL("unsupported image format version");
     }
     if (declared != size) {
-        return fail("image size does not match its header");
+        return DEVO_FAIL("image size does not match its header");
     }
     if (fnv1a(bytes + image_fixed_header, size - image_fixed_header) != checksum) {
-        return fail("image checksum mismatch (corrupted in transit?)");
+        return DEVO_FAIL("image checksum mismatch (corrupted in transit?)");
     }
     p.name_length = r.u8();
     p.name = r.here();
@@ -126,18 +140,18 @@ bool Verifier::header() {
 
 bool Verifier::function_index(uint16_t f, bool optional, FunctionKind kind) {
     if (f == isa::no_function) {
-        return optional || fail("required function missing");
+        return optional || DEVO_FAIL("required function missing");
     }
     if (f >= p.function_count) {
-        return fail("function index out of range");
+        return DEVO_FAIL("function index out of range");
     }
-    return p.functions[f].kind == kind || fail("function of the wrong kind");
+    return p.functions[f].kind == kind || DEVO_FAIL("function of the wrong kind");
 }
 
 bool Verifier::tables() {
     p.param_count = r.u8();
     if (p.param_count > ProgramLimits::params) {
-        return fail("too many parameters for this target");
+        return DEVO_FAIL("too many parameters for this target");
     }
     for (int i = 0; i < p.param_count; ++i) {
         ParamInfo& param = p.params[i];
@@ -146,13 +160,14 @@ bool Verifier::tables() {
         param.low = r.i32();
         param.high = r.i32();
         if (param.low > param.high || param.value < param.low || param.value > param.high) {
-            return truncated() && fail("parameter default outside its range");
+            return truncated() && DEVO_FAIL("parameter default outside its range");
         }
     }
     p.slot_count = r.u8();
     if (p.slot_count > ProgramLimits::slots) {
-        return fail("too many slots for this target");
+        return DEVO_FAIL("too many slots for this target");
     }
+    p.slot_table = r.at();
     for (int i = 0; i < p.slot_count; ++i) {
         SlotInfo& s = p.slots[i];
         uint8_t kind = r.u8();
@@ -160,26 +175,26 @@ bool Verifier::tables() {
         s.broadcast = r.u8() != 0;
         s.low = r.i32();
         s.high = r.i32();
-        s.init = r.i32();
+        int32_t init = r.i32();
         s.bit_offset = r.u16();
         s.bit_width = r.u8();
         if (!truncated()) {
             return false;
         }
         if (kind > static_cast<uint8_t>(SlotKind::PortEnd) || s.low > s.high) {
-            return fail("bad slot");
+            return DEVO_FAIL("bad slot");
         }
         bool gradient = s.kind == SlotKind::GradientValue;
-        if (gradient ? s.init != isa::undefined_value : (s.init < s.low || s.init > s.high)) {
-            return fail("slot initial value outside its range");
+        if (gradient ? init != isa::undefined_value : (init < s.low || init > s.high)) {
+            return DEVO_FAIL("slot initial value outside its range");
         }
         if (s.bit_width > 32) {
-            return fail("slot wider than 32 bits");
+            return DEVO_FAIL("slot wider than 32 bits");
         }
     }
     p.broadcast_bits = r.u16();
     if (p.broadcast_bytes() > ProgramLimits::broadcast_bytes) {
-        return fail("broadcast record too large for this target");
+        return DEVO_FAIL("broadcast record too large for this target");
     }
     for (int i = 0; i < p.slot_count; ++i) {
         const SlotInfo& s = p.slots[i];
@@ -189,15 +204,15 @@ bool Verifier::tables() {
         uint64_t values = static_cast<uint64_t>(static_cast<int64_t>(s.high) - s.low) + 1 +
                           (s.kind == SlotKind::GradientValue ? 1 : 0);
         if (s.bit_width < 32 && values > (uint64_t{1} << s.bit_width)) {
-            return fail("broadcast slot too narrow for its range");
+            return DEVO_FAIL("broadcast slot too narrow for its range");
         }
         if (s.bit_offset + s.bit_width > p.broadcast_bits) {
-            return fail("broadcast slot outside the record");
+            return DEVO_FAIL("broadcast slot outside the record");
         }
     }
     p.port_count = r.u8();
     if (p.port_count > ProgramLimits::ports) {
-        return fail("too many ports for this target");
+        return DEVO_FAIL("too many ports for this target");
     }
     for (int i = 0; i < p.port_count; ++i) {
         PortInfo& port = p.ports[i];
@@ -210,12 +225,12 @@ bool Verifier::tables() {
         if (port.capacity < 1 || port.capacity > 8 ||
             p.slots[port.in_slot].kind != SlotKind::PortEnd ||
             p.slots[port.out_slot].kind != SlotKind::PortEnd) {
-            return fail("bad port");
+            return DEVO_FAIL("bad port");
         }
     }
     p.class_count = r.u8();
     if (p.class_count > ProgramLimits::classes) {
-        return fail("too many neighbour classes for this target");
+        return DEVO_FAIL("too many neighbour classes for this target");
     }
     for (int i = 0; i < p.class_count; ++i) {
         ClassInfo& c = p.classes[i];
@@ -234,12 +249,12 @@ bool Verifier::tables() {
             c.stiffness.is_param && (c.stiffness.value < 0 || c.stiffness.value >= p.param_count);
         bool bad_l = c.length.is_param && (c.length.value < 0 || c.length.value >= p.param_count);
         if (bad_k || bad_l) {
-            return fail("spring parameter index out of range");
+            return DEVO_FAIL("spring parameter index out of range");
         }
     }
     p.gradient_count = r.u8();
     if (p.gradient_count > ProgramLimits::gradients) {
-        return fail("too many gradients for this target");
+        return DEVO_FAIL("too many gradients for this target");
     }
     for (int i = 0; i < p.gradient_count; ++i) {
         GradientInfo& g = p.gradients[i];
@@ -256,12 +271,12 @@ bool Verifier::tables() {
         if (p.slots[g.value_slot].kind != SlotKind::GradientValue ||
             p.slots[g.source_slot].kind != SlotKind::SourceFlag || g.limit < 1 ||
             g.limit > p.slots[g.value_slot].high || (g.over_link && g.port >= p.port_count)) {
-            return fail("bad gradient");
+            return DEVO_FAIL("bad gradient");
         }
     }
     p.relay_count = r.u8();
     if (p.relay_count > ProgramLimits::relays) {
-        return fail("too many relays for this target");
+        return DEVO_FAIL("too many relays for this target");
     }
     for (int i = 0; i < p.relay_count; ++i) {
         RelayInfo& relay = p.relays[i];
@@ -272,31 +287,31 @@ bool Verifier::tables() {
             return false;
         }
         if (p.slots[relay.slot].kind != SlotKind::Relay) {
-            return fail("bad relay");
+            return DEVO_FAIL("bad relay");
         }
     }
     p.message_count = r.u8();
     if (p.message_count > ProgramLimits::messages) {
-        return fail("too many messages for this target");
+        return DEVO_FAIL("too many messages for this target");
     }
     for (int i = 0; i < p.message_count; ++i) {
         MessageInfo& m = p.messages[i];
         m.field_count = r.u8();
         if (m.field_count > ProgramLimits::fields) {
-            return fail("too many message fields for this target");
+            return DEVO_FAIL("too many message fields for this target");
         }
         for (int f = 0; f < m.field_count; ++f) {
             m.low[f] = r.i32();
             m.high[f] = r.i32();
             if (m.low[f] > m.high[f]) {
-                return truncated() && fail("bad message field range");
+                return truncated() && DEVO_FAIL("bad message field range");
             }
         }
     }
     p.phase_count = r.u8();
     p.role_count = r.u8();
     if (p.phase_count > ProgramLimits::phases || p.role_count > ProgramLimits::roles) {
-        return fail("too many phases or roles for this target");
+        return DEVO_FAIL("too many phases or roles for this target");
     }
     p.init_all = r.u16();
     for (int i = 0; i < p.role_count; ++i) {
@@ -307,7 +322,7 @@ bool Verifier::tables() {
     }
     p.rule_count = r.u8();
     if (p.rule_count > ProgramLimits::rules) {
-        return fail("too many rules for this target");
+        return DEVO_FAIL("too many rules for this target");
     }
     for (int i = 0; i < p.rule_count; ++i) {
         p.rules[i].function = r.u16();
@@ -315,19 +330,19 @@ bool Verifier::tables() {
     }
     p.handler_count = r.u8();
     if (p.handler_count > ProgramLimits::handlers) {
-        return fail("too many handlers for this target");
+        return DEVO_FAIL("too many handlers for this target");
     }
     for (int i = 0; i < p.handler_count; ++i) {
         p.handlers[i].message = r.u8();
         p.handlers[i].phase = r.u8();
         p.handlers[i].function = r.u16();
         if (p.handlers[i].message >= p.message_count) {
-            return truncated() && fail("handler for an unknown message");
+            return truncated() && DEVO_FAIL("handler for an unknown message");
         }
     }
     p.locals = r.u8();
     if (p.locals > ProgramLimits::locals) {
-        return fail("too many locals for this target");
+        return DEVO_FAIL("too many locals for this target");
     }
     return truncated();
 }
@@ -335,20 +350,28 @@ bool Verifier::tables() {
 bool Verifier::functions() {
     p.function_count = r.u16();
     if (p.function_count > ProgramLimits::functions) {
-        return fail("too many functions for this target");
+        return DEVO_FAIL("too many functions for this target");
     }
     for (int i = 0; i < p.function_count; ++i) {
         FunctionInfo& f = p.functions[i];
-        f.code_offset = r.u32();
-        f.code_bytes = r.u32();
+        uint32_t offset = r.u32();
+        uint32_t length = r.u32();
+        if (offset > 0xFFFF || length > 0xFFFF) {
+            return truncated() && DEVO_FAIL("function code beyond 64 KB", i);
+        }
+        f.code_offset = static_cast<uint16_t>(offset);
+        f.code_bytes = static_cast<uint16_t>(length);
         uint8_t kind = r.u8();
         f.kind = static_cast<FunctionKind>(kind);
         if (kind > 1) {
-            return truncated() && fail("bad function kind", i);
+            return truncated() && DEVO_FAIL("bad function kind", i);
         }
     }
     p.code_bytes = r.u32();
     p.code = r.here();
+    if (p.code_bytes > 0xFFFF || size > 0xFFFF) {
+        return truncated() && DEVO_FAIL("image larger than 64 KB");
+    }
     if (!r.take(p.code_bytes)) {
         return truncated();
     }
@@ -356,23 +379,23 @@ bool Verifier::functions() {
         const FunctionInfo& f = p.functions[i];
         if (f.code_offset > p.code_bytes || f.code_bytes > p.code_bytes - f.code_offset ||
             f.code_bytes == 0) {
-            return fail("function code outside the code section", i);
+            return DEVO_FAIL("function code outside the code section", i);
         }
     }
     uint32_t line_bytes = r.u32();
     uint32_t line_end = r.at() + line_bytes;
     if (!truncated() || line_bytes > size - r.at()) {
-        return fail("line table truncated");
+        return DEVO_FAIL("line table truncated");
     }
     for (int i = 0; i < p.function_count; ++i) {
         p.functions[i].line_entries = r.u16();
-        p.functions[i].line_offset = r.at();
+        p.functions[i].line_offset = static_cast<uint16_t>(r.at());
         if (!r.take(4u * p.functions[i].line_entries)) {
-            return fail("line table truncated", i);
+            return DEVO_FAIL("line table truncated", i);
         }
     }
     if (r.at() != line_end || line_end != size) {
-        return fail("trailing bytes after the line table");
+        return DEVO_FAIL("trailing bytes after the line table");
     }
     return true;
 }
@@ -396,114 +419,113 @@ bool Verifier::code(uint16_t f) {
     int pending_count = 0;
     int depth = 0;
     int max_depth = 0;
-    uint64_t steps = 0;
+    int height = 0;
     bool reachable = true;
     bool ended = false;
     for (uint32_t pc = 0; pc < length;) {
         for (int i = 0; i < pending_count;) {
             if (pending[i].target < pc) {
-                return fail("jump into the middle of an instruction", f, pending[i].target);
+                return DEVO_FAIL("jump into the middle of an instruction", f, pending[i].target);
             }
             if (pending[i].target != pc) {
                 ++i;
                 continue;
             }
             if (reachable && pending[i].depth != depth) {
-                return fail("stack depth differs between paths", f, pc);
+                return DEVO_FAIL("stack depth differs between paths", f, pc);
             }
             depth = pending[i].depth;
             reachable = true;
             pending[i] = pending[--pending_count];
         }
         if (!reachable) {
-            return fail("unreachable code", f, pc);
+            return DEVO_FAIL("unreachable code", f, pc);
         }
         uint8_t byte = code[pc];
         if (byte >= isa::opcode_count) {
-            return fail("unknown opcode", f, pc);
+            return DEVO_FAIL("unknown opcode", f, pc);
         }
         Opcode op = static_cast<Opcode>(byte);
         const isa::OpcodeInfo& oi = isa::info(op);
         uint32_t size_of = 1 + static_cast<uint32_t>(isa::operand_bytes(oi.format));
         if (size_of > length - pc) {
-            return fail("instruction runs past the end of its function", f, pc);
+            return DEVO_FAIL("instruction runs past the end of its function", f, pc);
         }
         const uint8_t* a = code + pc + 1;
         uint32_t u8 = a[0];
         uint32_t u16 = static_cast<uint32_t>(a[0] | a[1] << 8);
         int32_t i16 = static_cast<int16_t>(u16);
         int pops = oi.pops;
-        ++steps;
         switch (op) {
         case Opcode::LOAD:
         case Opcode::STORE:
         case Opcode::NFIELD:
             if (u16 >= p.slot_count) {
-                return fail("slot index out of range", f, pc);
+                return DEVO_FAIL("slot index out of range", f, pc);
             }
             if (op == Opcode::NFIELD && !p.slots[u16].broadcast) {
-                return fail("reads a private slot of a neighbour", f, pc);
+                return DEVO_FAIL("reads a private slot of a neighbour", f, pc);
             }
             if (op == Opcode::STORE && p.slots[u16].kind != SlotKind::State &&
                 p.slots[u16].kind != SlotKind::Relay) {
-                return fail("stores into a slot the core owns", f, pc);
+                return DEVO_FAIL("stores into a slot the core owns", f, pc);
             }
             break;
         case Opcode::PARAM:
             if (u16 >= p.param_count) {
-                return fail("parameter index out of range", f, pc);
+                return DEVO_FAIL("parameter index out of range", f, pc);
             }
             break;
         case Opcode::LOCAL_GET:
         case Opcode::LOCAL_SET:
             if (u8 >= p.locals) {
-                return fail("local index out of range", f, pc);
+                return DEVO_FAIL("local index out of range", f, pc);
             }
             break;
         case Opcode::CURRENT:
             if (u8 >= ProgramLimits::query_depth) {
-                return fail("query depth out of range", f, pc);
+                return DEVO_FAIL("query depth out of range", f, pc);
             }
             break;
         case Opcode::FIELD:
             if (u8 >= ProgramLimits::fields) {
-                return fail("message field index out of range", f, pc);
+                return DEVO_FAIL("message field index out of range", f, pc);
             }
             break;
         case Opcode::IS_CLASS:
             if (u8 >= p.class_count) {
-                return fail("class index out of range", f, pc);
+                return DEVO_FAIL("class index out of range", f, pc);
             }
             break;
         case Opcode::LINKED:
             if (u8 != isa::any_port && ((u8 & isa::link_any_end_of) ? (u8 & 0x7F) >= p.port_count
                                                                     : u8 >= 2u * p.port_count)) {
-                return fail("port index out of range", f, pc);
+                return DEVO_FAIL("port index out of range", f, pc);
             }
             break;
         case Opcode::PORT_OPEN:
         case Opcode::PORT_CLOSE:
             if (u8 >= 2u * p.port_count) {
-                return fail("port end out of range", f, pc);
+                return DEVO_FAIL("port end out of range", f, pc);
             }
             break;
         case Opcode::SOURCE_BECOME:
         case Opcode::SOURCE_STOP:
         case Opcode::HANDOVER:
             if (u8 >= p.gradient_count) {
-                return fail("gradient index out of range", f, pc);
+                return DEVO_FAIL("gradient index out of range", f, pc);
             }
             break;
         case Opcode::SEND:
         case Opcode::BROADCAST:
             if (u8 >= p.message_count) {
-                return fail("message index out of range", f, pc);
+                return DEVO_FAIL("message index out of range", f, pc);
             }
             pops = p.messages[u8].field_count + (op == Opcode::SEND ? 1 : 0);
             break;
         case Opcode::MOVE:
             if (u8 > static_cast<uint32_t>(isa::Motion::Halt)) {
-                return fail("unknown motion", f, pc);
+                return DEVO_FAIL("unknown motion", f, pc);
             }
             break;
         case Opcode::QUERY: {
@@ -512,27 +534,31 @@ bool Verifier::code(uint16_t f) {
             uint16_t filter = static_cast<uint16_t>(a[6] | a[7] << 8);
             uint16_t value = static_cast<uint16_t>(a[8] | a[9] << 8);
             if (kind > static_cast<uint8_t>(isa::QueryKind::ArgMax)) {
-                return fail("unknown query kind", f, pc);
+                return DEVO_FAIL("unknown query kind", f, pc);
             }
             if (query_depth >= ProgramLimits::query_depth) {
-                return fail("queries nested too deeply", f, pc);
+                return DEVO_FAIL("queries nested too deeply", f, pc);
             }
             bool wants_value = kind >= static_cast<uint8_t>(isa::QueryKind::Min);
             if ((value != isa::no_function) != wants_value) {
-                return fail("query value function missing or unexpected", f, pc);
+                return DEVO_FAIL("query value function missing or unexpected", f, pc);
             }
-            uint64_t per_neighbour = 0;
             const uint16_t subs[2] = {filter, value};
             for (uint16_t sub : subs) {
                 if (sub == isa::no_function) {
                     continue;
                 }
                 if (sub >= f || p.functions[sub].kind != FunctionKind::Value) {
-                    return fail("query function must be an earlier value function", f, pc);
+                    return DEVO_FAIL("query function must be an earlier value function", f, pc);
                 }
-                per_neighbour += p.functions[sub].max_steps;
+                // Nesting is bounded along the chain of sub-functions, not by the depth
+                // operand: each level costs interpreter stack and multiplies the work.
+                int below = 1 + p.functions[sub].query_height;
+                if (below > ProgramLimits::query_depth) {
+                    return DEVO_FAIL("queries nested too deeply", f, pc);
+                }
+                height = below > height ? below : height;
             }
-            steps += per_neighbour * 255; // the neighbour table's largest capacity
             break;
         }
         case Opcode::JUMP:
@@ -541,20 +567,20 @@ bool Verifier::code(uint16_t f) {
         case Opcode::KEEP_IF_FALSE:
         case Opcode::KEEP_IF_TRUE: {
             if (i16 < 0) {
-                return fail("backward jump (genome code has no loops)", f, pc);
+                return DEVO_FAIL("backward jump (genome code has no loops)", f, pc);
             }
             uint32_t target = pc + size_of + static_cast<uint32_t>(i16);
             if (target >= length) {
-                return fail("jump target outside the function", f, pc);
+                return DEVO_FAIL("jump target outside the function", f, pc);
             }
             int after = depth - (op == Opcode::JUMP ? 0 : 1);
             int at_target =
                 (op == Opcode::KEEP_IF_FALSE || op == Opcode::KEEP_IF_TRUE) ? depth : after;
             if (depth < pops) {
-                return fail("stack underflow", f, pc);
+                return DEVO_FAIL("stack underflow", f, pc);
             }
             if (pending_count == static_cast<int>(sizeof pending / sizeof pending[0])) {
-                return fail("too many open branches for the verifier", f, pc);
+                return DEVO_FAIL("too many open branches for the verifier", f, pc);
             }
             pending[pending_count++] = {target, at_target};
             depth = after;
@@ -568,20 +594,20 @@ bool Verifier::code(uint16_t f) {
             break;
         }
         if (depth < pops) {
-            return fail("stack underflow", f, pc);
+            return DEVO_FAIL("stack underflow", f, pc);
         }
         depth = depth - pops + oi.pushes;
         if (depth > ProgramLimits::stack) {
-            return fail("stack deeper than this target allows", f, pc);
+            return DEVO_FAIL("stack deeper than this target allows", f, pc);
         }
         max_depth = depth > max_depth ? depth : max_depth;
         if (op == Opcode::RETURN || op == Opcode::RETURN_VALUE) {
             bool value = op == Opcode::RETURN_VALUE;
             if (value != (info.kind == FunctionKind::Value)) {
-                return fail("return of the wrong kind", f, pc);
+                return DEVO_FAIL("return of the wrong kind", f, pc);
             }
             if (depth != 0) {
-                return fail("values left on the stack at return", f, pc);
+                return DEVO_FAIL("values left on the stack at return", f, pc);
             }
             reachable = false;
             ended = pc + size_of == length;
@@ -589,13 +615,13 @@ bool Verifier::code(uint16_t f) {
         pc += size_of;
     }
     if (pending_count != 0) {
-        return fail("jump into the middle of an instruction", f, pending[0].target);
+        return DEVO_FAIL("jump into the middle of an instruction", f, pending[0].target);
     }
     if (!ended || reachable) {
-        return fail("function does not end with a return", f, length);
+        return DEVO_FAIL("function does not end with a return", f, length);
     }
-    info.max_stack = static_cast<uint16_t>(max_depth);
-    info.max_steps = steps > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(steps);
+    info.max_stack = static_cast<uint8_t>(max_depth);
+    info.query_height = static_cast<uint8_t>(height);
     return true;
 }
 
@@ -627,7 +653,7 @@ bool Verifier::bounds() {
     for (int i = 0; i < p.rule_count; ++i) {
         bool phase_ok = p.rules[i].phase == 0xFF || p.rules[i].phase < p.phase_count;
         if (!phase_ok) {
-            return fail("rule in an unknown phase");
+            return DEVO_FAIL("rule in an unknown phase");
         }
         if (!function_index(p.rules[i].function, false, FunctionKind::Body)) {
             return false;
@@ -636,7 +662,7 @@ bool Verifier::bounds() {
     for (int i = 0; i < p.handler_count; ++i) {
         bool phase_ok = p.handlers[i].phase == 0xFF || p.handlers[i].phase < p.phase_count;
         if (!phase_ok) {
-            return fail("handler in an unknown phase");
+            return DEVO_FAIL("handler in an unknown phase");
         }
         if (!function_index(p.handlers[i].function, false, FunctionKind::Body)) {
             return false;
@@ -651,7 +677,7 @@ VerifyError load_program(const uint8_t* bytes, uint32_t size, Program& program) 
     program = Program{};
     Verifier v{bytes, size, program};
     if (size < image_fixed_header) {
-        v.fail("image truncated", -1, 0);
+        v.fail("image truncated", __LINE__, -1, 0);
         return v.error;
     }
     program.image = bytes;

@@ -23,8 +23,8 @@ set(DEVO_HOST_TOOL "${DEVO_ROOT}/build/devo" CACHE FILEPATH
     "The host devo command (builds the genome image that the probes embed)")
 set(DEVO_GENOME "${DEVO_ROOT}/genomes/branched.genome" CACHE FILEPATH
     "The genome embedded in the probes")
-set(DEVO_M3_CAPACITIES "-DDEVO_MAX_NEIGHBOURS=12;-DDEVO_MAX_MESSAGES=16;-DDEVO_MAX_LINKS=8"
-    CACHE STRING "The agent core's capacities on the robot")
+set(DEVO_M3_CAPACITIES "-DDEVO_TARGET_PSISWARM;-include;${DEVO_ROOT}/targets/psiswarm/capacities.h"
+    CACHE STRING "The agent core's capacities on the robot (targets/psiswarm/capacities.h)")
 set(DEVO_M3_STACK_SIZE 1024 CACHE STRING "Main stack reserved by the linker (bytes)")
 set(DEVO_PROBE_STEPS 64 CACHE STRING "Steps of the QEMU run")
 option(DEVO_M3_WERROR "Treat warnings as errors in the Cortex-M3 build" OFF)
@@ -44,9 +44,8 @@ endif()
 set(DEVO_M3_INCLUDE_ROOT "${CMAKE_CURRENT_BINARY_DIR}/include")
 file(MAKE_DIRECTORY "${DEVO_M3_INCLUDE_ROOT}/runtime" "${DEVO_M3_INCLUDE_ROOT}/targets")
 foreach(dir runtime/core targets/cortex-m3)
-  if(NOT EXISTS "${DEVO_M3_INCLUDE_ROOT}/${dir}")
-    file(CREATE_LINK "${DEVO_ROOT}/${dir}" "${DEVO_M3_INCLUDE_ROOT}/${dir}" SYMBOLIC)
-  endif()
+  file(REMOVE "${DEVO_M3_INCLUDE_ROOT}/${dir}")
+  file(CREATE_LINK "${DEVO_ROOT}/${dir}" "${DEVO_M3_INCLUDE_ROOT}/${dir}" SYMBOLIC)
 endforeach()
 
 set(DEVO_M3_ARCH_FLAGS -mcpu=cortex-m3 -mthumb -mfloat-abi=soft)

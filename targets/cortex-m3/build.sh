@@ -90,7 +90,8 @@ echo "cortex-m3: arm-none-eabi-size $(basename "$elf"):"
 arm-none-eabi-size "$elf" | sed 's/^/    /'
 echo "cortex-m3: sections: text $text (+ exidx $exidx, init_array $init), data $data, bss $bss, stack $stack (reserved)"
 echo "cortex-m3: ld --print-memory-usage (RAM includes the stack):"
-awk '/^Memory region/ { n = 3 } n > 0 { print "    " $0; n-- }' "$build/build.log" | head -3
+awk '/Linking.*size_probe\.elf/ { mine = 1 } mine && /^Memory region/ { n = 3; mine = 0 }
+     n > 0 { print "    " $0; n-- }' "$build/build.log"
 
 # Per component, from the linker map (input sections kept after --gc-sections).
 echo "cortex-m3: flash / ram by component:"

@@ -26,7 +26,7 @@ timeout 60 "$qemu" -M lm3s6965evb -nographic -monitor none -serial none \
     > "$build/qemu.log" 2>&1 < /dev/null || status=$?
 if [ "$status" -ne 0 ]; then
     echo "run_qemu: QEMU exited with $status (124: timed out)" >&2
-    tail -5 "$build/qemu.out" "$build/qemu.log" >&2
+    tail -n 5 "$build/qemu.out" "$build/qemu.log" >&2
     exit 1
 fi
 grep '^step ' "$build/qemu.out" > "$build/qemu.trace" || true

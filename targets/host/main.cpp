@@ -227,9 +227,10 @@ int main(int argc, char** argv) {
         for (int op = 0; op < devo::isa::opcode_count; ++op) {
             const auto& info = devo::isa::opcode_table[op];
             std::string pops = info.pops < 0 ? "n" : std::to_string(info.pops);
-            std::fputs(fmt::format("{:<4} {:<14} {:<7} {:>4} {:>6}  {}\n", op, info.name,
+            std::fputs(fmt::format("{:<4} {:<14} {:<7} {:>4} {:>6}  {}\n", op,
+                                   devo::isa::opcode_names[op],
                                    formats[static_cast<int>(info.format)], pops, info.pushes,
-                                   info.meaning)
+                                   devo::isa::opcode_meanings[op])
                            .c_str(),
                        stdout);
         }

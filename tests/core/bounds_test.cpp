@@ -22,7 +22,8 @@ TEST(Bounds, PsiswarmRefusesABroadcastRecordThatDoesNotFit) {
     std::vector<std::string> over = devo::over_limits(bounds, psiswarm);
     ASSERT_EQ(over.size(), 1u);
     EXPECT_EQ(over[0], "broadcast bytes 39 exceed the psiswarm limit 24 by 15");
-    EXPECT_TRUE(devo::over_limits(bounds, *devo::find_profile("host")).empty());
+    EXPECT_TRUE(devo::over_limits(bounds, *devo::find_profile("host")).empty())
+        << devo::describe_bounds(bounds, *devo::find_profile("host"));
 }
 
 TEST(Bounds, NestedQueriesMultiplyByTheNeighbourCapacity) {

@@ -22,6 +22,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <optional>
 
@@ -231,7 +232,7 @@ std::string describe_offset(const Shipped& s, std::size_t at, int& index) {
                     auto size =
                         1 + static_cast<std::uint32_t>(isa::operand_bytes(isa::info(op).format));
                     if (pc - info.code_offset < i + size) {
-                        return std::string("code ") + isa::info(op).name +
+                        return std::string("code ") + isa::name(op) +
                                (pc - info.code_offset == i ? " opcode" : " operand");
                     }
                     i += size;
@@ -387,7 +388,12 @@ const char* run_world(const Program& p, int steps) {
         {true, false, true, false},
     };
     core::Interpreter vm(p);
-    std::vector<core::Agent> agents(world_agents);
+    // Each agent on its own allocation, so that a read past one (a neighbour record, a table)
+    // meets AddressSanitizer's redzone instead of the next agent.
+    std::vector<std::unique_ptr<core::Agent>> agents;
+    for (int i = 0; i < world_agents; ++i) {
+        agents.push_back(std::make_unique<core::Agent>());
+    }
     std::int32_t low[core::ProgramLimits::params];
     std::int32_t high[core::ProgramLimits::params];
     for (int i = 0; i < p.param_count; ++i) {
@@ -396,9 +402,9 @@ const char* run_world(const Program& p, int steps) {
     }
     const std::int32_t* params[world_agents] = {nullptr, nullptr, low, high};
     for (int i = 0; i < world_agents; ++i) {
-        agents[i].start(p, vm, static_cast<core::AgentId>(i), static_cast<std::uint8_t>(i),
-                        p.source_hash, params[i]);
-        if (const char* v = agent_violation(p, agents[i])) {
+        agents[i]->start(p, vm, static_cast<core::AgentId>(i), static_cast<std::uint8_t>(i),
+                         p.source_hash, params[i]);
+        if (const char* v = agent_violation(p, *agents[i])) {
             violation_detail += ", agent " + std::to_string(i) + " after start";
             return v;
         }
@@ -407,16 +413,19 @@ const char* run_world(const Program& p, int steps) {
     std::vector<core::Message> mail;
     for (int step = 0; step < steps; ++step) {
         if (step == 2) {
-            for (auto& a : agents) {
+            for (auto& owned : agents) {
+                core::Agent& a = *owned;
                 a.set_phase(1);
             }
         } else if (step == 4) {
-            for (auto& a : agents) {
+            for (auto& owned : agents) {
+                core::Agent& a = *owned;
                 a.set_phase(static_cast<std::uint8_t>(p.phase_count - 1));
             }
         }
         mail.clear();
-        for (const auto& a : agents) {
+        for (const auto& owned : agents) {
+            const core::Agent& a = *owned;
             for (int m = 0; m < a.outbox_size(); ++m) {
                 mail.push_back(a.outbox(m));
             }
@@ -431,18 +440,19 @@ const char* run_world(const Program& p, int steps) {
                 n.id = static_cast<core::AgentId>(j);
                 n.angle = (j - i) * 16384 + 1000;
                 n.distance = 800 + 350 * std::abs(j - i);
-                std::memcpy(n.record, agents[j].record(), sizeof n.record);
+                std::memcpy(n.record, agents[j]->record(), sizeof n.record);
                 n.neighbour_class = 0xFF;
                 table.push_back(n);
             }
-            agents[i].set_neighbours(table.data(), static_cast<int>(table.size()));
+            agents[i]->set_neighbours(table.data(), static_cast<int>(table.size()));
         }
         for (const auto& m : mail) {
             if (m.to < world_agents) {
-                agents[m.to].deliver(m);
+                agents[m.to]->deliver(m);
             }
         }
-        for (auto& a : agents) {
+        for (auto& owned : agents) {
+            core::Agent& a = *owned;
             a.step();
             if (const char* v = agent_violation(p, a)) {
                 violation_detail += ", agent " + std::to_string(a.id()) + " after step " +
@@ -763,6 +773,46 @@ TEST(ImageMutation, RandomCorruptions) {
     EXPECT_TRUE(findings.empty()) << findings.report();
 }
 
+TEST(ImageMutation, FuzzCorpusRunsWithinBounds) {
+    // The fuzz target's corpus (tests/fuzz/corpus/image, kept by libFuzzer for coverage), with
+    // the reasons the target only traps on. Its crash-* reproducers are left to the corpus
+    // runner: they are memory errors that would take this whole test program down.
+    Timer timer("FuzzCorpusRunsWithinBounds");
+    Tally tally;
+    Findings findings;
+    std::vector<std::filesystem::path> paths;
+    for (const auto& entry : std::filesystem::directory_iterator(std::string(DEVO_SOURCE_DIR) +
+                                                                 "/tests/fuzz/corpus/image")) {
+        if (entry.is_regular_file() && entry.path().filename().string().rfind("crash-", 0) != 0) {
+            paths.push_back(entry.path());
+        }
+    }
+    std::sort(paths.begin(), paths.end());
+    for (const auto& path : paths) {
+        std::ifstream in(path, std::ios::binary);
+        std::vector<std::uint8_t> v((std::istreambuf_iterator<char>(in)),
+                                    std::istreambuf_iterator<char>());
+        ++tally.variants;
+        fix_up(v); // as the fuzz target does
+        auto program = std::make_unique<Program>();
+        VerifyError error = load(v, *program);
+        if (!error.ok()) {
+            ++tally.refused_fixed;
+            continue;
+        }
+        ++tally.accepted_fixed;
+        violation_detail.clear();
+        if (const char* violation = run_world(*program, world_steps)) {
+            findings.add(std::string("accepted, then: ") + violation,
+                         path.filename().string() + ": " + violation_detail,
+                         path.filename().string());
+        }
+    }
+    EXPECT_GE(tally.variants, 4);
+    summarize("FuzzCorpusRunsWithinBounds", tally);
+    EXPECT_TRUE(findings.empty()) << findings.report();
+}
+
 // ---------------------------------------------------------------- precise refusals
 
 struct Instruction {
@@ -1012,14 +1062,14 @@ TEST(ImageVerifier, RefusesUnknownOpcode) {
 TEST(ImageVerifier, RefusesSlotIndexOutOfRange) {
     for (Opcode op : {Opcode::LOAD, Opcode::STORE, Opcode::NFIELD}) {
         auto at = find_op(op);
-        ASSERT_TRUE(at) << isa::info(op).name;
+        ASSERT_TRUE(at) << isa::name(op);
         std::uint32_t slots = at->genome->program->slot_count;
         for (std::uint32_t slot : {slots, slots + 1, 0xFFFFu}) {
             auto v =
                 patch_code(*at->genome, at->instr.function, at->instr.pc + 1, {lo(slot), hi(slot)});
             EXPECT_REFUSED_AT(refusal(v), "slot index out of range", at->instr.function,
                               at->instr.pc,
-                << isa::info(op).name << " " << slot);
+                << isa::name(op) << " " << slot);
         }
     }
 }
@@ -1169,12 +1219,12 @@ TEST(ImageVerifier, RefusesOperandIndicesOutOfRange) {
     };
     for (const Case& c : cases) {
         auto at = find_op(c.op);
-        ASSERT_TRUE(at) << isa::info(c.op).name;
+        ASSERT_TRUE(at) << isa::name(c.op);
         std::uint32_t bad = c.bad(*at->genome->program);
         ASSERT_LT(bad, 256u);
         auto v = patch_code(*at->genome, at->instr.function, at->instr.pc + 1, {lo(bad)});
         EXPECT_REFUSED_AT(refusal(v), c.reason, at->instr.function, at->instr.pc,
-            << isa::info(c.op).name);
+            << isa::name(c.op));
     }
     // LINKED on "any end of port P" with P past the last port.
     auto linked = find_op(Opcode::LINKED);
@@ -1346,6 +1396,210 @@ TEST(ImageVerifier, RefusesBadTables) {
     v = chain.image;
     v.at(chain.layout.ports + 1 + 1) = chain.program->gradients[0].value_slot; // not a port end
     EXPECT_EQ(refusal(v).reason, "bad port");
+}
+
+
+// ---------------------------------------------------------------- what the core itself keeps
+//
+// Images the verifier must refuse (or the core must run safely) because of what the agent
+// core does with them, not what the code does: the core reads neighbours' records at the bit
+// fields of gradient, relay and port slots, writes 0, 1, 2 into slots it owns, and runs
+// queries inside queries.
+
+// `g`'s image with slot `slot`'s bytes at `field` (offset in the 17-byte entry) replaced.
+std::vector<std::uint8_t> patch_slot(const Shipped& g, int slot, std::size_t field,
+                                     std::initializer_list<std::uint8_t> bytes) {
+    std::vector<std::uint8_t> v = g.image;
+    std::size_t at = g.layout.slots + 1 + 17u * static_cast<std::size_t>(slot) + field;
+    for (std::uint8_t b : bytes) {
+        v.at(at++) = b;
+    }
+    return v;
+}
+
+constexpr std::size_t slot_broadcast = 1, slot_low = 2, slot_high = 6, slot_bit_offset = 14,
+                      slot_bit_width = 16;
+
+std::vector<std::uint8_t> le32(std::int32_t value) {
+    auto u = static_cast<std::uint32_t>(value);
+    return {lo(u), hi(u), lo(u >> 16), hi(u >> 16)};
+}
+
+// Loads `v` fixed up; if the verifier accepts it, runs it and returns the first violation.
+std::string accepted_and_then(std::vector<std::uint8_t> v) {
+    fix_up(v);
+    auto program = std::make_unique<Program>();
+    VerifyError error = load(v, *program);
+    if (!error.ok()) {
+        return "";
+    }
+    violation_detail.clear();
+    const char* violation = run_world(*program, world_steps);
+    return std::string("accepted") + (violation ? std::string(", then: ") + violation + ": " +
+                                                      violation_detail
+                                                : std::string(" and ran within bounds"));
+}
+
+TEST(ImageCore, RefusesPrivateSlotsTheCoreReadsFromNeighbours) {
+    // A gradient value, relay or port end slot that is not broadcast, with its bit field far
+    // outside the 64-byte record: the core still reads it from every neighbour's record
+    // (update_gradient, update_relay, request_links), 8 KB past the record.
+    int tried = 0;
+    for (const Shipped& s : shipped()) {
+        for (int slot = 0; slot < s.program->slot_count; ++slot) {
+            core::SlotKind kind = s.program->slots[slot].kind;
+            if (kind != core::SlotKind::GradientValue && kind != core::SlotKind::Relay &&
+                kind != core::SlotKind::PortEnd) {
+                continue;
+            }
+            std::vector<std::uint8_t> v = patch_slot(s, slot, slot_broadcast, {0});
+            put_u16(v, s.layout.slots + 1 + 17u * static_cast<std::size_t>(slot) + slot_bit_offset,
+                    0xFFF0);
+            Refusal r = refusal(v);
+            if (r.reason.empty()) {
+                ADD_FAILURE() << s.name << ": private " << slot_kind_name(kind) << " slot " << slot
+                              << " at bit 65520 accepted (the core reads it from neighbours' "
+                                 "records: out of bounds)";
+            }
+            ++tried;
+        }
+    }
+    EXPECT_GT(tried, 0);
+}
+
+TEST(ImageCore, RefusesCoreSlotRangesWithoutTheValuesTheCoreWrites) {
+    // The core writes 0 into a source's gradient value, 0/1 into source flags and 0/1/2 into
+    // port ends: declared ranges without those values are broken by the core itself.
+    const Shipped& g = genome("chain");
+    const Program& p = *g.program;
+    int tried = 0;
+    for (int slot = 0; slot < p.slot_count; ++slot) {
+        std::vector<std::uint8_t> v;
+        std::string what;
+        switch (p.slots[slot].kind) {
+        case core::SlotKind::GradientValue: {
+            auto low = le32(1);
+            v = patch_slot(g, slot, slot_low, {low[0], low[1], low[2], low[3]});
+            what = "gradient value 1..";
+            break;
+        }
+        case core::SlotKind::SourceFlag:
+            v = patch_slot(g, slot, slot_high, {0, 0, 0, 0});
+            what = "source flag 0..0";
+            break;
+        case core::SlotKind::PortEnd:
+            v = patch_slot(g, slot, slot_high, {1, 0, 0, 0});
+            what = "port end 0..1";
+            break;
+        default:
+            continue;
+        }
+        ++tried;
+        std::string outcome = accepted_and_then(v);
+        EXPECT_EQ(outcome, "") << "slot " << slot << " as " << what << ": " << outcome;
+    }
+    EXPECT_GT(tried, 0);
+}
+
+TEST(ImageCore, RefusesOverlappingBroadcastFields) {
+    // Two broadcast slots sharing bits: the record cannot carry both, and neighbours decode
+    // values outside the declared ranges (relays then take them on).
+    const Shipped& g = genome("chain");
+    const Program& p = *g.program;
+    int first = -1, second = -1;
+    for (int s = 0; s < p.slot_count; ++s) {
+        if (!p.slots[s].broadcast || p.slots[s].bit_width == 0) {
+            continue;
+        }
+        (first < 0 ? first : second) = s;
+        if (second >= 0) {
+            break;
+        }
+    }
+    ASSERT_GE(second, 0);
+    std::vector<std::uint8_t> v = g.image;
+    put_u16(v, g.layout.slots + 1 + 17u * static_cast<std::size_t>(second) + slot_bit_offset,
+            p.slots[first].bit_offset);
+    if (p.slots[second].bit_width > p.slots[first].bit_width) {
+        v.at(g.layout.slots + 1 + 17u * static_cast<std::size_t>(second) + slot_bit_width) =
+            p.slots[first].bit_width; // (still wide enough? the verifier says)
+    }
+    EXPECT_FALSE(refusal(v).reason.empty())
+        << "slot " << second << " moved onto slot " << first << "'s bits was accepted: "
+        << accepted_and_then(v);
+}
+
+// A program built by hand with `levels` queries nested in one another: a rule counts the
+// neighbours for which f(levels-1) holds, which counts those for which f(levels-2) holds, ...
+// down to f0 (true). Query i below the rule uses depth i, as the compiler would.
+ir::Module nested_queries(int levels) {
+    ir::Module m;
+    m.name = "nested";
+    m.phases = {"main"};
+    m.enter_phase = {isa::no_function};
+    ir::Function truth{"true", ir::FunctionKind::Value, {}, 0};
+    truth.code = {{Opcode::PUSH_SMALL, 1}, {Opcode::RETURN_VALUE}};
+    m.functions.push_back(truth);
+    m.classes.push_back({"all", 0, false, false, {}, {}});
+    for (int i = 1; i <= levels; ++i) {
+        bool rule = i == levels;
+        ir::Function f{"q" + std::to_string(i),
+                       rule ? ir::FunctionKind::Body : ir::FunctionKind::Value, {}, 0};
+        auto depth = static_cast<std::uint8_t>(std::min(levels - i, 2));
+        f.code = {{Opcode::QUERY, static_cast<std::int32_t>(isa::QueryKind::Count),
+                   isa::all_classes, static_cast<std::uint16_t>(i - 1), isa::no_function, depth,
+                   0}};
+        if (rule) {
+            f.code.push_back({Opcode::POP});
+            f.code.push_back({Opcode::RETURN});
+        } else {
+            f.code.push_back({Opcode::RETURN_VALUE});
+        }
+        m.functions.push_back(f);
+    }
+    m.rules.push_back({"outer", static_cast<std::uint16_t>(levels), ir::every_phase});
+    return m;
+}
+
+TEST(ImageCore, RefusesQueriesNestedBeyondTheLimit) {
+    // Each QUERY names its depth (< 3) and calls only earlier functions; the real nesting,
+    // along the chain of sub-functions, must be bounded too: 3 levels is what the language
+    // makes, 159 would run 16^159 neighbour visits per call and recurse 159 interpreter
+    // frames deep on a 1 KB robot stack.
+    Program program;
+    for (int levels = 1; levels <= core::ProgramLimits::query_depth; ++levels) {
+        std::vector<std::uint8_t> image = encode_image(nested_queries(levels));
+        VerifyError error = load(image, program);
+        ASSERT_TRUE(error.ok()) << levels << " levels: " << error.reason;
+        EXPECT_EQ(run_world(program, 2), nullptr);
+    }
+    for (int levels : {core::ProgramLimits::query_depth + 1, 159}) {
+        std::vector<std::uint8_t> image = encode_image(nested_queries(levels));
+        VerifyError error = load(image, program);
+        EXPECT_FALSE(error.ok()) << levels << " nested queries accepted";
+    }
+}
+
+TEST(ImageCore, RunsNoEnterFunctionWithoutPhases) {
+    // A program without phases: the core must not run an `on enter` for phase 0 (there is
+    // none; enter_phase[0] is not part of the image). Function 0 here stores 5 into a slot.
+    ir::Module m;
+    m.name = "no_phases";
+    m.slots.push_back({"s", ir::SlotKind::State, false, 0, 5, 0});
+    ir::Function f{"store", ir::FunctionKind::Body, {}, 0};
+    f.code = {{Opcode::PUSH_SMALL, 5}, {Opcode::STORE, 0}, {Opcode::RETURN}};
+    m.functions.push_back(f);
+    std::vector<std::uint8_t> image = encode_image(m);
+    Program program;
+    VerifyError error = load(image, program);
+    ASSERT_TRUE(error.ok()) << error.reason;
+    ASSERT_EQ(program.phase_count, 0);
+    core::Interpreter vm(program);
+    auto agent = std::make_unique<core::Agent>();
+    agent->start(program, vm, 0, 0, 1, nullptr);
+    agent->step();
+    EXPECT_EQ(agent->slot(0), 0) << "function 0 ran as the enter function of a phase that "
+                                    "the image does not have";
 }
 
 } // namespace

@@ -125,7 +125,12 @@ void check(bool ok) {
 
 void run(const Program& program) {
     Interpreter vm(program);
-    std::vector<Agent> agents(agent_count);
+    // Each agent on its own allocation, so that a read past one (a neighbour record, a table)
+    // meets AddressSanitizer's redzone instead of the next agent.
+    std::vector<std::unique_ptr<Agent>> agents;
+    for (int i = 0; i < agent_count; ++i) {
+        agents.push_back(std::make_unique<Agent>());
+    }
     // Agents 0 and 1 run with the defaults, 2 with every parameter at its low end, 3 at its
     // high end; roles 0..3 (a role the genome does not have starts with `init` only).
     std::int32_t low[ProgramLimits::params];
@@ -136,24 +141,27 @@ void run(const Program& program) {
     }
     const std::int32_t* params[agent_count] = {nullptr, nullptr, low, high};
     for (int i = 0; i < agent_count; ++i) {
-        agents[i].start(program, vm, static_cast<AgentId>(i), static_cast<std::uint8_t>(i),
-                        program.source_hash, params[i]);
-        check(within_bounds(program, agents[i]));
+        agents[i]->start(program, vm, static_cast<AgentId>(i), static_cast<std::uint8_t>(i),
+                         program.source_hash, params[i]);
+        check(within_bounds(program, *agents[i]));
     }
     std::vector<Neighbour> table;
     std::vector<Message> mail;
     for (int step = 0; step < step_count; ++step) {
         if (step == 2) {
-            for (Agent& a : agents) {
+            for (auto& owned : agents) {
+                Agent& a = *owned;
                 a.set_phase(1);
             }
         } else if (step == 4) {
-            for (Agent& a : agents) {
+            for (auto& owned : agents) {
+                Agent& a = *owned;
                 a.set_phase(static_cast<std::uint8_t>(program.phase_count - 1));
             }
         }
         mail.clear();
-        for (const Agent& a : agents) {
+        for (const auto& owned : agents) {
+            const Agent& a = *owned;
             for (int m = 0; m < a.outbox_size(); ++m) {
                 mail.push_back(a.outbox(m));
             }
@@ -168,19 +176,20 @@ void run(const Program& program) {
                 n.id = static_cast<AgentId>(j);
                 n.angle = (j - i) * 16384 + 1000;
                 n.distance = 800 + 350 * (j > i ? j - i : i - j);
-                std::memcpy(n.record, agents[j].record(), sizeof n.record);
+                std::memcpy(n.record, agents[j]->record(), sizeof n.record);
                 n.neighbour_class = 0xFF;
                 table.push_back(n);
             }
-            agents[i].set_neighbours(table.data(), static_cast<int>(table.size()));
+            agents[i]->set_neighbours(table.data(), static_cast<int>(table.size()));
         }
         // Mail goes to its addressee whether in contact or not (its sender is then NOBODY).
         for (const Message& m : mail) {
             if (m.to < agent_count) {
-                agents[m.to].deliver(m);
+                agents[m.to]->deliver(m);
             }
         }
-        for (Agent& a : agents) {
+        for (auto& owned : agents) {
+            Agent& a = *owned;
             a.step();
             check(within_bounds(program, a));
         }

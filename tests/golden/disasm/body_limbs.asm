@@ -1,7 +1,7 @@
 ; image of genome body_limbs: 4855 bytes, source hash 1da1a942
 ; 11 params, 34 slots (149 broadcast bits), 0 ports, 6 classes, 12 gradients, 4 relays, 1 messages, 65 functions, 2400 code bytes
 
-f0: ; value function, stack 2, at most 104 steps
+f0: ; value function, stack 2, queries nested 0
   0000  LOAD 2                                          ; body_limbs:64
   0003  PUSH_SMALL 0                                    ; body_limbs:64
   0005  NE                                              ; body_limbs:64
@@ -107,7 +107,7 @@ f0: ; value function, stack 2, at most 104 steps
   0255  NFIELD 31                                       ; body_limbs:64
   0258  RETURN_VALUE                                    ; body_limbs:64
 
-f1: ; value function, stack 2, at most 36 steps
+f1: ; value function, stack 2, queries nested 0
   0000  LOAD 19                                         ; body_limbs:69
   0003  KEEP_IF_TRUE +3 -> 0009                         ; body_limbs:69
   0006  LOAD 23                                         ; body_limbs:69
@@ -145,7 +145,7 @@ f1: ; value function, stack 2, at most 36 steps
   0088  NOT                                             ; body_limbs:69
   0089  RETURN_VALUE                                    ; body_limbs:69
 
-f2: ; value function, stack 2, at most 14 steps
+f2: ; value function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:73
   0003  PUSH_SMALL 1                                    ; body_limbs:73
   0005  EQ                                              ; body_limbs:73
@@ -161,7 +161,7 @@ f2: ; value function, stack 2, at most 14 steps
   0030  EQ                                              ; body_limbs:73
   0031  RETURN_VALUE                                    ; body_limbs:73
 
-f3: ; value function, stack 2, at most 10 steps
+f3: ; value function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:76
   0003  CURRENT 0                                       ; body_limbs:76
   0005  NFIELD 0                                        ; body_limbs:76
@@ -173,45 +173,45 @@ f3: ; value function, stack 2, at most 10 steps
   0020  NFIELD 3                                        ; body_limbs:76
   0023  RETURN_VALUE                                    ; body_limbs:76
 
-f4: ; value function, stack 2, at most 5 steps
+f4: ; value function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:79
   0003  CURRENT 0                                       ; body_limbs:79
   0005  NFIELD 0                                        ; body_limbs:79
   0008  EQ                                              ; body_limbs:79
   0009  RETURN_VALUE                                    ; body_limbs:79
 
-f5: ; value function, stack 2, at most 5 steps
+f5: ; value function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:83
   0003  CURRENT 0                                       ; body_limbs:83
   0005  NFIELD 0                                        ; body_limbs:83
   0008  NE                                              ; body_limbs:83
   0009  RETURN_VALUE                                    ; body_limbs:83
 
-f6: ; value function, stack 2, at most 4 steps
+f6: ; value function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:88
   0003  PUSH_SMALL 0                                    ; body_limbs:88
   0005  EQ                                              ; body_limbs:88
   0006  RETURN_VALUE                                    ; body_limbs:88
 
-f7: ; value function, stack 2, at most 4 steps
+f7: ; value function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:89
   0003  PUSH_SMALL 0                                    ; body_limbs:89
   0005  EQ                                              ; body_limbs:89
   0006  RETURN_VALUE                                    ; body_limbs:89
 
-f8: ; value function, stack 2, at most 4 steps
+f8: ; value function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:90
   0003  PUSH_SMALL 0                                    ; body_limbs:90
   0005  EQ                                              ; body_limbs:90
   0006  RETURN_VALUE                                    ; body_limbs:90
 
-f9: ; value function, stack 2, at most 4 steps
+f9: ; value function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:91
   0003  PUSH_SMALL 0                                    ; body_limbs:91
   0005  EQ                                              ; body_limbs:91
   0006  RETURN_VALUE                                    ; body_limbs:91
 
-f10: ; value function, stack 2, at most 9 steps
+f10: ; value function, stack 2, queries nested 0
   0000  LOAD 2                                          ; body_limbs:95
   0003  PUSH_SMALL 1                                    ; body_limbs:95
   0005  EQ                                              ; body_limbs:95
@@ -222,7 +222,7 @@ f10: ; value function, stack 2, at most 9 steps
   0016  EQ                                              ; body_limbs:95
   0017  RETURN_VALUE                                    ; body_limbs:95
 
-f11: ; value function, stack 2, at most 9 steps
+f11: ; value function, stack 2, queries nested 0
   0000  LOAD 2                                          ; body_limbs:96
   0003  PUSH_SMALL 1                                    ; body_limbs:96
   0005  EQ                                              ; body_limbs:96
@@ -233,7 +233,7 @@ f11: ; value function, stack 2, at most 9 steps
   0016  EQ                                              ; body_limbs:96
   0017  RETURN_VALUE                                    ; body_limbs:96
 
-f12: ; value function, stack 2, at most 9 steps
+f12: ; value function, stack 2, queries nested 0
   0000  LOAD 2                                          ; body_limbs:97
   0003  PUSH_SMALL 2                                    ; body_limbs:97
   0005  EQ                                              ; body_limbs:97
@@ -244,7 +244,7 @@ f12: ; value function, stack 2, at most 9 steps
   0016  EQ                                              ; body_limbs:97
   0017  RETURN_VALUE                                    ; body_limbs:97
 
-f13: ; value function, stack 2, at most 9 steps
+f13: ; value function, stack 2, queries nested 0
   0000  LOAD 2                                          ; body_limbs:98
   0003  PUSH_SMALL 2                                    ; body_limbs:98
   0005  EQ                                              ; body_limbs:98
@@ -255,7 +255,7 @@ f13: ; value function, stack 2, at most 9 steps
   0016  EQ                                              ; body_limbs:98
   0017  RETURN_VALUE                                    ; body_limbs:98
 
-f14: ; value function, stack 2, at most 9 steps
+f14: ; value function, stack 2, queries nested 0
   0000  LOAD 2                                          ; body_limbs:99
   0003  PUSH_SMALL 3                                    ; body_limbs:99
   0005  EQ                                              ; body_limbs:99
@@ -266,7 +266,7 @@ f14: ; value function, stack 2, at most 9 steps
   0016  EQ                                              ; body_limbs:99
   0017  RETURN_VALUE                                    ; body_limbs:99
 
-f15: ; value function, stack 2, at most 9 steps
+f15: ; value function, stack 2, queries nested 0
   0000  LOAD 2                                          ; body_limbs:100
   0003  PUSH_SMALL 3                                    ; body_limbs:100
   0005  EQ                                              ; body_limbs:100
@@ -277,7 +277,7 @@ f15: ; value function, stack 2, at most 9 steps
   0016  EQ                                              ; body_limbs:100
   0017  RETURN_VALUE                                    ; body_limbs:100
 
-f16: ; value function, stack 2, at most 9 steps
+f16: ; value function, stack 2, queries nested 0
   0000  LOAD 2                                          ; body_limbs:101
   0003  PUSH_SMALL 4                                    ; body_limbs:101
   0005  EQ                                              ; body_limbs:101
@@ -288,7 +288,7 @@ f16: ; value function, stack 2, at most 9 steps
   0016  EQ                                              ; body_limbs:101
   0017  RETURN_VALUE                                    ; body_limbs:101
 
-f17: ; value function, stack 2, at most 9 steps
+f17: ; value function, stack 2, queries nested 0
   0000  LOAD 2                                          ; body_limbs:102
   0003  PUSH_SMALL 4                                    ; body_limbs:102
   0005  EQ                                              ; body_limbs:102
@@ -299,41 +299,41 @@ f17: ; value function, stack 2, at most 9 steps
   0016  EQ                                              ; body_limbs:102
   0017  RETURN_VALUE                                    ; body_limbs:102
 
-f18: ; body function, stack 1, at most 3 steps
+f18: ; body function, stack 1, queries nested 0
   0000  PUSH_SMALL 0                                    ; body_limbs:115
   0002  STORE 0                                         ; body_limbs:115
   0005  RETURN                                          ; body_limbs:115
 
-f19: ; body function, stack 1, at most 3 steps
+f19: ; body function, stack 1, queries nested 0
   0000  PUSH_SMALL 1                                    ; body_limbs:116
   0002  STORE 0                                         ; body_limbs:116
   0005  RETURN                                          ; body_limbs:116
 
-f20: ; body function, stack 1, at most 4 steps
+f20: ; body function, stack 1, queries nested 0
   0000  PUSH_SMALL 0                                    ; body_limbs:117
   0002  STORE 0                                         ; body_limbs:117
   0005  SOURCE_BECOME 0                                 ; body_limbs:117
   0007  RETURN                                          ; body_limbs:117
 
-f21: ; body function, stack 1, at most 4 steps
+f21: ; body function, stack 1, queries nested 0
   0000  PUSH_SMALL 0                                    ; body_limbs:118
   0002  STORE 0                                         ; body_limbs:118
   0005  SOURCE_BECOME 1                                 ; body_limbs:118
   0007  RETURN                                          ; body_limbs:118
 
-f22: ; body function, stack 1, at most 4 steps
+f22: ; body function, stack 1, queries nested 0
   0000  PUSH_SMALL 0                                    ; body_limbs:119
   0002  STORE 0                                         ; body_limbs:119
   0005  SOURCE_BECOME 2                                 ; body_limbs:119
   0007  RETURN                                          ; body_limbs:119
 
-f23: ; body function, stack 1, at most 4 steps
+f23: ; body function, stack 1, queries nested 0
   0000  PUSH_SMALL 0                                    ; body_limbs:120
   0002  STORE 0                                         ; body_limbs:120
   0005  SOURCE_BECOME 3                                 ; body_limbs:120
   0007  RETURN                                          ; body_limbs:120
 
-f24: ; value function, stack 2, at most 27 steps
+f24: ; value function, stack 2, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:128
   0002  NFIELD 12                                       ; body_limbs:128
   0005  LOAD 12                                         ; body_limbs:128
@@ -362,12 +362,12 @@ f24: ; value function, stack 2, at most 27 steps
   0060  NOT                                             ; body_limbs:128
   0061  RETURN_VALUE                                    ; body_limbs:128
 
-f25: ; value function, stack 1, at most 3 steps
+f25: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:128
   0002  NFIELD 12                                       ; body_limbs:128
   0005  RETURN_VALUE                                    ; body_limbs:128
 
-f26: ; body function, stack 2, at most 7661 steps
+f26: ; body function, stack 2, queries nested 1
   0000  LOAD 11                                         ; body_limbs:126
   0003  JUMP_IF_FALSE +25 -> 0031                       ; body_limbs:126
   0006  QUERY argmax depth=0 classes=0x10 where=f24 value=f25; body_limbs:127
@@ -380,7 +380,7 @@ f26: ; body function, stack 2, at most 7661 steps
   0029  HANDOVER 0                                      ; body_limbs:129
   0031  RETURN                                          ; body_limbs:129
 
-f27: ; value function, stack 2, at most 27 steps
+f27: ; value function, stack 2, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:135
   0002  NFIELD 10                                       ; body_limbs:135
   0005  LOAD 10                                         ; body_limbs:135
@@ -409,12 +409,12 @@ f27: ; value function, stack 2, at most 27 steps
   0060  NOT                                             ; body_limbs:135
   0061  RETURN_VALUE                                    ; body_limbs:135
 
-f28: ; value function, stack 1, at most 3 steps
+f28: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:135
   0002  NFIELD 10                                       ; body_limbs:135
   0005  RETURN_VALUE                                    ; body_limbs:135
 
-f29: ; body function, stack 2, at most 7661 steps
+f29: ; body function, stack 2, queries nested 1
   0000  LOAD 13                                         ; body_limbs:133
   0003  JUMP_IF_FALSE +25 -> 0031                       ; body_limbs:133
   0006  QUERY argmax depth=0 classes=0x10 where=f27 value=f28; body_limbs:134
@@ -427,7 +427,7 @@ f29: ; body function, stack 2, at most 7661 steps
   0029  HANDOVER 1                                      ; body_limbs:136
   0031  RETURN                                          ; body_limbs:136
 
-f30: ; value function, stack 2, at most 27 steps
+f30: ; value function, stack 2, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:142
   0002  NFIELD 16                                       ; body_limbs:142
   0005  LOAD 16                                         ; body_limbs:142
@@ -456,12 +456,12 @@ f30: ; value function, stack 2, at most 27 steps
   0060  NOT                                             ; body_limbs:142
   0061  RETURN_VALUE                                    ; body_limbs:142
 
-f31: ; value function, stack 1, at most 3 steps
+f31: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:142
   0002  NFIELD 16                                       ; body_limbs:142
   0005  RETURN_VALUE                                    ; body_limbs:142
 
-f32: ; body function, stack 2, at most 7661 steps
+f32: ; body function, stack 2, queries nested 1
   0000  LOAD 15                                         ; body_limbs:140
   0003  JUMP_IF_FALSE +25 -> 0031                       ; body_limbs:140
   0006  QUERY argmax depth=0 classes=0x10 where=f30 value=f31; body_limbs:141
@@ -474,7 +474,7 @@ f32: ; body function, stack 2, at most 7661 steps
   0029  HANDOVER 2                                      ; body_limbs:143
   0031  RETURN                                          ; body_limbs:143
 
-f33: ; value function, stack 2, at most 27 steps
+f33: ; value function, stack 2, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:149
   0002  NFIELD 14                                       ; body_limbs:149
   0005  LOAD 14                                         ; body_limbs:149
@@ -503,12 +503,12 @@ f33: ; value function, stack 2, at most 27 steps
   0060  NOT                                             ; body_limbs:149
   0061  RETURN_VALUE                                    ; body_limbs:149
 
-f34: ; value function, stack 1, at most 3 steps
+f34: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:149
   0002  NFIELD 14                                       ; body_limbs:149
   0005  RETURN_VALUE                                    ; body_limbs:149
 
-f35: ; body function, stack 2, at most 7661 steps
+f35: ; body function, stack 2, queries nested 1
   0000  LOAD 17                                         ; body_limbs:147
   0003  JUMP_IF_FALSE +25 -> 0031                       ; body_limbs:147
   0006  QUERY argmax depth=0 classes=0x10 where=f33 value=f34; body_limbs:148
@@ -521,7 +521,7 @@ f35: ; body function, stack 2, at most 7661 steps
   0029  HANDOVER 3                                      ; body_limbs:150
   0031  RETURN                                          ; body_limbs:150
 
-f36: ; body function, stack 2, at most 52 steps
+f36: ; body function, stack 2, queries nested 0
   0000  LOAD 10                                         ; body_limbs:158
   0003  DEFINED                                         ; body_limbs:158
   0004  KEEP_IF_FALSE +4 -> 0011                        ; body_limbs:158
@@ -575,7 +575,7 @@ f36: ; body function, stack 2, at most 52 steps
   0123  STORE 1                                         ; body_limbs:167
   0126  RETURN                                          ; body_limbs:167
 
-f37: ; value function, stack 2, at most 37 steps
+f37: ; value function, stack 2, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:215
   0002  NFIELD 0                                        ; body_limbs:215
   0005  PUSH_SMALL 0                                    ; body_limbs:215
@@ -614,7 +614,7 @@ f37: ; value function, stack 2, at most 37 steps
   0081  NFIELD 17                                       ; body_limbs:215
   0084  RETURN_VALUE                                    ; body_limbs:215
 
-f38: ; body function, stack 2, at most 9471 steps
+f38: ; body function, stack 2, queries nested 1
   0000  LOAD 0                                          ; body_limbs:215
   0003  PUSH_SMALL 0                                    ; body_limbs:215
   0005  EQ                                              ; body_limbs:215
@@ -652,19 +652,19 @@ f38: ; body function, stack 2, at most 9471 steps
   0090  STORE 4                                         ; body_limbs:215
   0093  RETURN                                          ; body_limbs:215
 
-f39: ; value function, stack 2, at most 5 steps
+f39: ; value function, stack 2, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:223
   0002  NFIELD 20                                       ; body_limbs:223
   0005  LOAD 20                                         ; body_limbs:223
   0008  HGT                                             ; body_limbs:223
   0009  RETURN_VALUE                                    ; body_limbs:223
 
-f40: ; value function, stack 1, at most 3 steps
+f40: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:223
   0002  NFIELD 20                                       ; body_limbs:223
   0005  RETURN_VALUE                                    ; body_limbs:223
 
-f41: ; body function, stack 2, at most 2051 steps
+f41: ; body function, stack 2, queries nested 1
   0000  LOAD 19                                         ; body_limbs:222
   0003  JUMP_IF_FALSE +25 -> 0031                       ; body_limbs:222
   0006  QUERY argmax depth=0 classes=0x1 where=f39 value=f40; body_limbs:223
@@ -677,19 +677,19 @@ f41: ; body function, stack 2, at most 2051 steps
   0029  HANDOVER 4                                      ; body_limbs:224
   0031  RETURN                                          ; body_limbs:224
 
-f42: ; value function, stack 2, at most 5 steps
+f42: ; value function, stack 2, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:229
   0002  NFIELD 24                                       ; body_limbs:229
   0005  LOAD 24                                         ; body_limbs:229
   0008  HGT                                             ; body_limbs:229
   0009  RETURN_VALUE                                    ; body_limbs:229
 
-f43: ; value function, stack 1, at most 3 steps
+f43: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:229
   0002  NFIELD 24                                       ; body_limbs:229
   0005  RETURN_VALUE                                    ; body_limbs:229
 
-f44: ; body function, stack 2, at most 2051 steps
+f44: ; body function, stack 2, queries nested 1
   0000  LOAD 23                                         ; body_limbs:228
   0003  JUMP_IF_FALSE +25 -> 0031                       ; body_limbs:228
   0006  QUERY argmax depth=0 classes=0x1 where=f42 value=f43; body_limbs:229
@@ -702,19 +702,19 @@ f44: ; body function, stack 2, at most 2051 steps
   0029  HANDOVER 6                                      ; body_limbs:230
   0031  RETURN                                          ; body_limbs:230
 
-f45: ; value function, stack 2, at most 5 steps
+f45: ; value function, stack 2, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:235
   0002  NFIELD 28                                       ; body_limbs:235
   0005  LOAD 28                                         ; body_limbs:235
   0008  HGT                                             ; body_limbs:235
   0009  RETURN_VALUE                                    ; body_limbs:235
 
-f46: ; value function, stack 1, at most 3 steps
+f46: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:235
   0002  NFIELD 28                                       ; body_limbs:235
   0005  RETURN_VALUE                                    ; body_limbs:235
 
-f47: ; body function, stack 2, at most 2051 steps
+f47: ; body function, stack 2, queries nested 1
   0000  LOAD 27                                         ; body_limbs:234
   0003  JUMP_IF_FALSE +25 -> 0031                       ; body_limbs:234
   0006  QUERY argmax depth=0 classes=0x1 where=f45 value=f46; body_limbs:235
@@ -727,19 +727,19 @@ f47: ; body function, stack 2, at most 2051 steps
   0029  HANDOVER 8                                      ; body_limbs:236
   0031  RETURN                                          ; body_limbs:236
 
-f48: ; value function, stack 2, at most 5 steps
+f48: ; value function, stack 2, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:241
   0002  NFIELD 32                                       ; body_limbs:241
   0005  LOAD 32                                         ; body_limbs:241
   0008  HGT                                             ; body_limbs:241
   0009  RETURN_VALUE                                    ; body_limbs:241
 
-f49: ; value function, stack 1, at most 3 steps
+f49: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:241
   0002  NFIELD 32                                       ; body_limbs:241
   0005  RETURN_VALUE                                    ; body_limbs:241
 
-f50: ; body function, stack 2, at most 2051 steps
+f50: ; body function, stack 2, queries nested 1
   0000  LOAD 31                                         ; body_limbs:240
   0003  JUMP_IF_FALSE +25 -> 0031                       ; body_limbs:240
   0006  QUERY argmax depth=0 classes=0x1 where=f48 value=f49; body_limbs:241
@@ -752,7 +752,7 @@ f50: ; body function, stack 2, at most 2051 steps
   0029  HANDOVER 10                                     ; body_limbs:242
   0031  RETURN                                          ; body_limbs:242
 
-f51: ; body function, stack 2, at most 9 steps
+f51: ; body function, stack 2, queries nested 0
   0000  LOAD 5                                          ; body_limbs:250
   0003  PUSH_SMALL 0                                    ; body_limbs:250
   0005  GT                                              ; body_limbs:250
@@ -763,12 +763,12 @@ f51: ; body function, stack 2, at most 9 steps
   0015  STORE 5                                         ; body_limbs:251
   0018  RETURN                                          ; body_limbs:251
 
-f52: ; value function, stack 1, at most 3 steps
+f52: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:256
   0002  NDIST                                           ; body_limbs:256
   0003  RETURN_VALUE                                    ; body_limbs:256
 
-f53: ; body function, stack 3, at most 788 steps
+f53: ; body function, stack 3, queries nested 1
   0000  LOAD 19                                         ; body_limbs:255
   0003  KEEP_IF_FALSE +7 -> 0013                        ; body_limbs:255
   0006  LOAD 6                                          ; body_limbs:255
@@ -793,12 +793,12 @@ f53: ; body function, stack 3, at most 788 steps
   0058  STORE 5                                         ; body_limbs:259
   0061  RETURN                                          ; body_limbs:259
 
-f54: ; value function, stack 1, at most 3 steps
+f54: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:265
   0002  NDIST                                           ; body_limbs:265
   0003  RETURN_VALUE                                    ; body_limbs:265
 
-f55: ; body function, stack 3, at most 788 steps
+f55: ; body function, stack 3, queries nested 1
   0000  LOAD 23                                         ; body_limbs:264
   0003  KEEP_IF_FALSE +7 -> 0013                        ; body_limbs:264
   0006  LOAD 7                                          ; body_limbs:264
@@ -823,12 +823,12 @@ f55: ; body function, stack 3, at most 788 steps
   0058  STORE 5                                         ; body_limbs:268
   0061  RETURN                                          ; body_limbs:268
 
-f56: ; value function, stack 1, at most 3 steps
+f56: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:274
   0002  NDIST                                           ; body_limbs:274
   0003  RETURN_VALUE                                    ; body_limbs:274
 
-f57: ; body function, stack 3, at most 788 steps
+f57: ; body function, stack 3, queries nested 1
   0000  LOAD 27                                         ; body_limbs:273
   0003  KEEP_IF_FALSE +7 -> 0013                        ; body_limbs:273
   0006  LOAD 8                                          ; body_limbs:273
@@ -853,12 +853,12 @@ f57: ; body function, stack 3, at most 788 steps
   0058  STORE 5                                         ; body_limbs:277
   0061  RETURN                                          ; body_limbs:277
 
-f58: ; value function, stack 1, at most 3 steps
+f58: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:283
   0002  NDIST                                           ; body_limbs:283
   0003  RETURN_VALUE                                    ; body_limbs:283
 
-f59: ; body function, stack 3, at most 788 steps
+f59: ; body function, stack 3, queries nested 1
   0000  LOAD 31                                         ; body_limbs:282
   0003  KEEP_IF_FALSE +7 -> 0013                        ; body_limbs:282
   0006  LOAD 9                                          ; body_limbs:282
@@ -883,7 +883,7 @@ f59: ; body function, stack 3, at most 788 steps
   0058  STORE 5                                         ; body_limbs:286
   0061  RETURN                                          ; body_limbs:286
 
-f60: ; body function, stack 2, at most 27 steps
+f60: ; body function, stack 2, queries nested 0
   0000  QUERY count depth=0 classes=0xffffffff where=- value=-; body_limbs:315
   0011  PUSH_SMALL 0                                    ; body_limbs:315
   0013  EQ                                              ; body_limbs:315
@@ -912,7 +912,7 @@ f60: ; body function, stack 2, at most 27 steps
   0065  MOVE 0                                          ; body_limbs:321
   0067  RETURN                                          ; body_limbs:321
 
-f61: ; body function, stack 2, at most 11 steps
+f61: ; body function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:326
   0003  PUSH_SMALL 1                                    ; body_limbs:326
   0005  EQ                                              ; body_limbs:326
@@ -925,7 +925,7 @@ f61: ; body function, stack 2, at most 11 steps
   0021  MOVE 0                                          ; body_limbs:329
   0023  RETURN                                          ; body_limbs:329
 
-f62: ; body function, stack 2, at most 47 steps
+f62: ; body function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:294
   0003  PUSH_SMALL 1                                    ; body_limbs:294
   0005  EQ                                              ; body_limbs:294
@@ -974,7 +974,7 @@ f62: ; body function, stack 2, at most 47 steps
   0096  STORE 3                                         ; body_limbs:305
   0099  RETURN                                          ; body_limbs:305
 
-f63: ; value function, stack 2, at most 15 steps
+f63: ; value function, stack 2, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:187
   0002  NFIELD 0                                        ; body_limbs:187
   0005  PUSH_SMALL 0                                    ; body_limbs:187
@@ -991,7 +991,7 @@ f63: ; value function, stack 2, at most 15 steps
   0030  NE                                              ; body_limbs:187
   0031  RETURN_VALUE                                    ; body_limbs:187
 
-f64: ; body function, stack 2, at most 3964 steps
+f64: ; body function, stack 2, queries nested 1
   0000  LOAD 10                                         ; body_limbs:173
   0003  DEFINED                                         ; body_limbs:173
   0004  KEEP_IF_FALSE +4 -> 0011                        ; body_limbs:173

@@ -1,12 +1,12 @@
 ; image of genome branched: 913 bytes, source hash 223f1105
 ; 7 params, 10 slots (35 broadcast bits), 2 ports, 4 classes, 3 gradients, 0 relays, 0 messages, 10 functions, 251 code bytes
 
-f0: ; value function, stack 1, at most 3 steps
+f0: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; branched:28
   0002  LINKED 255                                      ; branched:28
   0004  RETURN_VALUE                                    ; branched:28
 
-f1: ; value function, stack 1, at most 14 steps
+f1: ; value function, stack 1, queries nested 0
   0000  LOAD 0                                          ; branched:32
   0003  DEFINED                                         ; branched:32
   0004  KEEP_IF_TRUE +4 -> 0011                         ; branched:32
@@ -22,15 +22,15 @@ f1: ; value function, stack 1, at most 14 steps
   0028  DEFINED                                         ; branched:32
   0029  RETURN_VALUE                                    ; branched:32
 
-f2: ; value function, stack 1, at most 2 steps
+f2: ; value function, stack 1, queries nested 0
   0000  PARAM 6                                         ; branched:36
   0003  RETURN_VALUE                                    ; branched:36
 
-f3: ; value function, stack 1, at most 2 steps
+f3: ; value function, stack 1, queries nested 0
   0000  PUSH_SMALL 1                                    ; branched:40
   0002  RETURN_VALUE                                    ; branched:40
 
-f4: ; body function, stack 0, at most 7 steps
+f4: ; body function, stack 0, queries nested 0
   0000  PORT_CLOSE 0                                    ; branched:50
   0002  PORT_OPEN 1                                     ; branched:50
   0004  SOURCE_BECOME 0                                 ; branched:50
@@ -39,14 +39,14 @@ f4: ; body function, stack 0, at most 7 steps
   0010  SOURCE_BECOME 2                                 ; branched:52
   0012  RETURN                                          ; branched:52
 
-f5: ; body function, stack 0, at most 5 steps
+f5: ; body function, stack 0, queries nested 0
   0000  PORT_OPEN 0                                     ; branched:55
   0002  PORT_CLOSE 1                                    ; branched:55
   0004  PORT_OPEN 2                                     ; branched:56
   0006  PORT_CLOSE 3                                    ; branched:56
   0008  RETURN                                          ; branched:56
 
-f6: ; body function, stack 3, at most 18 steps
+f6: ; body function, stack 3, queries nested 0
   0000  LOAD 0                                          ; branched:61
   0003  PARAM 0                                         ; branched:61
   0006  PUSH_SMALL 1                                    ; branched:61
@@ -66,7 +66,7 @@ f6: ; body function, stack 3, at most 18 steps
   0036  PORT_OPEN 1                                     ; branched:64
   0038  RETURN                                          ; branched:64
 
-f7: ; body function, stack 3, at most 25 steps
+f7: ; body function, stack 3, queries nested 0
   0000  LOAD 0                                          ; branched:71
   0003  PUSH_SMALL 2                                    ; branched:71
   0005  HMOD                                            ; branched:71
@@ -93,7 +93,7 @@ f7: ; body function, stack 3, at most 25 steps
   0050  PORT_OPEN 3                                     ; branched:77
   0052  RETURN                                          ; branched:77
 
-f8: ; body function, stack 2, at most 12 steps
+f8: ; body function, stack 2, queries nested 0
   0000  LOAD 6                                          ; branched:83
   0003  PUSH_SMALL 2                                    ; branched:83
   0005  EQ                                              ; branched:83
@@ -107,7 +107,7 @@ f8: ; body function, stack 2, at most 12 steps
   0023  PORT_CLOSE 0                                    ; branched:86
   0025  RETURN                                          ; branched:86
 
-f9: ; body function, stack 2, at most 26 steps
+f9: ; body function, stack 2, queries nested 0
   0000  LOAD 0                                          ; branched:92
   0003  DEFINED                                         ; branched:92
   0004  KEEP_IF_TRUE +4 -> 0011                         ; branched:92

@@ -1,12 +1,12 @@
 ; image of genome chain: 626 bytes, source hash d7b081b3
 ; 6 params, 6 slots (22 broadcast bits), 1 ports, 4 classes, 2 gradients, 0 relays, 0 messages, 8 functions, 141 code bytes
 
-f0: ; value function, stack 1, at most 3 steps
+f0: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; chain:25
   0002  LINKED 255                                      ; chain:25
   0004  RETURN_VALUE                                    ; chain:25
 
-f1: ; value function, stack 1, at most 7 steps
+f1: ; value function, stack 1, queries nested 0
   0000  LOAD 0                                          ; chain:29
   0003  DEFINED                                         ; chain:29
   0004  KEEP_IF_FALSE +6 -> 0013                        ; chain:29
@@ -15,27 +15,27 @@ f1: ; value function, stack 1, at most 7 steps
   0012  DEFINED                                         ; chain:29
   0013  RETURN_VALUE                                    ; chain:29
 
-f2: ; value function, stack 1, at most 2 steps
+f2: ; value function, stack 1, queries nested 0
   0000  PARAM 5                                         ; chain:33
   0003  RETURN_VALUE                                    ; chain:33
 
-f3: ; value function, stack 1, at most 2 steps
+f3: ; value function, stack 1, queries nested 0
   0000  PUSH_SMALL 1                                    ; chain:37
   0002  RETURN_VALUE                                    ; chain:37
 
-f4: ; body function, stack 0, at most 5 steps
+f4: ; body function, stack 0, queries nested 0
   0000  PORT_CLOSE 0                                    ; chain:48
   0002  PORT_OPEN 1                                     ; chain:48
   0004  SOURCE_BECOME 0                                 ; chain:48
   0006  SOURCE_BECOME 1                                 ; chain:49
   0008  RETURN                                          ; chain:49
 
-f5: ; body function, stack 0, at most 3 steps
+f5: ; body function, stack 0, queries nested 0
   0000  PORT_OPEN 0                                     ; chain:52
   0002  PORT_CLOSE 1                                    ; chain:52
   0004  RETURN                                          ; chain:52
 
-f6: ; body function, stack 3, at most 18 steps
+f6: ; body function, stack 3, queries nested 0
   0000  LOAD 0                                          ; chain:57
   0003  PARAM 0                                         ; chain:57
   0006  PUSH_SMALL 1                                    ; chain:57
@@ -55,7 +55,7 @@ f6: ; body function, stack 3, at most 18 steps
   0036  PORT_OPEN 1                                     ; chain:60
   0038  RETURN                                          ; chain:60
 
-f7: ; body function, stack 2, at most 23 steps
+f7: ; body function, stack 2, queries nested 0
   0000  LOAD 0                                          ; chain:66
   0003  DEFINED                                         ; chain:66
   0004  JUMP_IF_FALSE +5 -> 0012                        ; chain:66

@@ -1,12 +1,12 @@
 ; image of genome t_shape: 1167 bytes, source hash 0b9af3d7
 ; 7 params, 14 slots (48 broadcast bits), 3 ports, 4 classes, 4 gradients, 0 relays, 0 messages, 12 functions, 345 code bytes
 
-f0: ; value function, stack 1, at most 3 steps
+f0: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; t_shape:42
   0002  LINKED 255                                      ; t_shape:42
   0004  RETURN_VALUE                                    ; t_shape:42
 
-f1: ; value function, stack 1, at most 21 steps
+f1: ; value function, stack 1, queries nested 0
   0000  LOAD 0                                          ; t_shape:46
   0003  DEFINED                                         ; t_shape:46
   0004  KEEP_IF_TRUE +4 -> 0011                         ; t_shape:46
@@ -29,15 +29,15 @@ f1: ; value function, stack 1, at most 21 steps
   0044  DEFINED                                         ; t_shape:46
   0045  RETURN_VALUE                                    ; t_shape:46
 
-f2: ; value function, stack 1, at most 2 steps
+f2: ; value function, stack 1, queries nested 0
   0000  PARAM 6                                         ; t_shape:50
   0003  RETURN_VALUE                                    ; t_shape:50
 
-f3: ; value function, stack 1, at most 2 steps
+f3: ; value function, stack 1, queries nested 0
   0000  PUSH_SMALL 1                                    ; t_shape:54
   0002  RETURN_VALUE                                    ; t_shape:54
 
-f4: ; body function, stack 0, at most 9 steps
+f4: ; body function, stack 0, queries nested 0
   0000  PORT_CLOSE 0                                    ; t_shape:64
   0002  PORT_OPEN 1                                     ; t_shape:64
   0004  SOURCE_BECOME 0                                 ; t_shape:64
@@ -48,7 +48,7 @@ f4: ; body function, stack 0, at most 9 steps
   0014  SOURCE_BECOME 3                                 ; t_shape:67
   0016  RETURN                                          ; t_shape:67
 
-f5: ; body function, stack 0, at most 7 steps
+f5: ; body function, stack 0, queries nested 0
   0000  PORT_OPEN 0                                     ; t_shape:70
   0002  PORT_CLOSE 1                                    ; t_shape:70
   0004  PORT_OPEN 2                                     ; t_shape:71
@@ -57,7 +57,7 @@ f5: ; body function, stack 0, at most 7 steps
   0010  PORT_CLOSE 5                                    ; t_shape:72
   0012  RETURN                                          ; t_shape:72
 
-f6: ; body function, stack 3, at most 18 steps
+f6: ; body function, stack 3, queries nested 0
   0000  LOAD 0                                          ; t_shape:77
   0003  PARAM 0                                         ; t_shape:77
   0006  PUSH_SMALL 1                                    ; t_shape:77
@@ -77,7 +77,7 @@ f6: ; body function, stack 3, at most 18 steps
   0036  PORT_OPEN 1                                     ; t_shape:80
   0038  RETURN                                          ; t_shape:80
 
-f7: ; body function, stack 3, at most 9 steps
+f7: ; body function, stack 3, queries nested 0
   0000  LOAD 0                                          ; t_shape:88
   0003  PARAM 0                                         ; t_shape:88
   0006  PUSH_SMALL 1                                    ; t_shape:88
@@ -88,7 +88,7 @@ f7: ; body function, stack 3, at most 9 steps
   0015  SOURCE_BECOME 2                                 ; t_shape:90
   0017  RETURN                                          ; t_shape:90
 
-f8: ; body function, stack 3, at most 18 steps
+f8: ; body function, stack 3, queries nested 0
   0000  LOAD 2                                          ; t_shape:95
   0003  PARAM 1                                         ; t_shape:95
   0006  PUSH_SMALL 1                                    ; t_shape:95
@@ -108,7 +108,7 @@ f8: ; body function, stack 3, at most 18 steps
   0036  PORT_OPEN 3                                     ; t_shape:98
   0038  RETURN                                          ; t_shape:98
 
-f9: ; body function, stack 3, at most 18 steps
+f9: ; body function, stack 3, queries nested 0
   0000  LOAD 4                                          ; t_shape:103
   0003  PARAM 1                                         ; t_shape:103
   0006  PUSH_SMALL 1                                    ; t_shape:103
@@ -128,7 +128,7 @@ f9: ; body function, stack 3, at most 18 steps
   0036  PORT_OPEN 5                                     ; t_shape:106
   0038  RETURN                                          ; t_shape:106
 
-f10: ; body function, stack 2, at most 21 steps
+f10: ; body function, stack 2, queries nested 0
   0000  LOAD 8                                          ; t_shape:113
   0003  PUSH_SMALL 2                                    ; t_shape:113
   0005  EQ                                              ; t_shape:113
@@ -151,7 +151,7 @@ f10: ; body function, stack 2, at most 21 steps
   0043  PORT_CLOSE 2                                    ; t_shape:121
   0045  RETURN                                          ; t_shape:121
 
-f11: ; body function, stack 2, at most 29 steps
+f11: ; body function, stack 2, queries nested 0
   0000  LOAD 0                                          ; t_shape:127
   0003  DEFINED                                         ; t_shape:127
   0004  KEEP_IF_TRUE +4 -> 0011                         ; t_shape:127
