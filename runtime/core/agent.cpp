@@ -243,7 +243,7 @@ void Agent::handlers() {
     const Program& p = *program_;
     if (!entered_) {
         entered_ = true;
-        if (p.enter_phase[phase_] != isa::no_function) {
+        if (phase_ < p.phase_count && p.enter_phase[phase_] != isa::no_function) {
             code_->call(*this, p.enter_phase[phase_]);
         }
     }

@@ -191,6 +191,19 @@ bool Verifier::tables() {
         if (s.bit_width > 32) {
             return DEVO_FAIL("slot wider than 32 bits");
         }
+        // The core itself writes these slots and reads them from neighbours' records: they are
+        // broadcast, and their ranges hold every value the core writes.
+        bool core_owned = s.kind != SlotKind::State;
+        if (core_owned && !s.broadcast) {
+            return DEVO_FAIL("a relay, gradient, source or port slot must be broadcast");
+        }
+        bool holds_core_values = (s.kind == SlotKind::GradientValue && s.low == 0) ||
+                                 (s.kind == SlotKind::SourceFlag && s.low == 0 && s.high == 1) ||
+                                 (s.kind == SlotKind::PortEnd && s.low == 0 && s.high == 2) ||
+                                 s.kind == SlotKind::State || s.kind == SlotKind::Relay;
+        if (!holds_core_values) {
+            return DEVO_FAIL("slot range does not hold the values the core writes");
+        }
     }
     p.broadcast_bits = r.u16();
     if (p.broadcast_bytes() > ProgramLimits::broadcast_bytes) {
@@ -208,6 +221,14 @@ bool Verifier::tables() {
         }
         if (s.bit_offset + s.bit_width > p.broadcast_bits) {
             return DEVO_FAIL("broadcast slot outside the record");
+        }
+        for (int j = 0; j < i; ++j) {
+            const SlotInfo& t = p.slots[j];
+            bool apart = !t.broadcast || t.bit_offset + t.bit_width <= s.bit_offset ||
+                         s.bit_offset + s.bit_width <= t.bit_offset;
+            if (!apart) {
+                return DEVO_FAIL("broadcast slots overlap in the record");
+            }
         }
     }
     p.port_count = r.u8();
