@@ -61,7 +61,9 @@ add_executable(image_tests core/image_mutation_test.cpp)
 target_link_libraries(image_tests PRIVATE devo_front devo_core GTest::gtest_main)
 target_compile_options(image_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(image_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(image_tests DISCOVERY_TIMEOUT 30)
+# Under the debug preset's sanitizers, undefined behaviour fails the test instead of a warning.
+set(DEVO_SANITIZER_ENV "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
+gtest_discover_tests(image_tests DISCOVERY_TIMEOUT 30 PROPERTIES ENVIRONMENT "${DEVO_SANITIZER_ENV}")
 # devo_core has no RTTI, so UBSan's vptr check (which needs the core classes' typeinfo) cannot
 # link against it; every other check of -fsanitize=undefined stays on.
 set(DEVO_NO_VPTR_CHECK -fno-sanitize=vptr)
@@ -81,4 +83,12 @@ else()
   target_compile_options(fuzz_corpus_image PRIVATE ${DEVO_WARNINGS})
   add_test(NAME fuzz_corpus.image
            COMMAND fuzz_corpus_image ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/image)
+  set_tests_properties(fuzz_corpus.image PROPERTIES ENVIRONMENT "${DEVO_SANITIZER_ENV}")
 endif()
+
+# The host simulator (issue 4).
+add_executable(sim_tests sim/world_test.cpp)
+target_link_libraries(sim_tests PRIVATE devo_sim devo_front devo_core devo_neighbourhood GTest::gtest_main)
+target_compile_options(sim_tests PRIVATE ${DEVO_WARNINGS})
+target_compile_definitions(sim_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30)

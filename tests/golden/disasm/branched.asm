@@ -1,5 +1,5 @@
-; image of genome branched: 913 bytes, source hash 223f1105
-; 7 params, 10 slots (35 broadcast bits), 2 ports, 4 classes, 3 gradients, 0 relays, 0 messages, 10 functions, 251 code bytes
+; image of genome branched: 934 bytes, source hash 09992641
+; 7 params, 10 slots (35 broadcast bits), 2 ports, 4 classes, 3 gradients, 0 relays, 0 messages, 10 functions, 264 code bytes
 
 f0: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; branched:28
@@ -81,7 +81,7 @@ f7: ; body function, stack 3, queries nested 0
   0023  EQ                                              ; branched:74
   0024  JUMP_IF_FALSE +5 -> 0032                        ; branched:74
   0027  PORT_CLOSE 3                                    ; branched:75
-  0029  JUMP +20 -> 0052                                ; branched:75
+  0029  JUMP +33 -> 0065                                ; branched:75
   0032  LOAD 2                                          ; branched:76
   0035  PUSH_SMALL 0                                    ; branched:76
   0037  HGE                                             ; branched:76
@@ -89,48 +89,54 @@ f7: ; body function, stack 3, queries nested 0
   0041  LOAD 9                                          ; branched:76
   0044  PUSH_SMALL 0                                    ; branched:76
   0046  EQ                                              ; branched:76
-  0047  JUMP_IF_FALSE +2 -> 0052                        ; branched:76
+  0047  JUMP_IF_FALSE +5 -> 0055                        ; branched:76
   0050  PORT_OPEN 3                                     ; branched:77
-  0052  RETURN                                          ; branched:77
+  0052  JUMP +10 -> 0065                                ; branched:77
+  0055  LOAD 2                                          ; branched:78
+  0058  DEFINED                                         ; branched:78
+  0059  NOT                                             ; branched:78
+  0060  JUMP_IF_FALSE +2 -> 0065                        ; branched:78
+  0063  PORT_CLOSE 3                                    ; branched:79
+  0065  RETURN                                          ; branched:79
 
 f8: ; body function, stack 2, queries nested 0
-  0000  LOAD 6                                          ; branched:83
-  0003  PUSH_SMALL 2                                    ; branched:83
-  0005  EQ                                              ; branched:83
-  0006  JUMP_IF_FALSE +5 -> 0014                        ; branched:83
-  0009  PORT_CLOSE 2                                    ; branched:84
-  0011  JUMP +11 -> 0025                                ; branched:84
-  0014  LOAD 8                                          ; branched:85
-  0017  PUSH_SMALL 2                                    ; branched:85
-  0019  EQ                                              ; branched:85
-  0020  JUMP_IF_FALSE +2 -> 0025                        ; branched:85
-  0023  PORT_CLOSE 0                                    ; branched:86
-  0025  RETURN                                          ; branched:86
+  0000  LOAD 6                                          ; branched:85
+  0003  PUSH_SMALL 2                                    ; branched:85
+  0005  EQ                                              ; branched:85
+  0006  JUMP_IF_FALSE +5 -> 0014                        ; branched:85
+  0009  PORT_CLOSE 2                                    ; branched:86
+  0011  JUMP +11 -> 0025                                ; branched:86
+  0014  LOAD 8                                          ; branched:87
+  0017  PUSH_SMALL 2                                    ; branched:87
+  0019  EQ                                              ; branched:87
+  0020  JUMP_IF_FALSE +2 -> 0025                        ; branched:87
+  0023  PORT_CLOSE 0                                    ; branched:88
+  0025  RETURN                                          ; branched:88
 
 f9: ; body function, stack 2, queries nested 0
-  0000  LOAD 0                                          ; branched:92
-  0003  DEFINED                                         ; branched:92
-  0004  KEEP_IF_TRUE +4 -> 0011                         ; branched:92
-  0007  LOAD 2                                          ; branched:92
-  0010  DEFINED                                         ; branched:92
-  0011  JUMP_IF_FALSE +5 -> 0019                        ; branched:92
-  0014  MOVE 0                                          ; branched:93
-  0016  JUMP +49 -> 0068                                ; branched:93
-  0019  QUERY count depth=0 classes=0xffffffff where=- value=-; branched:94
-  0030  PUSH_SMALL 0                                    ; branched:94
-  0032  EQ                                              ; branched:94
-  0033  KEEP_IF_TRUE +11 -> 0047                        ; branched:94
-  0036  PARAM 6                                         ; branched:94
-  0039  KEEP_IF_FALSE +5 -> 0047                        ; branched:94
-  0042  LOAD 4                                          ; branched:94
-  0045  DEFINED                                         ; branched:94
-  0046  NOT                                             ; branched:94
-  0047  JUMP_IF_FALSE +5 -> 0055                        ; branched:94
-  0050  MOVE 1                                          ; branched:95
-  0052  JUMP +13 -> 0068                                ; branched:95
-  0055  PARAM 6                                         ; branched:96
-  0058  JUMP_IF_FALSE +5 -> 0066                        ; branched:96
-  0061  MOVE 0                                          ; branched:97
-  0063  JUMP +2 -> 0068                                 ; branched:97
-  0066  MOVE 3                                          ; branched:99
-  0068  RETURN                                          ; branched:99
+  0000  LOAD 0                                          ; branched:94
+  0003  DEFINED                                         ; branched:94
+  0004  KEEP_IF_TRUE +4 -> 0011                         ; branched:94
+  0007  LOAD 2                                          ; branched:94
+  0010  DEFINED                                         ; branched:94
+  0011  JUMP_IF_FALSE +5 -> 0019                        ; branched:94
+  0014  MOVE 0                                          ; branched:95
+  0016  JUMP +49 -> 0068                                ; branched:95
+  0019  QUERY count depth=0 classes=0xffffffff where=- value=-; branched:96
+  0030  PUSH_SMALL 0                                    ; branched:96
+  0032  EQ                                              ; branched:96
+  0033  KEEP_IF_TRUE +11 -> 0047                        ; branched:96
+  0036  PARAM 6                                         ; branched:96
+  0039  KEEP_IF_FALSE +5 -> 0047                        ; branched:96
+  0042  LOAD 4                                          ; branched:96
+  0045  DEFINED                                         ; branched:96
+  0046  NOT                                             ; branched:96
+  0047  JUMP_IF_FALSE +5 -> 0055                        ; branched:96
+  0050  MOVE 1                                          ; branched:97
+  0052  JUMP +13 -> 0068                                ; branched:97
+  0055  PARAM 6                                         ; branched:98
+  0058  JUMP_IF_FALSE +5 -> 0066                        ; branched:98
+  0061  MOVE 0                                          ; branched:99
+  0063  JUMP +2 -> 0068                                 ; branched:99
+  0066  MOVE 3                                          ; branched:101
+  0068  RETURN                                          ; branched:101

@@ -1,0 +1,331 @@
+// The host simulator's step: neighbourhood, sense, genome (every agent core), physics.
+#include "runtime/sim/world.h"
+
+#include "runtime/sim/neighbourhood.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace devo::sim {
+
+namespace {
+
+const RobotModel robot_models[] = {
+    // Thesis simulation: 0.5 MU diameter; a step is 0.1 s; speed and turn rate as measured
+    // on the PsiSwarm, scaled by body size (0.152 m/s for 0.108 m -> 0.7 MU/s for 0.5 MU).
+    {"thesis", 0.25, 0.7, 2.97, 0.25, 0.1},
+    // PsiSwarm (psiswarm.md): radius 0.054 m, 0.152 m/s at motor speed 0.6, about 170 deg/s,
+    // side IR sensors reach about 0.05 m.
+    {"psiswarm", 0.054, 0.152, 2.97, 0.05, 0.1},
+};
+
+constexpr double two_pi = 6.283185307179586;
+
+double wrap(double angle) {
+    angle = std::fmod(angle, two_pi);
+    if (angle >= two_pi / 2) {
+        angle -= two_pi;
+    } else if (angle < -two_pi / 2) {
+        angle += two_pi;
+    }
+    return angle;
+}
+
+std::uint32_t next_random(std::uint32_t& state) {
+    state ^= state << 13;
+    state ^= state >> 17;
+    state ^= state << 5;
+    return state;
+}
+
+std::int32_t to_bau(double radians) {
+    return static_cast<std::int32_t>(std::lround(wrap(radians) / two_pi * 65536.0));
+}
+
+double from_bau(std::int32_t bau) {
+    return bau / 65536.0 * two_pi;
+}
+
+} // namespace
+
+const RobotModel* find_robot_model(const std::string& name) {
+    for (const RobotModel& m : robot_models) {
+        if (m.name == name) {
+            return &m;
+        }
+    }
+    return nullptr;
+}
+
+const char* stage_name(Stage stage) {
+    switch (stage) {
+    case Stage::Neighbourhood:
+        return "neighbourhood";
+    case Stage::Sense:
+        return "sense";
+    case Stage::Genome:
+        return "genome";
+    case Stage::Physics:
+        return "physics";
+    case Stage::Count:
+        break;
+    }
+    return "?";
+}
+
+World::World(const core::Program& program, const core::GenomeCode& code, WorldConfig config,
+             const std::vector<AgentSetup>& agents)
+    : program_(program), config_(std::move(config)), agents_(agents.size()) {
+    if (config_.params.empty()) {
+        for (int i = 0; i < program.param_count; ++i) {
+            config_.params.push_back(program.params[i].value);
+        }
+    }
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+        x_.push_back(agents[i].x);
+        y_.push_back(agents[i].y);
+        heading_.push_back(agents[i].heading);
+        random_.push_back(
+            ((config_.seed * 2654435761u) ^ (static_cast<std::uint32_t>(i) * 40503u)) | 1u);
+        agents_[i].start(program, code, static_cast<core::AgentId>(i), agents[i].role, config_.seed,
+                         config_.params.data());
+    }
+    adjacent_.resize(agents.size());
+    refresh_neighbourhood();
+}
+
+void World::set_phase(std::uint8_t phase) {
+    for (auto& agent : agents_) {
+        agent.set_phase(phase);
+    }
+}
+
+void World::refresh_neighbourhood() {
+    if (config_.neighbourhood == NeighbourhoodModel::TrimmedDelaunay) {
+        trimmed_delaunay(x_, y_, config_.cutoff, edges_);
+    } else {
+        unit_disk(x_, y_, config_.cutoff, edges_);
+    }
+    for (auto& list : adjacent_) {
+        list.clear();
+    }
+    for (auto [a, b] : edges_) {
+        adjacent_[static_cast<std::size_t>(a)].push_back(b);
+        adjacent_[static_cast<std::size_t>(b)].push_back(a);
+    }
+    for (auto& list : adjacent_) {
+        std::sort(list.begin(), list.end());
+    }
+}
+
+// Each agent's neighbour table (nearest first when over capacity, then by id) with the
+// records published last step, and the messages sent last step to agents now in contact.
+void World::sense() {
+    mail_.clear();
+    for (const auto& agent : agents_) {
+        for (int m = 0; m < agent.outbox_size(); ++m) {
+            mail_.push_back(agent.outbox(m));
+        }
+    }
+    std::stable_sort(
+        mail_.begin(), mail_.end(),
+        [](const core::Message& a, const core::Message& b) { return a.from < b.from; });
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+        table_.clear();
+        for (int j : adjacent_[i]) {
+            core::Neighbour n{};
+            n.id = static_cast<core::AgentId>(j);
+            double dx = x_[static_cast<std::size_t>(j)] - x_[i];
+            double dy = y_[static_cast<std::size_t>(j)] - y_[i];
+            n.angle = to_bau(std::atan2(dy, dx) - heading_[i]);
+            n.distance = static_cast<std::int32_t>(std::lround(std::hypot(dx, dy) * 1000.0));
+            const std::uint8_t* record = agents_[static_cast<std::size_t>(j)].record();
+            std::copy(record, record + program_.broadcast_bytes(), n.record);
+            table_.push_back(n);
+        }
+        if (table_.size() > static_cast<std::size_t>(core::CoreLimits::neighbours)) {
+            std::stable_sort(table_.begin(), table_.end(),
+                             [](const auto& a, const auto& b) { return a.distance < b.distance; });
+            table_.resize(core::CoreLimits::neighbours);
+            std::sort(table_.begin(), table_.end(),
+                      [](const auto& a, const auto& b) { return a.id < b.id; });
+        }
+        agents_[i].set_neighbours(table_.data(), static_cast<int>(table_.size()));
+    }
+    for (const auto& m : mail_) {
+        const auto& near = adjacent_[m.from];
+        if (m.to < agents_.size() && std::binary_search(near.begin(), near.end(), int{m.to})) {
+            agents_[m.to].deliver(m);
+        }
+    }
+}
+
+void World::run_genomes() {
+    for (auto& agent : agents_) {
+        agent.step();
+    }
+}
+
+// Distance to the nearest robot or wall in front (within the sensor range), or a large value.
+double World::obstacle_ahead(int i) const {
+    const double reach = config_.robot.radius * 2 + config_.robot.sensor_range;
+    double nearest = 1e9;
+    double hx = std::cos(heading_[static_cast<std::size_t>(i)]);
+    double hy = std::sin(heading_[static_cast<std::size_t>(i)]);
+    for (int j : adjacent_[static_cast<std::size_t>(i)]) {
+        double dx = x_[static_cast<std::size_t>(j)] - x_[static_cast<std::size_t>(i)];
+        double dy = y_[static_cast<std::size_t>(j)] - y_[static_cast<std::size_t>(i)];
+        double along = dx * hx + dy * hy;
+        double across = std::abs(-dx * hy + dy * hx);
+        if (along > 0 && across < config_.robot.radius * 2 && along < reach) {
+            nearest = std::min(nearest, along);
+        }
+    }
+    double wall_x = hx > 0 ? config_.arena_width / 2 - x_[static_cast<std::size_t>(i)]
+                           : x_[static_cast<std::size_t>(i)] + config_.arena_width / 2;
+    double wall_y = hy > 0 ? config_.arena_height / 2 - y_[static_cast<std::size_t>(i)]
+                           : y_[static_cast<std::size_t>(i)] + config_.arena_height / 2;
+    double to_wall = std::min(std::abs(hx) > 1e-9 ? wall_x / std::abs(hx) : 1e9,
+                              std::abs(hy) > 1e-9 ? wall_y / std::abs(hy) : 1e9);
+    if (to_wall - config_.robot.radius < config_.robot.sensor_range) {
+        nearest = std::min(nearest, to_wall);
+    }
+    return nearest;
+}
+
+// Turns toward the commanded direction, then drives, within the robot's limits for one step.
+void World::move(int i) {
+    const auto idx = static_cast<std::size_t>(i);
+    const core::MotionCommand& command = agents_[idx].motion();
+    const RobotModel& r = config_.robot;
+    double max_turn = r.turn_rate * r.step_seconds;
+    double max_drive = r.speed * r.step_seconds;
+    double turn = 0;
+    double drive = 0;
+    switch (command.motion) {
+    case isa::Motion::Springs:
+        turn = from_bau(command.turn);
+        drive = command.distance / 1000.0;
+        break;
+    case isa::Motion::Search: { // toward the flock's centre of mass (the tracker's direction)
+        double cx = 0, cy = 0;
+        for (std::size_t j = 0; j < x_.size(); ++j) {
+            cx += x_[j];
+            cy += y_[j];
+        }
+        cx /= static_cast<double>(x_.size());
+        cy /= static_cast<double>(y_.size());
+        turn = wrap(std::atan2(cy - y_[idx], cx - x_[idx]) - heading_[idx]);
+        drive = std::hypot(cx - x_[idx], cy - y_[idx]) > r.radius * 4 ? max_drive : 0;
+        break;
+    }
+    case isa::Motion::RandomWalk: {
+        std::uint32_t draw = next_random(random_[idx]);
+        turn = (static_cast<double>(draw % 2001) / 1000.0 - 1.0) * max_turn;
+        drive = max_drive;
+        break;
+    }
+    case isa::Motion::Explore: // on a close obstacle ahead turn left, else keep going
+        turn = obstacle_ahead(i) < 1e8 ? max_turn : 0;
+        drive = obstacle_ahead(i) < 1e8 ? 0 : max_drive;
+        break;
+    case isa::Motion::Halt:
+        break;
+    }
+    turn = std::clamp(wrap(turn), -max_turn, max_turn);
+    heading_[idx] = wrap(heading_[idx] + turn);
+    // Drive only once facing the target direction (within the step's turn), as the thesis's
+    // robots turn first, then drive.
+    bool facing = command.motion != isa::Motion::Springs ||
+                  std::abs(wrap(from_bau(command.turn))) <= max_turn;
+    drive = facing ? std::clamp(drive, 0.0, max_drive) : 0;
+    x_[idx] += drive * std::cos(heading_[idx]);
+    y_[idx] += drive * std::sin(heading_[idx]);
+}
+
+// No overlap: every overlapping pair is pushed apart along its axis, in a few relaxation
+// rounds over the neighbourhood graph, and robots stay inside the walls.
+void World::resolve_collisions() {
+    const double diameter = config_.robot.radius * 2;
+    const double half_w = config_.arena_width / 2 - config_.robot.radius;
+    const double half_h = config_.arena_height / 2 - config_.robot.radius;
+    for (int round = 0; round < 4; ++round) {
+        bool moved = false;
+        for (auto [a, b] : edges_) {
+            auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
+            double dx = x_[ib] - x_[ia];
+            double dy = y_[ib] - y_[ia];
+            double d = std::hypot(dx, dy);
+            if (d >= diameter) {
+                continue;
+            }
+            double ux = d > 1e-12 ? dx / d : 1.0;
+            double uy = d > 1e-12 ? dy / d : 0.0;
+            double push = (diameter - d) / 2;
+            x_[ia] -= ux * push;
+            y_[ia] -= uy * push;
+            x_[ib] += ux * push;
+            y_[ib] += uy * push;
+            moved = true;
+        }
+        for (std::size_t i = 0; i < x_.size(); ++i) {
+            x_[i] = std::clamp(x_[i], -half_w, half_w);
+            y_[i] = std::clamp(y_[i], -half_h, half_h);
+        }
+        if (!moved) {
+            break;
+        }
+    }
+}
+
+void World::physics() {
+    for (int i = 0; i < size(); ++i) {
+        move(i);
+    }
+    resolve_collisions();
+}
+
+void World::step() {
+    using Clock = std::chrono::steady_clock;
+    auto timed = [&](Stage stage, auto&& run) {
+        if (!profiling_) {
+            run();
+            return;
+        }
+        auto start = Clock::now();
+        run();
+        stage_ns_[static_cast<int>(stage)] += static_cast<std::uint64_t>(
+            std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start).count());
+    };
+    if (config_.refresh_period > 0 &&
+        steps_ % static_cast<std::uint64_t>(config_.refresh_period) == 0) {
+        timed(Stage::Neighbourhood, [&] { refresh_neighbourhood(); });
+    }
+    timed(Stage::Sense, [&] { sense(); });
+    timed(Stage::Genome, [&] { run_genomes(); });
+    timed(Stage::Physics, [&] { physics(); });
+    ++steps_;
+}
+
+std::uint64_t World::hash() const {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&](std::uint64_t v) {
+        for (int i = 0; i < 8; ++i) {
+            h = (h ^ (v >> (8 * i) & 0xFF)) * 1099511628211ull;
+        }
+    };
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+        // Positions to a micrometre: the hash does not depend on the last bits of a double.
+        mix(static_cast<std::uint64_t>(std::llround(x_[i] * 1e6)));
+        mix(static_cast<std::uint64_t>(std::llround(y_[i] * 1e6)));
+        mix(static_cast<std::uint64_t>(std::llround(heading_[i] * 1e6)));
+        for (int s = 0; s < program_.slot_count; ++s) {
+            mix(static_cast<std::uint32_t>(agents_[i].slot(s)));
+        }
+        mix(static_cast<std::uint64_t>(agents_[i].link_count()));
+    }
+    return h;
+}
+
+} // namespace devo::sim

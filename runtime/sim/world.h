@@ -1,0 +1,99 @@
+// The host simulator: N agent cores as disc robots in an arena. Hot data in flat arrays;
+// the step is a fixed list of named stages; a run is deterministic for its seed.
+#pragma once
+
+#include "runtime/core/agent.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace devo::sim {
+
+// The robot's body and drive (simulated time in seconds, lengths in world units).
+struct RobotModel {
+    std::string name;
+    double radius;       // body radius
+    double speed;        // maximum drive speed, units per second
+    double turn_rate;    // maximum turn rate, radians per second
+    double sensor_range; // proximity sensors reach this far beyond the body
+    double step_seconds; // simulated time of one step
+};
+
+// The thesis's simulation (diameter 0.5 MU) and the PsiSwarm (metres; psiswarm.md).
+const RobotModel* find_robot_model(const std::string& name);
+
+enum class NeighbourhoodModel { TrimmedDelaunay, UnitDisk };
+
+struct WorldConfig {
+    RobotModel robot{};
+    double arena_width = 16; // the arena is centred on the origin
+    double arena_height = 16;
+    NeighbourhoodModel neighbourhood = NeighbourhoodModel::TrimmedDelaunay;
+    double cutoff = 1.0;    // neighbours further than this are not neighbours
+    int refresh_period = 1; // steps between neighbourhood recomputations
+    std::uint32_t seed = 1;
+    std::vector<std::int32_t> params; // empty: the genome's defaults
+};
+
+struct AgentSetup {
+    std::uint8_t role;
+    double x;
+    double y;
+    double heading; // radians
+};
+
+// The named stages of one step, in order; timed when profiling is on.
+enum class Stage { Neighbourhood, Sense, Genome, Physics, Count };
+const char* stage_name(Stage stage);
+
+class World {
+  public:
+    World(const core::Program& program, const core::GenomeCode& code, WorldConfig config,
+          const std::vector<AgentSetup>& agents);
+
+    void step();
+    void set_phase(std::uint8_t phase);
+    void set_profiling(bool on) { profiling_ = on; }
+
+    int size() const { return static_cast<int>(agents_.size()); }
+    std::uint64_t steps() const { return steps_; }
+    double x(int i) const { return x_[static_cast<std::size_t>(i)]; }
+    double y(int i) const { return y_[static_cast<std::size_t>(i)]; }
+    double heading(int i) const { return heading_[static_cast<std::size_t>(i)]; }
+    const core::Agent& agent(int i) const { return agents_[static_cast<std::size_t>(i)]; }
+    const std::vector<std::pair<int, int>>& edges() const { return edges_; }
+    // Nanoseconds spent in each stage so far (profiling on).
+    const std::array<std::uint64_t, static_cast<int>(Stage::Count)>& stage_nanoseconds() const {
+        return stage_ns_;
+    }
+
+    // A hash of every position, heading and agent slot: equal runs give equal hashes.
+    std::uint64_t hash() const;
+
+  private:
+    void refresh_neighbourhood();
+    void sense();
+    void run_genomes();
+    void physics();
+    void move(int i);
+    void resolve_collisions();
+    double obstacle_ahead(int i) const;
+
+    const core::Program& program_;
+    WorldConfig config_;
+    std::vector<core::Agent> agents_;
+    // Hot per-agent data, indexed by agent id.
+    std::vector<double> x_, y_, heading_;
+    std::vector<std::uint32_t> random_;      // per-agent generator for motion primitives
+    std::vector<std::pair<int, int>> edges_; // the current neighbourhood, i < j
+    std::vector<std::vector<int>> adjacent_;
+    std::vector<core::Message> mail_;
+    std::vector<core::Neighbour> table_; // scratch
+    std::uint64_t steps_ = 0;
+    bool profiling_ = false;
+    std::array<std::uint64_t, static_cast<int>(Stage::Count)> stage_ns_{};
+};
+
+} // namespace devo::sim

@@ -1,0 +1,163 @@
+// The simulator: neighbourhood graphs, collisions, and deterministic runs of shipped genomes.
+#include "runtime/sim/neighbourhood.h"
+#include "runtime/sim/world.h"
+#include "tests/core/static_world.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace {
+
+using Edges = std::vector<std::pair<int, int>>;
+
+TEST(Neighbourhood, DelaunayOfASquareWithItsCentre) {
+    std::vector<double> x{0, 1, 1, 0, 0.5};
+    std::vector<double> y{0, 0, 1, 1, 0.5};
+    Edges edges;
+    devo::sim::trimmed_delaunay(x, y, 10.0, edges);
+    // The four sides and the four spokes; no diagonal crosses the centre.
+    EXPECT_EQ(edges, (Edges{{0, 1}, {0, 3}, {0, 4}, {1, 2}, {1, 4}, {2, 3}, {2, 4}, {3, 4}}));
+    devo::sim::trimmed_delaunay(x, y, 0.8, edges); // sides are 1.0 long: only the spokes stay
+    EXPECT_EQ(edges, (Edges{{0, 4}, {1, 4}, {2, 4}, {3, 4}}));
+}
+
+TEST(Neighbourhood, UnitDiskKeepsEveryPairWithinTheCutoff) {
+    std::vector<double> x{0, 1, 1, 0, 0.5};
+    std::vector<double> y{0, 0, 1, 1, 0.5};
+    Edges edges;
+    devo::sim::unit_disk(x, y, 1.0, edges);
+    EXPECT_EQ(edges, (Edges{{0, 1}, {0, 3}, {0, 4}, {1, 2}, {1, 4}, {2, 3}, {2, 4}, {3, 4}}));
+    devo::sim::unit_disk(x, y, 1.5, edges);
+    EXPECT_EQ(edges.size(), 10u) << "the diagonals (1.41) join too";
+}
+
+TEST(Neighbourhood, DelaunayEdgesAreASubsetOfTheUnitDiskAndCoincidentPointsJoin) {
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> coordinate(-5, 5);
+    std::vector<double> x, y;
+    for (int i = 0; i < 300; ++i) {
+        x.push_back(coordinate(random));
+        y.push_back(coordinate(random));
+    }
+    x.push_back(x[0]); // a robot exactly on top of another
+    y.push_back(y[0]);
+    Edges delaunay, disk;
+    devo::sim::trimmed_delaunay(x, y, 1.2, delaunay);
+    devo::sim::unit_disk(x, y, 1.2, disk);
+    for (const auto& e : delaunay) {
+        EXPECT_TRUE(std::binary_search(disk.begin(), disk.end(), e));
+    }
+    EXPECT_TRUE(std::binary_search(delaunay.begin(), delaunay.end(), std::make_pair(0, 300)));
+    EXPECT_LT(delaunay.size(), disk.size());
+}
+
+devo::sim::WorldConfig thesis_world(std::uint32_t seed, std::vector<std::int32_t> params) {
+    devo::sim::WorldConfig config;
+    config.robot = *devo::sim::find_robot_model("thesis");
+    config.arena_width = 16;
+    config.arena_height = 16;
+    config.cutoff = 1.78; // D = 3.56 d
+    config.seed = seed;
+    config.params = std::move(params);
+    return config;
+}
+
+std::vector<devo::sim::AgentSetup> scattered(int agents, std::uint32_t seed, double half) {
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> coordinate(-half, half);
+    std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
+    std::vector<devo::sim::AgentSetup> out;
+    for (int i = 0; i < agents; ++i) {
+        out.push_back({static_cast<std::uint8_t>(i == 0 ? 0 : 1), coordinate(random),
+                       coordinate(random), angle(random)});
+    }
+    return out;
+}
+
+TEST(World, RobotsNeverOverlapAndStayInTheArena) {
+    auto genome =
+        devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/branched.genome");
+    devo::sim::World world(*genome.program, *genome.vm, thesis_world(5, {}), scattered(40, 5, 2.0));
+    for (int step = 0; step < 300; ++step) {
+        world.step();
+    }
+    double worst = 1e9;
+    for (int a = 0; a < world.size(); ++a) {
+        EXPECT_LE(std::abs(world.x(a)), 8 - 0.25 + 1e-9);
+        EXPECT_LE(std::abs(world.y(a)), 8 - 0.25 + 1e-9);
+        for (int b = a + 1; b < world.size(); ++b) {
+            worst = std::min(worst, std::hypot(world.x(a) - world.x(b), world.y(a) - world.y(b)));
+        }
+    }
+    EXPECT_GT(worst, 0.5 * 0.9) << "collision resolution keeps robots (nearly) apart";
+}
+
+TEST(World, SameSeedSameWorldHash) {
+    auto genome =
+        devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/branched.genome");
+    auto run = [&](std::uint32_t seed) {
+        devo::sim::World world(*genome.program, *genome.vm, thesis_world(seed, {}),
+                               scattered(13, seed, 2.0));
+        for (int step = 0; step < 200; ++step) {
+            world.step();
+        }
+        return world.hash();
+    };
+    std::uint64_t first = run(42);
+    EXPECT_EQ(first, run(42));
+    EXPECT_NE(first, run(43));
+}
+
+} // namespace
+
+namespace {
+
+// Follows P.out links from `from`: the agents of a chain in order.
+std::vector<int> chain(const devo::sim::World& world, int from, int port) {
+    std::vector<int> out{from};
+    for (;;) {
+        const auto& agent = world.agent(out.back());
+        int next = -1;
+        for (int l = 0; l < agent.link_count(); ++l) {
+            if (agent.link(l).port == port && agent.link(l).end == 1) {
+                next = agent.link(l).peer;
+            }
+        }
+        if (next < 0 || out.size() > 64) {
+            return out;
+        }
+        out.push_back(next);
+    }
+}
+
+// Thesis 5.2.1: 13 robots, x_N = 7, y_N = 3 grow a 7-chain with 2-agent legs at positions
+// 1, 3, 5. This pins the share the simulator reaches today over 20 seeds (the bar,
+// 95% of 100 seeds, is the experiment suite's job).
+TEST(WorldPhenotype, ThirteenRobotBranchedCreature) {
+    auto genome =
+        devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/branched.genome");
+    std::vector<std::int32_t> params;
+    for (const auto& p : genome.module.params) {
+        params.push_back(p.value);
+    }
+    params[genome.param("x_N")] = 7;
+    params[genome.param("y_N")] = 3;
+    int grown = 0;
+    for (std::uint32_t seed = 1; seed <= 20; ++seed) {
+        devo::sim::World world(*genome.program, *genome.vm, thesis_world(seed, params),
+                               scattered(13, seed, 2.0));
+        for (int step = 0; step < 3000; ++step) {
+            world.step();
+        }
+        std::vector<int> body = chain(world, 0, 0);
+        bool ok = body.size() == 7;
+        for (std::size_t i = 0; ok && i < body.size(); ++i) {
+            ok = chain(world, body[i], 1).size() == (i % 2 == 1 ? 3u : 1u);
+        }
+        grown += ok ? 1 : 0;
+    }
+    EXPECT_GE(grown, 15) << grown << " of 20 seeds grew the creature";
+}
+
+} // namespace
