@@ -1,0 +1,58 @@
+// Robot-steps per second of the whole simulator step (neighbourhood, genome, motion,
+// collisions) on the branched genome, at N = 100 .. 100,000 robots, with the neighbourhood
+// refreshed every step and every 10 steps. Robots at the thesis's density (a 13-robot flock in
+// 4 x 4 MU), so structures form as in the experiments.
+#include "runtime/sim/world.h"
+#include "tests/core/static_world.h"
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+namespace {
+
+void whole_step(benchmark::State& state) {
+    static auto genome =
+        devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/branched.genome");
+    const int robots = static_cast<int>(state.range(0));
+    const int refresh = static_cast<int>(state.range(1));
+    double half = std::sqrt(robots / 13.0) * 2.0;
+    devo::sim::WorldConfig config;
+    config.robot = *devo::sim::find_robot_model("thesis");
+    config.arena_width = config.arena_height = 2 * half + 4;
+    config.cutoff = 1.78;
+    config.refresh_period = refresh;
+    std::mt19937 random(1);
+    std::uniform_real_distribution<double> coordinate(-half, half), angle(-3.14159, 3.14159);
+    std::vector<devo::sim::AgentSetup> agents;
+    for (int i = 0; i < robots; ++i) {
+        // One seed per 13 robots: many structures grow at once.
+        agents.push_back({static_cast<std::uint8_t>(i % 13 == 0 ? 0 : 1), coordinate(random),
+                          coordinate(random), angle(random)});
+    }
+    devo::sim::World world(*genome.program, *genome.vm, config, agents);
+    for (int i = 0; i < 20; ++i) {
+        world.step();
+    }
+    std::int64_t steps = 0;
+    for (auto _ : state) {
+        world.step();
+        steps += robots;
+    }
+    state.counters["robot_steps_per_s"] =
+        benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(whole_step)
+    ->ArgNames({"robots", "refresh"})
+    ->ArgsProduct({{100, 1000, 10000}, {1, 10}})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(whole_step)
+    ->ArgNames({"robots", "refresh"})
+    ->ArgsProduct({{100000}, {1, 10}})
+    ->Iterations(10)
+    ->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+BENCHMARK_MAIN();
