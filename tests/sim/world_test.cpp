@@ -107,6 +107,9 @@ TEST(World, SameSeedSameWorldHash) {
     std::uint64_t first = run(42);
     EXPECT_EQ(first, run(42));
     EXPECT_NE(first, run(43));
+    // Pinned: a change to the core, the genome or the physics that alters a run changes this
+    // constant, and the reviewer decides whether it should (Box2D's determinism test).
+    EXPECT_EQ(first, 0x5423880a491873c4ull) << std::hex << "hash 0x" << first;
 }
 
 } // namespace
