@@ -271,8 +271,8 @@ std::string disassemble(const core::Program& p) {
     for (std::uint16_t f = 0; f < p.function_count; ++f) {
         const core::FunctionInfo& info = p.functions[f];
         out += fmt::format("\nf{}: ; {} function, stack {}, queries nested {}\n", f,
-                           info.kind == core::FunctionKind::Body ? "body" : "value",
-                           info.max_stack, info.query_height);
+                           info.kind == core::FunctionKind::Body ? "body" : "value", info.max_stack,
+                           info.query_height);
         const std::uint8_t* code = p.code + info.code_offset;
         for (std::uint32_t pc = 0; pc < info.code_bytes;) {
             const auto& oi = isa::info(static_cast<Opcode>(code[pc]));

@@ -92,3 +92,11 @@ target_link_libraries(sim_tests PRIVATE devo_sim devo_front devo_core devo_neigh
 target_compile_options(sim_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(sim_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30)
+
+# Experiment files (issue 4): golden broken files in golden/experiment, valid files parsed into
+# the expected structure, the shipped genomes/*.experiment clean.
+add_executable(experiment_tests sim/experiment_test.cpp)
+target_link_libraries(experiment_tests PRIVATE devo_sim_experiment GTest::gtest_main)
+target_compile_options(experiment_tests PRIVATE ${DEVO_WARNINGS})
+target_compile_definitions(experiment_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 30)

@@ -79,6 +79,9 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
     for (int i = 0; i < ProgramLimits::locals; ++i) {
         locals_[i] = 0;
     }
+    for (int i = 0; i < ProgramLimits::query_depth; ++i) {
+        current_[i] = isa::nobody; // CURRENT outside its query reads nobody, never garbage
+    }
     motion_ = {isa::Motion::Springs, 0, 0};
     if (program.init_all != isa::no_function) {
         code.call(*this, program.init_all);
@@ -223,7 +226,10 @@ void Agent::update_relay(const RelayInfo& r) {
         if (c == no_class || !(r.classes >> c & 1u)) {
             continue;
         }
-        int32_t other = read_record(*program_, neighbours_[n].record, r.slot);
+        // Clamped: a record that came over the radio may hold anything its bits can.
+        const SlotInfo& s = program_->slots[r.slot];
+        int32_t other =
+            semantics::clamp(read_record(*program_, neighbours_[n].record, r.slot), s.low, s.high);
         value = r.by_max ? semantics::max(value, other) : semantics::min(value, other);
     }
 }
@@ -455,8 +461,11 @@ void Agent::compute_motion() {
         }
         int32_t k = semantics::clamp(spring_value(params_, p.classes[c].stiffness), 0, 100000);
         int32_t length = spring_value(params_, p.classes[c].length);
-        int32_t stretch =
-            semantics::clamp(neighbours_[n].distance - length, -largest_force, largest_force);
+        // In 64 bits: a verified image may still carry any 32-bit free length.
+        int64_t raw_stretch = static_cast<int64_t>(neighbours_[n].distance) - length;
+        int32_t stretch = static_cast<int32_t>(raw_stretch < -largest_force  ? -largest_force
+                                               : raw_stretch > largest_force ? largest_force
+                                                                             : raw_stretch);
         // k * stretch / 1000 in 32 bits: k is clamped to 100.0 (100000 thousandths).
         int32_t force = static_cast<int32_t>(semantics::clamp(
             stretch / 1000 * k + (stretch % 1000) * k / 1000, -largest_force, largest_force));

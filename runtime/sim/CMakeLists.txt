@@ -8,3 +8,10 @@ target_compile_options(devo_neighbourhood PRIVATE ${DEVO_WARNINGS})
 add_library(devo_sim STATIC world.cpp)
 target_link_libraries(devo_sim PUBLIC devo_core PRIVATE devo_neighbourhood)
 target_compile_options(devo_sim PRIVATE ${DEVO_WARNINGS})
+
+# Experiment files (YAML) loaded into plain data; yaml-cpp is confined to experiment.cpp.
+find_package(yaml-cpp REQUIRED CONFIG)
+add_library(devo_sim_experiment STATIC experiment.cpp)
+target_include_directories(devo_sim_experiment PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(devo_sim_experiment PUBLIC devo_front PRIVATE yaml-cpp)
+target_compile_options(devo_sim_experiment PRIVATE ${DEVO_WARNINGS})

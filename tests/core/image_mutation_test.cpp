@@ -16,12 +16,14 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <new>
 #include <optional>
 
 namespace {
@@ -189,18 +191,49 @@ std::string describe_offset(const Shipped& s, std::size_t at, int& index) {
         std::vector<std::pair<std::size_t, const char*>> fields;
     };
     const std::vector<Table> tables = {
-        {l.params + 1, 13, p.param_count, "param", {{0, "kind"}, {1, "value"}, {5, "low"}, {9, "high"}}},
-        {l.slots + 1, 17, p.slot_count, "slot",
-         {{0, "kind"}, {1, "broadcast"}, {2, "low"}, {6, "high"}, {10, "init"}, {14, "bit_offset"},
+        {l.params + 1,
+         13,
+         p.param_count,
+         "param",
+         {{0, "kind"}, {1, "value"}, {5, "low"}, {9, "high"}}},
+        {l.slots + 1,
+         17,
+         p.slot_count,
+         "slot",
+         {{0, "kind"},
+          {1, "broadcast"},
+          {2, "low"},
+          {6, "high"},
+          {10, "init"},
+          {14, "bit_offset"},
           {16, "bit_width"}}},
         {l.ports + 1, 3, p.port_count, "port", {{0, "capacity"}, {1, "in_slot"}, {2, "out_slot"}}},
-        {l.classes + 1, 13, p.class_count, "class",
-         {{0, "condition"}, {2, "flags"}, {3, "k_is_param"}, {4, "k"}, {8, "L_is_param"}, {9, "L"}}},
-        {l.gradients + 1, 14, p.gradient_count, "gradient",
-         {{0, "value_slot"}, {1, "source_slot"}, {2, "over_link"}, {3, "port"}, {4, "classes"},
-          {8, "filter"}, {10, "limit"}}},
+        {l.classes + 1,
+         13,
+         p.class_count,
+         "class",
+         {{0, "condition"},
+          {2, "flags"},
+          {3, "k_is_param"},
+          {4, "k"},
+          {8, "L_is_param"},
+          {9, "L"}}},
+        {l.gradients + 1,
+         14,
+         p.gradient_count,
+         "gradient",
+         {{0, "value_slot"},
+          {1, "source_slot"},
+          {2, "over_link"},
+          {3, "port"},
+          {4, "classes"},
+          {8, "filter"},
+          {10, "limit"}}},
         {l.relays + 1, 6, p.relay_count, "relay", {{0, "slot"}, {1, "classes"}, {5, "by_max"}}},
-        {l.functions + 2, 9, p.function_count, "function",
+        {l.functions + 2,
+         9,
+         p.function_count,
+         "function",
          {{0, "code_offset"}, {4, "code_bytes"}, {8, "kind"}}},
     };
     for (const Table& t : tables) {
@@ -240,13 +273,28 @@ std::string describe_offset(const Shipped& s, std::size_t at, int& index) {
         return "code";
     }
     const std::vector<std::pair<std::size_t, const char*>> regions = {
-        {0, "magic"}, {4, "version"}, {6, "reserved"}, {8, "size"}, {12, "source hash"},
-        {16, "checksum"}, {20, "name"}, {l.params, "params"}, {l.slots, "slots"},
-        {l.broadcast_bits, "broadcast bits"}, {l.ports, "ports"}, {l.classes, "classes"},
-        {l.gradients, "gradients"}, {l.relays, "relays"}, {l.messages, "messages"},
-        {l.phases, "phases, roles, init and enter functions"}, {l.rules, "rules"},
-        {l.handlers, "handlers"}, {l.locals, "locals"}, {l.functions, "functions"},
-        {l.code - 4, "code bytes"}, {l.lines, "line table"}};
+        {0, "magic"},
+        {4, "version"},
+        {6, "reserved"},
+        {8, "size"},
+        {12, "source hash"},
+        {16, "checksum"},
+        {20, "name"},
+        {l.params, "params"},
+        {l.slots, "slots"},
+        {l.broadcast_bits, "broadcast bits"},
+        {l.ports, "ports"},
+        {l.classes, "classes"},
+        {l.gradients, "gradients"},
+        {l.relays, "relays"},
+        {l.messages, "messages"},
+        {l.phases, "phases, roles, init and enter functions"},
+        {l.rules, "rules"},
+        {l.handlers, "handlers"},
+        {l.locals, "locals"},
+        {l.functions, "functions"},
+        {l.code - 4, "code bytes"},
+        {l.lines, "line table"}};
     const char* name = "?";
     for (const auto& [start, region] : regions) {
         name = at >= start ? region : name;
@@ -283,7 +331,6 @@ const char* table_violation(const Program& p) {
 
 // Details of the last violation found (which slot, which value), for the failure message.
 std::string violation_detail;
-
 
 std::string describe_slot(const Program& p, int s, std::int32_t value) {
     const core::SlotInfo& info = p.slots[s];
@@ -453,8 +500,8 @@ const char* run_world(const Program& p, int steps) {
             core::Agent& a = *owned;
             a.step();
             if (const char* v = agent_violation(p, a)) {
-                violation_detail += ", agent " + std::to_string(a.id()) + " after step " +
-                                    std::to_string(step + 1);
+                violation_detail +=
+                    ", agent " + std::to_string(a.id()) + " after step " + std::to_string(step + 1);
                 return v;
             }
         }
@@ -635,8 +682,8 @@ TEST(ImageMutation, EverySingleBitFlip) {
                 std::string field = describe_offset(s, byte, index);
                 try_variant(std::move(v),
                             s.name + ": flip bit " + std::to_string(bit) + " of byte " +
-                                std::to_string(byte) + " (" + field + " " +
-                                std::to_string(index) + ")",
+                                std::to_string(byte) + " (" + field + " " + std::to_string(index) +
+                                ")",
                             tally, findings, s.name + field);
             }
         }
@@ -911,7 +958,7 @@ std::int32_t jump_offset(const Found& at) {
 }
 
 // Expects `r` to be the refusal `reason` found in function `f` at code offset `offset`.
-#define EXPECT_REFUSED_AT(got, text, fn, at, ...)                                                 \
+#define EXPECT_REFUSED_AT(got, text, fn, at, ...)                                                  \
     do {                                                                                           \
         SCOPED_TRACE(::testing::Message() << "" __VA_ARGS__);                                      \
         const Refusal& refusal_ = (got);                                                           \
@@ -1066,8 +1113,7 @@ TEST(ImageVerifier, RefusesSlotIndexOutOfRange) {
             auto v =
                 patch_code(*at->genome, at->instr.function, at->instr.pc + 1, {lo(slot), hi(slot)});
             EXPECT_REFUSED_AT(refusal(v), "slot index out of range", at->instr.function,
-                              at->instr.pc,
-                << isa::name(op) << " " << slot);
+                              at->instr.pc, << isa::name(op) << " " << slot);
         }
     }
 }
@@ -1103,8 +1149,7 @@ TEST(ImageVerifier, RefusesStoreIntoACoreSlot) {
         auto slot = static_cast<std::uint32_t>(s);
         auto v = patch_code(g, at->instr.function, at->instr.pc + 1, {lo(slot), hi(slot)});
         EXPECT_REFUSED_AT(refusal(v), "stores into a slot the core owns", at->instr.function,
-                          at->instr.pc,
-            << "slot " << s);
+                          at->instr.pc, << "slot " << s);
     }
 }
 
@@ -1119,8 +1164,7 @@ TEST(ImageVerifier, RefusesQueryFunctionNotEarlierThanItsCaller) {
     std::size_t filter = operands + 6;
     auto expect = [&](std::vector<std::uint8_t> v, const char* why) {
         EXPECT_REFUSED_AT(refusal(v), "query function must be an earlier value function", f,
-                          at->instr.pc,
-            << why);
+                          at->instr.pc, << why);
     };
     // The filter: the caller itself, a later function, an earlier body function.
     std::vector<std::uint8_t> v = g.image;
@@ -1154,8 +1198,7 @@ TEST(ImageVerifier, RefusesQueryFunctionNotEarlierThanItsCaller) {
                 v = s.image;
                 put_u16(v, o + 8, q);
                 EXPECT_REFUSED_AT(refusal(v), "query function must be an earlier value function", q,
-                                  i.pc,
-                    << s.name << " value = the caller");
+                                  i.pc, << s.name << " value = the caller");
                 // And a count query given a value function, a min query without one.
                 v = s.image;
                 v[o] = static_cast<std::uint8_t>(isa::QueryKind::Count);
@@ -1222,7 +1265,7 @@ TEST(ImageVerifier, RefusesOperandIndicesOutOfRange) {
         ASSERT_LT(bad, 256u);
         auto v = patch_code(*at->genome, at->instr.function, at->instr.pc + 1, {lo(bad)});
         EXPECT_REFUSED_AT(refusal(v), c.reason, at->instr.function, at->instr.pc,
-            << isa::name(c.op));
+                          << isa::name(c.op));
     }
     // LINKED on "any end of port P" with P past the last port.
     auto linked = find_op(Opcode::LINKED);
@@ -1396,7 +1439,6 @@ TEST(ImageVerifier, RefusesBadTables) {
     EXPECT_EQ(refusal(v).reason, "bad port");
 }
 
-
 // ---------------------------------------------------------------- what the core itself keeps
 //
 // Images the verifier must refuse (or the core must run safely) because of what the agent
@@ -1433,9 +1475,9 @@ std::string accepted_and_then(std::vector<std::uint8_t> v) {
     }
     violation_detail.clear();
     const char* violation = run_world(*program, world_steps);
-    return std::string("accepted") + (violation ? std::string(", then: ") + violation + ": " +
-                                                      violation_detail
-                                                : std::string(" and ran within bounds"));
+    return std::string("accepted") +
+           (violation ? std::string(", then: ") + violation + ": " + violation_detail
+                      : std::string(" and ran within bounds"));
 }
 
 TEST(ImageCore, RefusesPrivateSlotsTheCoreReadsFromNeighbours) {
@@ -1522,9 +1564,8 @@ TEST(ImageCore, RefusesOverlappingBroadcastFields) {
         v.at(g.layout.slots + 1 + 17u * static_cast<std::size_t>(second) + slot_bit_width) =
             p.slots[first].bit_width; // (still wide enough? the verifier says)
     }
-    EXPECT_FALSE(refusal(v).reason.empty())
-        << "slot " << second << " moved onto slot " << first << "'s bits was accepted: "
-        << accepted_and_then(v);
+    EXPECT_FALSE(refusal(v).reason.empty()) << "slot " << second << " moved onto slot " << first
+                                            << "'s bits was accepted: " << accepted_and_then(v);
 }
 
 // A program built by hand with `levels` queries nested in one another: a rule counts the
@@ -1542,7 +1583,9 @@ ir::Module nested_queries(int levels) {
     for (int i = 1; i <= levels; ++i) {
         bool rule = i == levels;
         ir::Function f{"q" + std::to_string(i),
-                       rule ? ir::FunctionKind::Body : ir::FunctionKind::Value, {}, 0};
+                       rule ? ir::FunctionKind::Body : ir::FunctionKind::Value,
+                       {},
+                       0};
         auto depth = static_cast<std::uint8_t>(std::min(levels - i, 2));
         f.code = {{Opcode::QUERY, static_cast<std::int32_t>(isa::QueryKind::Count),
                    isa::all_classes, static_cast<std::uint16_t>(i - 1), isa::no_function, depth,
@@ -1598,6 +1641,69 @@ TEST(ImageCore, RunsNoEnterFunctionWithoutPhases) {
     agent->step();
     EXPECT_EQ(agent->slot(0), 0) << "function 0 ran as the enter function of a phase that "
                                     "the image does not have";
+}
+
+TEST(ImageCore, CurrentOutsideItsQueryIsDeterministic) {
+    // CURRENT 1 in a rule, where no query at depth 1 is running: whatever it gives (or the
+    // verifier refuses it), it must not be the agent's uninitialised memory. Two agents
+    // default-constructed over memory filled with different bytes must agree.
+    ir::Module m;
+    m.name = "current";
+    m.phases = {"main"};
+    m.enter_phase = {isa::no_function};
+    m.slots.push_back({"s", ir::SlotKind::State, false, INT32_MIN, INT32_MAX, 0});
+    ir::Function f{"rule", ir::FunctionKind::Body, {}, 0};
+    f.code = {{Opcode::CURRENT, 1}, {Opcode::STORE, 0}, {Opcode::RETURN}};
+    m.functions.push_back(f);
+    m.rules.push_back({"rule", 0, ir::every_phase});
+    std::vector<std::uint8_t> image = encode_image(m);
+    Program program;
+    VerifyError error = load(image, program);
+    if (!error.ok()) {
+        SUCCEED() << "refused: " << error.reason;
+        return;
+    }
+    core::Interpreter vm(program);
+    std::int32_t seen[2] = {0, 0};
+    for (int i = 0; i < 2; ++i) {
+        auto memory = std::make_unique<std::byte[]>(sizeof(core::Agent));
+        std::memset(memory.get(), i == 0 ? 0x00 : 0xAB, sizeof(core::Agent));
+        auto* agent = new (memory.get()) core::Agent; // default-initialised, like a local
+        agent->start(program, vm, 0, 0, 1, nullptr);
+        agent->step();
+        seen[i] = agent->slot(0);
+        agent->~Agent();
+    }
+    EXPECT_EQ(seen[0], seen[1]) << "CURRENT 1 outside a query read uninitialised agent memory";
+}
+
+TEST(ImageCore, SpringsWithExtremeLengthsAndStiffnesses) {
+    // Spring constants are literals or parameters the verifier does not bound: at their
+    // extremes the motion stage must still compute without overflow (UBSan, with
+    // halt_on_error as ctest sets it, catches a signed overflow here).
+    for (std::int32_t extreme : {INT32_MIN, INT32_MAX, -1}) {
+        for (bool as_param : {false, true}) {
+            ir::Module m;
+            m.name = "springs";
+            m.phases = {"main"};
+            m.enter_phase = {isa::no_function};
+            m.params.push_back(
+                {"L", ir::ParamKind::Real, 0, std::min(extreme, 0), std::max(extreme, 0)});
+            ir::Function truth{"true", ir::FunctionKind::Value, {}, 0};
+            truth.code = {{Opcode::PUSH_SMALL, 1}, {Opcode::RETURN_VALUE}};
+            m.functions.push_back(truth);
+            ir::SpringOperand length{as_param, as_param ? 0 : extreme};
+            ir::SpringOperand stiffness{false, extreme};
+            m.classes.push_back({"all", 0, true, true, stiffness, length});
+            std::vector<std::uint8_t> image = encode_image(m);
+            Program program;
+            VerifyError error = load(image, program);
+            if (!error.ok()) {
+                continue; // refusing them is fine too
+            }
+            EXPECT_EQ(run_world(program, world_steps), nullptr) << extreme << " " << as_param;
+        }
+    }
 }
 
 } // namespace

@@ -6,6 +6,11 @@
 // accepted image could break. Set DEVO_FUZZ_IMAGE_MEMORY_ONLY=1 to skip those bounds checks
 // and look for memory errors only.
 //
+//   cmake --build build-fuzz --target fuzz_image
+//   UBSAN_OPTIONS=halt_on_error=1 build-fuzz/tests/fuzz_image -max_len=8192 CORPUS SEEDS
+// with SEEDS = tests/fuzz/corpus/image
+// (the fuzz preset's UBSan only reports and goes on unless halt_on_error is set).
+//
 // The checksum fix-up: an image carries its size (header offset 8) and an FNV-1a checksum of
 // every byte after the 20-byte fixed header (offset 16). Almost every mutation libFuzzer makes
 // would be refused at that check, and the fuzzer would never get past it to the tables and the
@@ -114,7 +119,8 @@ bool within_bounds(const Program& p, const Agent& a) {
             return false;
         }
     }
-    return static_cast<std::uint8_t>(a.motion().motion) <= static_cast<std::uint8_t>(isa::Motion::Halt);
+    return static_cast<std::uint8_t>(a.motion().motion) <=
+           static_cast<std::uint8_t>(isa::Motion::Halt);
 }
 
 void check(bool ok) {
