@@ -6,7 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config   # toolchain
   antlr4 libantlr4-runtime-dev                   # grammar tool (4.7.2) and C++ runtime (4.9)
   libcli11-dev libfmt-dev                        # command line, text formatting
-  libcgal-dev libyaml-cpp-dev                    # simulator neighbourhoods, experiment files
+  libcgal-dev libyaml-cpp-dev nlohmann-json3-dev # simulator: neighbourhoods, experiments, summaries
   libgtest-dev libgmock-dev libbenchmark-dev    # unit and golden tests, benchmarks
   clang-14 libclang-rt-14-dev                    # libFuzzer for the fuzz targets
   clang-format                                   # the style check run by CI

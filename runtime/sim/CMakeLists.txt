@@ -15,3 +15,9 @@ add_library(devo_sim_experiment STATIC experiment.cpp)
 target_include_directories(devo_sim_experiment PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(devo_sim_experiment PUBLIC devo_front PRIVATE yaml-cpp)
 target_compile_options(devo_sim_experiment PRIVATE ${DEVO_WARNINGS})
+
+# Running experiments: genome binding, placement, overseer timers, expectations, outputs.
+find_package(nlohmann_json REQUIRED CONFIG)
+add_library(devo_sim_run STATIC run.cpp)
+target_link_libraries(devo_sim_run PUBLIC devo_sim devo_sim_experiment devo_front PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(devo_sim_run PRIVATE ${DEVO_WARNINGS})

@@ -13,6 +13,7 @@
 #include <numbers>
 #include <set>
 #include <span>
+#include <tuple>
 
 namespace devo::sim {
 
@@ -146,18 +147,29 @@ std::string show(Point2 p) {
 }
 
 // A value to read: the node, where to point when it has no place of its own (a missing value
-// points at its key), and how messages name it.
+// points at its key), and how messages name it. Not assignable: assigning a YAML::Node writes
+// through to the node it refers to, which would rewrite the document.
 struct Item {
     YAML::Node node;
     Location fallback;
     std::string what;
+
+    Item(YAML::Node node_, Location fallback_, std::string what_)
+        : node(std::move(node_)), fallback(fallback_), what(std::move(what_)) {}
+    Item(const Item&) = default;
+    Item& operator=(const Item&) = delete;
 };
 
-// One key of a checked map.
+// One key of a checked map (not assignable either).
 struct Field {
     std::string key;
     YAML::Node value;
     Location key_location;
+
+    Field(std::string key_, YAML::Node value_, Location key_location_)
+        : key(std::move(key_)), value(std::move(value_)), key_location(key_location_) {}
+    Field(const Field&) = default;
+    Field& operator=(const Field&) = delete;
 
     Item item() const { return {value, key_location, fmt::format("'{}'", key)}; }
 };
@@ -166,6 +178,7 @@ struct Field {
 struct MapView {
     std::vector<Field> fields;
     Location location;
+    std::vector<std::string> unknown; // keys reported as unknown
 
     const Field* get(std::string_view key) const {
         for (const Field& field : fields) {
@@ -199,16 +212,15 @@ class Reader {
 
   private:
     template <typename... Args>
-    void error(Location at, const char* code, fmt::format_string<Args...> format,
-               Args&&... args) {
-        buffer_.push_back({Severity::Error, code,
-                           fmt::format(format, std::forward<Args>(args)...), at});
+    void error(Location at, const char* code, fmt::format_string<Args...> format, Args&&... args) {
+        buffer_.push_back(
+            {Severity::Error, code, fmt::format(format, std::forward<Args>(args)...), at});
     }
     template <typename... Args>
     void warning(Location at, const char* code, fmt::format_string<Args...> format,
                  Args&&... args) {
-        buffer_.push_back({Severity::Warning, code,
-                           fmt::format(format, std::forward<Args>(args)...), at});
+        buffer_.push_back(
+            {Severity::Warning, code, fmt::format(format, std::forward<Args>(args)...), at});
     }
 
     Location at(const YAML::Mark& mark) const;
@@ -243,6 +255,7 @@ class Reader {
     void read_header(const MapView& top, Experiment& e);
     void read_params(const Field& field, Experiment& e);
     void read_robot(const Field& field, Experiment& e);
+    bool read_preset(const Item& item, Experiment& e);
     void read_arena(const Field& field, Experiment& e);
     void read_robots(const Field& field, Experiment& e);
     std::optional<RobotGroup> read_group(const Item& item);
@@ -270,13 +283,23 @@ class Reader {
     void check_density(const RobotGroup& group, const Experiment& e);
     void check_overlaps(const Experiment& e);
     void check_expectation(const Expectation& x, const Experiment& e);
-    void check_structure(const StructureExpectation& s, const Expectation& x,
-                         const Experiment& e);
+    void check_structure(const StructureExpectation& s, const Expectation& x, const Experiment& e);
     void check_settling(const Expectation& x, const Experiment& e);
+
+    std::size_t errors() const {
+        return static_cast<std::size_t>(
+            std::count_if(buffer_.begin(), buffer_.end(),
+                          [](const Diagnostic& d) { return d.severity == Severity::Error; }));
+    }
 
     const SourceFile& source_;
     Diagnostics& diagnostics_;
     std::vector<Diagnostic> buffer_;
+    // Checks across sections run only on sections that loaded cleanly, so that one mistake
+    // does not cascade into reports about its consequences.
+    bool world_known_ = true;  // robot, arena
+    bool robots_known_ = true; // robots
+    bool seeds_known_ = true;
 };
 
 // ---- Locations, descriptions, the buffer
@@ -329,7 +352,8 @@ std::string Reader::describe(const YAML::Node& node) const {
     case YAML::NodeType::Undefined:
         return "nothing";
     case YAML::NodeType::Sequence:
-        return "a list";
+        return node.size() == 1 ? "a list of 1 item"
+                                : fmt::format("a list of {} items", node.size());
     case YAML::NodeType::Map:
         return "a map";
     case YAML::NodeType::Scalar:
@@ -372,8 +396,8 @@ std::optional<MapView> Reader::map_of(const Item& item, std::string_view context
         wrong_type(item, fmt::format("a map ({})", context));
         return std::nullopt;
     }
-    MapView view{{}, where(item)};
-    std::vector<std::string_view> candidates(allowed.begin(), allowed.end());
+    MapView view{{}, where(item), {}};
+    std::vector<std::pair<std::string, Location>> seen;
     for (const auto& entry : item.node) {
         Location key_location = at(entry.first.Mark());
         if (!entry.first.IsScalar()) {
@@ -382,15 +406,19 @@ std::optional<MapView> Reader::map_of(const Item& item, std::string_view context
             continue;
         }
         std::string key = entry.first.Scalar();
-        if (const Field* first = view.get(key)) {
+        auto first =
+            std::find_if(seen.begin(), seen.end(), [&](const auto& s) { return s.first == key; });
+        if (first != seen.end()) {
             error(key_location, "duplicate-key", "'{}' is given twice in {} (first on line {})",
-                  key, context, first->key_location.line);
+                  key, context, first->second.line);
             continue;
         }
-        view.fields.push_back({key, entry.second, key_location});
-        if (std::find(candidates.begin(), candidates.end(), key) != candidates.end()) {
+        seen.emplace_back(key, key_location);
+        if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) {
+            view.fields.emplace_back(key, entry.second, key_location);
             continue;
         }
+        view.unknown.push_back(key);
         auto hint = std::find_if(hints.begin(), hints.end(),
                                  [&](const KeyHint& h) { return h.key == key; });
         if (hint != hints.end()) {
@@ -398,19 +426,19 @@ std::optional<MapView> Reader::map_of(const Item& item, std::string_view context
                   hint->message);
         } else {
             error(key_location, "unknown-key", "unknown key '{}' in {}{}", key, context,
-                  suggestion(key, candidates));
+                  suggestion(key, allowed));
         }
-        view.fields.pop_back();
-        view.fields.push_back({key, YAML::Node(YAML::NodeType::Undefined), key_location});
     }
-    // Unknown keys stay recorded (so a duplicate of one is still caught) but are never read.
-    std::erase_if(view.fields, [](const Field& f) { return !f.value.IsDefined(); });
     return view;
 }
 
+// A missing key that a misspelt one already stands for is not reported twice.
 void Reader::require(const MapView& map, std::string_view context, Keys required) {
     for (std::string_view key : required) {
-        if (!map.has(key)) {
+        bool misspelt =
+            std::any_of(map.unknown.begin(), map.unknown.end(),
+                        [&](const std::string& wrong) { return edit_distance(wrong, key) <= 2; });
+        if (!map.has(key) && !misspelt) {
             error(map.location, "missing-key", "{} needs '{}'", context, key);
         }
     }
@@ -424,8 +452,8 @@ std::optional<std::vector<Item>> Reader::list(const Item& item, std::string_view
     std::vector<Item> items;
     Location list_location = where(item);
     for (std::size_t i = 0; i < item.node.size(); ++i) {
-        items.push_back({item.node[i], list_location, fmt::format("item {} of {}", i + 1,
-                                                                  item.what)});
+        items.push_back(
+            {item.node[i], list_location, fmt::format("item {} of {}", i + 1, item.what)});
     }
     return items;
 }
@@ -459,8 +487,7 @@ std::optional<double> Reader::number(const Item& item) {
     double value = 0;
     auto [end, status] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (status != std::errc{} || end != text.data() + text.size() || !std::isfinite(value)) {
-        error(where(item), "out-of-range", "{} is too large: {}", item.what,
-              describe(item.node));
+        error(where(item), "out-of-range", "{} is too large: {}", item.what, describe(item.node));
         return std::nullopt;
     }
     return value;
@@ -481,8 +508,7 @@ std::optional<std::int64_t> Reader::integer(const Item& item) {
     std::int64_t value = 0;
     auto [end, status] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (status != std::errc{} || end != text.data() + text.size()) {
-        error(where(item), "out-of-range", "{} is too large: {}", item.what,
-              describe(item.node));
+        error(where(item), "out-of-range", "{} is too large: {}", item.what, describe(item.node));
         return std::nullopt;
     }
     return value;
@@ -517,8 +543,7 @@ std::optional<double> Reader::positive(const Item& item) {
 std::optional<double> Reader::non_negative(const Item& item) {
     auto value = number(item);
     if (value && *value < 0) {
-        error(where(item), "out-of-range", "{} must not be negative, found {}", item.what,
-              *value);
+        error(where(item), "out-of-range", "{} must not be negative, found {}", item.what, *value);
         return std::nullopt;
     }
     return value;
@@ -612,8 +637,17 @@ std::optional<YAML::Node> Reader::parse() {
         return std::nullopt;
     }
     if (documents.size() > 1) {
-        error(at(documents[1].Mark()), "multiple-documents",
+        // Point at the '---' that starts the second document, when there is one.
+        Location second = at(documents[1].Mark());
+        for (std::uint32_t line = second.line; line > 1; --line) {
+            if (source_.line(line - 1).substr(0, 3) == "---") {
+                second = {line - 1, 1};
+                break;
+            }
+        }
+        error(second, "multiple-documents",
               "an experiment file holds one YAML document; this is a second one");
+        return std::nullopt;
     }
     return documents[0];
 }
@@ -625,8 +659,8 @@ constexpr KeyHint top_hints[] = {
 Experiment Reader::experiment(const YAML::Node& root) {
     Experiment e;
     auto top = map({root, {1, 1}, "the experiment"}, "the experiment",
-                   {"experiment", "genome", "params", "robots", "robot", "arena",
-                    "neighbourhood", "overseer", "steps", "seeds", "expect"},
+                   {"experiment", "genome", "params", "robots", "robot", "arena", "neighbourhood",
+                    "overseer", "steps", "seeds", "expect"},
                    top_hints);
     if (!top) {
         return e;
@@ -636,26 +670,34 @@ Experiment Reader::experiment(const YAML::Node& root) {
     if (const Field* f = top->get("params")) {
         read_params(*f, e);
     }
+    std::size_t before = errors();
     if (const Field* f = top->get("robot")) {
         read_robot(*f, e);
     }
     if (const Field* f = top->get("arena")) {
         read_arena(*f, e);
     }
+    world_known_ = errors() == before;
+    before = errors();
     if (const Field* f = top->get("robots")) {
         read_robots(*f, e);
     }
+    robots_known_ = errors() == before && top->has("robots");
     read_neighbourhood(top->get("neighbourhood"), e);
     if (const Field* f = top->get("steps")) {
         e.steps = integer_in(f->item(), 1, max_steps).value_or(0);
     }
     if (const Field* f = top->get("seeds")) {
-        e.seeds = read_seeds(f->item()).value_or(std::vector<std::uint64_t>{1});
+        auto seeds = read_seeds(f->item());
+        seeds_known_ = seeds.has_value();
+        e.seeds = seeds.value_or(std::vector<std::uint64_t>{1});
     }
     if (const Field* f = top->get("overseer")) {
         read_overseer(*f, e);
     }
-    check_placements(e);
+    if (world_known_ && robots_known_) {
+        check_placements(e);
+    }
     if (const Field* f = top->get("expect")) {
         read_expectations(*f, e);
     }
@@ -665,10 +707,9 @@ Experiment Reader::experiment(const YAML::Node& root) {
 void Reader::read_header(const MapView& top, Experiment& e) {
     if (const Field* f = top.get("experiment")) {
         auto text = scalar_text(f->item(), "the experiment's name");
-        bool ok = text && !text->empty() &&
-                  std::all_of(text->begin(), text->end(), [](char c) {
-                      return std::isalnum(static_cast<unsigned char>(c)) || c == '-' ||
-                             c == '_' || c == '.';
+        bool ok = text && !text->empty() && std::all_of(text->begin(), text->end(), [](char c) {
+                      return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ||
+                             c == '.';
                   });
         if (text && !ok) {
             error(where(f->item()), "wrong-type",
@@ -735,42 +776,42 @@ void Reader::read_params(const Field& field, Experiment& e) {
     }
 }
 
+// `thesis`, or `{ preset: thesis, diameter: 0.6 }`.
 void Reader::read_robot(const Field& field, Experiment& e) {
+    if (!field.value.IsMap()) {
+        read_preset(field.item(), e);
+        return;
+    }
+    auto view = map(field.item(), "'robot'", {"preset", "diameter"});
+    if (!view) {
+        return;
+    }
+    require(*view, "'robot'", {"preset"});
+    const Field* preset = view->get("preset");
+    if (!preset || !read_preset(preset->item(), e)) {
+        return;
+    }
+    e.robot.diameter = read_key<double>(*view, "diameter", [&](const Item& i) {
+                           return positive(i);
+                       }).value_or(e.robot.diameter);
+}
+
+bool Reader::read_preset(const Item& item, Experiment& e) {
+    auto text = scalar_text(item, "a robot preset (thesis or psiswarm)");
+    if (!text) {
+        return false;
+    }
     std::vector<std::string_view> names;
     for (const Preset& preset : robot_presets) {
+        if (*text == preset.name) {
+            e.robot = {preset.name, preset.diameter, where(item)};
+            return true;
+        }
         names.push_back(preset.name);
     }
-    Item preset_item = field.item();
-    std::optional<MapView> view;
-    if (field.value.IsMap()) {
-        view = map(field.item(), "'robot'", {"preset", "diameter"});
-        if (!view) {
-            return;
-        }
-        require(*view, "'robot'", {"preset"});
-        const Field* preset = view->get("preset");
-        if (!preset) {
-            return;
-        }
-        preset_item = preset->item();
-    }
-    auto text = scalar_text(preset_item, "a robot preset (thesis or psiswarm)");
-    if (!text) {
-        return;
-    }
-    auto found = std::find_if(std::begin(robot_presets), std::end(robot_presets),
-                              [&](const Preset& p) { return *text == p.name; });
-    if (found == std::end(robot_presets)) {
-        error(where(preset_item), "unknown-value", "unknown robot preset '{}'{}", *text,
-              suggestion(*text, names));
-        return;
-    }
-    e.robot = {found->name, found->diameter, where(preset_item)};
-    if (view) {
-        e.robot.diameter = read_key<double>(*view, "diameter", [&](const Item& i) {
-                               return positive(i);
-                           }).value_or(e.robot.diameter);
-    }
+    error(where(item), "unknown-value", "unknown robot preset '{}'{}", *text,
+          suggestion(*text, names));
+    return false;
 }
 
 void Reader::read_arena(const Field& field, Experiment& e) {
@@ -792,8 +833,9 @@ void Reader::read_robots(const Field& field, Experiment& e) {
         return;
     }
     if (groups->empty()) {
-        error(where(field.item()), "out-of-range", "'robots' is empty; an experiment needs "
-                                                   "at least one robot");
+        error(where(field.item()), "out-of-range",
+              "'robots' is empty; an experiment needs "
+              "at least one robot");
     }
     for (const Item& item : *groups) {
         if (auto group = read_group(item)) {
@@ -822,9 +864,13 @@ std::optional<RobotGroup> Reader::read_group(const Item& item) {
     if (const Field* f = view->get("place")) {
         place = read_placement(f->item(), count);
     }
-    if (!count && count_ok && place) {
-        error(view->location, "missing-key", "a robot group needs 'count' (only 'at' "
-                                              "placements may leave it out)");
+    bool misspelt =
+        std::any_of(view->unknown.begin(), view->unknown.end(),
+                    [](const std::string& wrong) { return edit_distance(wrong, "count") <= 2; });
+    if (!count && count_ok && place && !misspelt) {
+        error(view->location, "missing-key",
+              "a robot group needs 'count' (only 'at' "
+              "placements may leave it out)");
     }
     if (!role || !count || !place) {
         return std::nullopt;
@@ -850,8 +896,10 @@ std::optional<Placement> Reader::read_placement(const Item& item,
     }
     bool ring_pair = given.size() == 2 && view->has("central") && view->has("periphery");
     if (given.empty()) {
-        error(view->location, "missing-key",
-              "a placement needs one of 'uniform', 'central', 'periphery', 'grid' or 'at'");
+        if (view->unknown.empty()) {
+            error(view->location, "missing-key",
+                  "a placement needs one of 'uniform', 'central', 'periphery', 'grid' or 'at'");
+        }
         return std::nullopt;
     }
     if (given.size() > 1 && !ring_pair) {
@@ -886,7 +934,8 @@ std::optional<Placement> Reader::read_placement(const Item& item,
         }
         require(*grid, "'grid'", {"origin", "spacing", "columns"});
         auto origin = read_key<Point2>(*grid, "origin", [&](const Item& i) { return point(i); });
-        auto spacing = read_key<double>(*grid, "spacing", [&](const Item& i) { return positive(i); });
+        auto spacing =
+            read_key<double>(*grid, "spacing", [&](const Item& i) { return positive(i); });
         auto columns = read_key<std::int64_t>(
             *grid, "columns", [&](const Item& i) { return integer_in(i, 1, max_robots); });
         if (!origin || !spacing || !columns) {
@@ -954,8 +1003,7 @@ std::optional<Placement> Reader::read_central_periphery(const MapView& place) {
     auto inner = read_key<double>(*view, "inner", read);
     auto outer = read_key<double>(*view, "outer", read);
     auto center = read_key<Point2>(*view, "center", [&](const Item& i) { return point(i); });
-    if ((!inner && (view->has("inner") || !disc)) || !outer ||
-        (view->has("center") && !center)) {
+    if ((!inner && (view->has("inner") || !disc)) || !outer || (view->has("center") && !center)) {
         return std::nullopt;
     }
     PeripheryPlacement ring{center.value_or(disc ? disc->center : Point2{}),
@@ -966,11 +1014,11 @@ std::optional<Placement> Reader::read_central_periphery(const MapView& place) {
               ring.inner);
         return std::nullopt;
     }
-    if (disc && view->has("center") && (ring.center.x != disc->center.x ||
-                                        ring.center.y != disc->center.y)) {
+    if (disc && view->has("center") &&
+        (ring.center.x != disc->center.x || ring.center.y != disc->center.y)) {
         error(where(view->get("center")->item()), "conflicting-keys",
-              "the periphery's center {} differs from its central area's {}",
-              show(ring.center), show(disc->center));
+              "the periphery's center {} differs from its central area's {}", show(ring.center),
+              show(disc->center));
         return std::nullopt;
     }
     if (disc && ring.inner < disc->radius) {
@@ -1004,7 +1052,8 @@ void Reader::read_neighbourhood(const Field* field, Experiment& e) {
                   *text, suggestion(*text, models));
         }
     }
-    if (auto cutoff = read_key<double>(*view, "cutoff", [&](const Item& i) { return positive(i); })) {
+    if (auto cutoff =
+            read_key<double>(*view, "cutoff", [&](const Item& i) { return positive(i); })) {
         e.neighbourhood.cutoff = *cutoff;
         if (*cutoff < e.robot.diameter) {
             warning(where(view->get("cutoff")->item()), "cutoff-below-diameter",
@@ -1013,10 +1062,9 @@ void Reader::read_neighbourhood(const Field* field, Experiment& e) {
                     *cutoff, e.robot.diameter);
         }
     }
-    e.neighbourhood.refresh =
-        read_key<std::int64_t>(*view, "refresh", [&](const Item& i) {
-            return integer_in(i, 1, max_steps);
-        }).value_or(1);
+    e.neighbourhood.refresh = read_key<std::int64_t>(*view, "refresh", [&](const Item& i) {
+                                  return integer_in(i, 1, max_steps);
+                              }).value_or(1);
 }
 
 // ---- The overseer
@@ -1038,9 +1086,8 @@ void Reader::read_overseer(const Field& field, Experiment& e) {
                 continue;
             }
             require(*change, "a phase change", {"phase", "after_quiet"});
-            auto phase = read_key<std::string>(*change, "phase", [&](const Item& i) {
-                return name(i);
-            });
+            auto phase =
+                read_key<std::string>(*change, "phase", [&](const Item& i) { return name(i); });
             auto timer = read_timer(*change);
             if (phase && timer) {
                 Location phase_location = where(change->get("phase")->item());
@@ -1094,7 +1141,6 @@ std::optional<QuietTimer> Reader::read_timer(const MapView& map) {
     return ok ? std::optional(timer) : std::nullopt;
 }
 
-
 struct EventName {
     std::string_view name;
     OverseerEvent event;
@@ -1130,8 +1176,9 @@ std::optional<OverseerEvent> Reader::event_kind(const Item& item) {
         }
     }
     std::vector<std::string_view> keys = event_keys();
-    std::string advice = *text == "recruitment" ? std::string(": ") + std::string(event_hints[0].message)
-                                                : suggestion(*text, keys);
+    std::string advice = *text == "recruitment"
+                             ? std::string(": ") + std::string(event_hints[0].message)
+                             : suggestion(*text, keys);
     error(where(item), "unknown-value", "unknown overseer event '{}'{}", *text, advice);
     return std::nullopt;
 }
@@ -1188,8 +1235,10 @@ std::optional<QuietEvent> Reader::read_event(const Item& item) {
         kind = &f;
     }
     if (!kind) {
-        error(view->location, "missing-key", "an overseer event needs the event's name ({})",
-              "gradient_changed, source_moved, link_formed, link_broken or message");
+        if (view->unknown.empty()) {
+            error(view->location, "missing-key", "an overseer event needs the event's name ({})",
+                  "gradient_changed, source_moved, link_formed, link_broken or message");
+        }
         return std::nullopt;
     }
     event.event = *event_kind({YAML::Node(kind->key), kind->key_location, "an event"});
@@ -1243,12 +1292,10 @@ std::optional<std::vector<std::uint64_t>> Reader::read_seeds(const Item& item) {
     }
     auto view = map(item, item.what, {"from", "count"});
     require(*view, item.what, {"from", "count"});
-    auto from = read_key<std::int64_t>(*view, "from", [&](const Item& i) {
-        return integer_in(i, 0, max_seed);
-    });
-    auto count = read_key<std::int64_t>(*view, "count", [&](const Item& i) {
-        return integer_in(i, 1, max_seeds);
-    });
+    auto from = read_key<std::int64_t>(*view, "from",
+                                       [&](const Item& i) { return integer_in(i, 0, max_seed); });
+    auto count = read_key<std::int64_t>(*view, "count",
+                                        [&](const Item& i) { return integer_in(i, 1, max_seeds); });
     if (!from || !count) {
         return std::nullopt;
     }
@@ -1295,8 +1342,7 @@ std::optional<Expectation> Reader::read_expectation(const Item& item, const Expe
     if (const Field* f = view->get("share")) {
         auto share = number(f->item());
         if (share && (*share <= 0 || *share > 1)) {
-            error(where(f->item()), "out-of-range", "'share' must be in (0, 1], found {}",
-                  *share);
+            error(where(f->item()), "out-of-range", "'share' must be in (0, 1], found {}", *share);
             share.reset();
         }
         ok = ok && share.has_value();
@@ -1304,7 +1350,8 @@ std::optional<Expectation> Reader::read_expectation(const Item& item, const Expe
     }
     if (const Field* f = view->get("seeds")) {
         auto seeds = read_seeds(f->item());
-        for (std::uint64_t seed : seeds.value_or(std::vector<std::uint64_t>{})) {
+        for (std::uint64_t seed : seeds_known_ ? seeds.value_or(std::vector<std::uint64_t>{})
+                                               : std::vector<std::uint64_t>{}) {
             if (std::find(e.seeds.begin(), e.seeds.end(), seed) == e.seeds.end()) {
                 error(where(f->item()), "unknown-seed",
                       "seed {} is not among the experiment's seeds", seed);
@@ -1325,6 +1372,9 @@ std::optional<Expectation> Reader::read_expectation(const Item& item, const Expe
     auto step = [&](const Item& i) { return integer_in(i, 0, max_steps); };
     x.settled_by = read_key<std::int64_t>(*view, "settled_by", step);
     x.settled_after = read_key<std::int64_t>(*view, "settled_after", step);
+    x.settled_by_location = x.settled_by ? where(view->get("settled_by")->item()) : Location{};
+    x.settled_after_location =
+        x.settled_after ? where(view->get("settled_after")->item()) : Location{};
     if (!view->has("structure") && !view->has("counts")) {
         error(view->location, "missing-key", "an expectation needs 'structure' or 'counts'");
         return std::nullopt;
@@ -1366,8 +1416,10 @@ std::optional<StructureExpectation> Reader::read_structure(const Item& item) {
     if (tree) {
         for (const char* key : {"port", "legs"}) {
             if (const Field* f = view->get(key)) {
-                error(f->key_location, "conflicting-keys", "'{}' belongs to a 'chain', not "
-                                                           "a 'tree'", key);
+                error(f->key_location, "conflicting-keys",
+                      "'{}' belongs to a 'chain', not "
+                      "a 'tree'",
+                      key);
                 return std::nullopt;
             }
         }
@@ -1420,8 +1472,7 @@ std::optional<ChainShape> Reader::read_chain(const MapView& structure) {
         auto leg = read_legs(item, chain.length);
         if (leg && leg->port == *chain.port) {
             error(leg->port_location, "conflicting-keys",
-                  "legs over port {} would continue the chain; give them another port",
-                  leg->port);
+                  "legs over port {} would continue the chain; give them another port", leg->port);
             leg.reset();
         }
         for (const Legs& other : chain.legs) {
@@ -1452,9 +1503,8 @@ std::optional<Legs> Reader::read_legs(const Item& item, std::int64_t chain_lengt
     Legs legs;
     legs.location = view->location;
     auto port = read_key<std::string>(*view, "port", [&](const Item& i) { return name(i); });
-    auto length = read_key<std::int64_t>(*view, "length", [&](const Item& i) {
-        return integer_in(i, 1, max_robots);
-    });
+    auto length = read_key<std::int64_t>(
+        *view, "length", [&](const Item& i) { return integer_in(i, 1, max_robots); });
     const Field* at = view->get("at");
     if (!port || !length || !at) {
         return std::nullopt;
@@ -1472,8 +1522,15 @@ std::optional<Legs> Reader::read_legs(const Item& item, std::int64_t chain_lengt
     }
     bool ok = true;
     for (const Item& p : *positions) {
-        auto position = integer_in(p, 0, chain_length - 1);
-        if (position && std::find(legs.at.begin(), legs.at.end(), *position) != legs.at.end()) {
+        auto position = integer_in(p, 0, max_robots);
+        if (position && *position >= chain_length) {
+            error(where(p), "out-of-range",
+                  "chain position {} is past the chain's end: positions run from 0 (the root) "
+                  "to {}",
+                  *position, chain_length - 1);
+            position.reset();
+        } else if (position &&
+                   std::find(legs.at.begin(), legs.at.end(), *position) != legs.at.end()) {
             error(where(p), "duplicate-key", "chain position {} is listed twice", *position);
             position.reset();
         }
@@ -1510,6 +1567,8 @@ void Reader::read_counts(const Item& item, CountExpectations& counts) {
     auto range = [&](const Item& i) { return count_range(i); };
     counts.linked = read_key<CountRange>(*view, "linked", range);
     counts.unlinked = read_key<CountRange>(*view, "unlinked", range);
+    counts.linked_location = counts.linked ? where(view->get("linked")->item()) : Location{};
+    counts.unlinked_location = counts.unlinked ? where(view->get("unlinked")->item()) : Location{};
     if (const Field* f = view->get("role")) {
         if (!f->value.IsMap()) {
             wrong_type(f->item(), "a map of role names to counts");
@@ -1522,8 +1581,8 @@ void Reader::read_counts(const Item& item, CountExpectations& counts) {
                 error(where(key), "duplicate-key", "role '{}' is counted twice", *role);
                 continue;
             }
-            auto n = count_range({entry.second, where(key), fmt::format("role '{}'",
-                                                                        role.value_or(""))});
+            auto n = count_range(
+                {entry.second, where(key), fmt::format("role '{}'", role.value_or(""))});
             if (role && n) {
                 counts.roles.push_back({*role, *n, where(key)});
             }
@@ -1598,33 +1657,39 @@ std::int64_t structure_size(const StructureExpectation& s) {
 }
 
 void Reader::check_expectation(const Expectation& x, const Experiment& e) {
+    check_settling(x, e);
+    if (!robots_known_) {
+        return;
+    }
     std::int64_t robots = e.robot_count();
     const CountExpectations& c = x.counts;
-    for (const auto& [range, what] : {std::pair(c.linked, "linked"),
-                                      std::pair(c.unlinked, "unlinked")}) {
+    bool reported = false;
+    for (const auto& [range, what, location] :
+         {std::tuple(c.linked, "linked", c.linked_location),
+          std::tuple(c.unlinked, "unlinked", c.unlinked_location)}) {
         if (range && range->min > robots) {
-            error(x.location, "impossible-expectation",
+            error(location, "impossible-expectation",
                   "expects at least {} {} agents but the experiment has {} robots", range->min,
                   what, robots);
+            reported = true;
         }
     }
-    if (c.linked && c.unlinked &&
+    if (!reported && c.linked && c.unlinked &&
         (c.linked->min + c.unlinked->min > robots || c.linked->max + c.unlinked->max < robots)) {
-        error(x.location, "impossible-expectation",
+        error(c.unlinked_location, "impossible-expectation",
               "the linked and unlinked counts cannot add up to the {} robots", robots);
     }
     for (const RoleCount& role : c.roles) {
         std::int64_t placed = e.robots_of_role(role.role);
         if (!role.range.contains(placed)) {
             error(role.location, "impossible-expectation",
-                  "roles do not change, and the experiment places {} robot{} of role '{}'",
-                  placed, placed == 1 ? "" : "s", role.role);
+                  "roles do not change, and the experiment places {} robot{} of role '{}'", placed,
+                  placed == 1 ? "" : "s", role.role);
         }
     }
     if (x.structure) {
         check_structure(*x.structure, x, e);
     }
-    check_settling(x, e);
 }
 
 void Reader::check_structure(const StructureExpectation& s, const Expectation& x,
@@ -1660,17 +1725,15 @@ void Reader::check_settling(const Expectation& x, const Experiment& e) {
         return;
     }
     if (x.settled_by && *x.settled_by > e.steps) {
-        error(x.location, "impossible-expectation",
-              "'settled_by' is step {}, after the run's last step ({})", *x.settled_by,
-              e.steps);
+        error(x.settled_by_location, "impossible-expectation",
+              "'settled_by' is step {}, after the run's last step ({})", *x.settled_by, e.steps);
     }
     if (x.settled_after && *x.settled_after >= e.steps) {
-        error(x.location, "impossible-expectation",
-              "'settled_after' is step {}, but the run ends at step {}", *x.settled_after,
-              e.steps);
+        error(x.settled_after_location, "impossible-expectation",
+              "'settled_after' is step {}, but the run ends at step {}", *x.settled_after, e.steps);
     }
     if (x.settled_by && x.settled_after && *x.settled_after > *x.settled_by) {
-        error(x.location, "impossible-expectation",
+        error(x.settled_after_location, "impossible-expectation",
               "'settled_after' ({}) is later than 'settled_by' ({})", *x.settled_after,
               *x.settled_by);
     }
@@ -1683,7 +1746,9 @@ struct Box {
 Box bounds(const Placement& place, std::int64_t count) {
     struct Visitor {
         std::int64_t count;
-        Box operator()(const UniformPlacement& p) const { return {p.x.min, p.x.max, p.y.min, p.y.max}; }
+        Box operator()(const UniformPlacement& p) const {
+            return {p.x.min, p.x.max, p.y.min, p.y.max};
+        }
         Box operator()(const CentralPlacement& p) const {
             return {p.center.x - p.radius, p.center.x + p.radius, p.center.y - p.radius,
                     p.center.y + p.radius};
@@ -1717,11 +1782,10 @@ void Reader::check_fits(const RobotGroup& group, const Experiment& e) {
     double half_width = e.arena.width / 2 - r;
     double half_height = e.arena.height / 2 - r;
     auto inside = [&](Point2 p) {
-        return p.x >= -half_width && p.x <= half_width && p.y >= -half_height &&
-               p.y <= half_height;
+        return p.x >= -half_width && p.x <= half_width && p.y >= -half_height && p.y <= half_height;
     };
-    std::string room = fmt::format("[{}, {}] x [{}, {}]", -half_width, half_width, -half_height,
-                                   half_height);
+    std::string room =
+        fmt::format("[{}, {}] x [{}, {}]", -half_width, half_width, -half_height, half_height);
     if (half_width < 0 || half_height < 0) {
         error(group.place_location, "placement-outside-arena",
               "a robot of diameter {} does not fit in a {} x {} arena", e.robot.diameter,
@@ -1771,8 +1835,8 @@ void Reader::check_density(const RobotGroup& group, const Experiment& e) {
     double bodies = double(group.count) * pi * r * r;
     if (group.count > 1 && bodies > room) {
         error(group.place_location, "placement-too-dense",
-              "{} robots of diameter {} cannot fit in this area without overlapping",
-              group.count, e.robot.diameter);
+              "{} robots of diameter {} cannot fit in this area without overlapping", group.count,
+              e.robot.diameter);
     }
 }
 
@@ -1808,7 +1872,7 @@ void Reader::check_overlaps(const Experiment& e) {
                                          fixed[i].first.y - fixed[j].first.y);
             if (distance < limit && fixed[i].second != fixed[j].second) {
                 error(fixed[i].second, "robots-overlap",
-                      "a robot at {} overlaps the one at {}: their centres are {} apart, less "
+                      "a robot at {} overlaps the one at {}: their centres are {:.3g} apart, less "
                       "than a diameter ({})",
                       show(fixed[i].first), show(fixed[j].first), distance, e.robot.diameter);
                 break;

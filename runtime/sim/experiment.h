@@ -87,8 +87,8 @@ enum class NeighbourhoodKind { TrimmedDelaunay, UnitDisk };
 
 struct NeighbourhoodSpec {
     NeighbourhoodKind model = NeighbourhoodKind::TrimmedDelaunay;
-    double cutoff = 0;          // default: 3.56 robot diameters (thesis 5.2.1)
-    std::int64_t refresh = 1;   // steps between recomputations
+    double cutoff = 0;        // default: 3.56 robot diameters (thesis 5.2.1)
+    std::int64_t refresh = 1; // steps between recomputations
 };
 
 // ---- The overseer: quiet timers that change the phase or end the run.
@@ -97,7 +97,7 @@ enum class OverseerEvent {
     SourceMoved,     // an agent became or stopped being a gradient's source
     LinkFormed,
     LinkBroken,
-    Message,         // a directed message was sent
+    Message, // a directed message was sent
 };
 
 struct QuietEvent {
@@ -156,6 +156,8 @@ struct CountExpectations {
     std::optional<CountRange> unlinked; // agents with none
     std::vector<RoleCount> roles;
     std::vector<StateCount> states;
+    Location linked_location;
+    Location unlinked_location;
 };
 
 // Legs of `length` agents (the chain agent they hang from not counted) over `port`, hanging
@@ -197,13 +199,15 @@ struct StructureExpectation {
 };
 
 struct Expectation {
-    double share = 1.0;                 // of `seeds` that must pass every check below
-    std::vector<std::uint64_t> seeds;   // the experiment's seeds unless the block gives its own
+    double share = 1.0;               // of `seeds` that must pass every check below
+    std::vector<std::uint64_t> seeds; // the experiment's seeds unless the block gives its own
     std::optional<StructureExpectation> structure;
     CountExpectations counts;
     // The settle time is the first step from which every check holds to the end of the run.
     std::optional<std::int64_t> settled_by;    // the settle time is at most this
     std::optional<std::int64_t> settled_after; // the settle time is at least this
+    Location settled_by_location;
+    Location settled_after_location;
     Location location;
 
     // How many of `seeds` must pass: ceil(share * seeds).

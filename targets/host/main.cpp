@@ -4,6 +4,7 @@
 #include "compiler/bytecode.h"
 #include "compiler/front_end.h"
 #include "compiler/lower.h"
+#include "runtime/sim/run.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -13,6 +14,7 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -165,6 +167,115 @@ int run_image_command(const std::string& path, bool list) {
     return 0;
 }
 
+struct SimOptions {
+    std::string experiment;
+    std::optional<std::uint64_t> seed;
+    std::vector<std::string> sets;
+    std::string out = "devo-out";
+};
+
+// Loads and binds an experiment; prints its diagnostics; null on any error.
+std::optional<devo::sim::PreparedExperiment> load_prepared(const std::string& path,
+                                                           const std::vector<std::string>& sets) {
+    devo::sim::ExperimentLoad load = devo::sim::load_experiment_file(path);
+    if (!load.ok()) {
+        std::fputs(devo::render(*load.diagnostics).c_str(), stderr);
+        return std::nullopt;
+    }
+    std::string genome_report;
+    auto prepared =
+        devo::sim::prepare_experiment(*load.experiment, sets, *load.diagnostics, genome_report);
+    std::fputs(genome_report.c_str(), stderr);
+    std::fputs(devo::render(*load.diagnostics).c_str(), stderr);
+    return prepared;
+}
+
+int run_sim(const SimOptions& options) {
+    auto prepared = load_prepared(options.experiment, options.sets);
+    if (!prepared) {
+        return exit_genome_errors;
+    }
+    std::uint64_t seed = options.seed.value_or(prepared->experiment.seeds.front());
+    std::unique_ptr<devo::sim::World> world;
+    devo::sim::RunResult run = devo::sim::run_experiment(*prepared, seed, world);
+    std::error_code ec;
+    std::filesystem::create_directories(options.out, ec);
+    std::string base = fmt::format("{}/{}-seed{}", options.out, prepared->experiment.name, seed);
+    std::ofstream(base + ".json") << devo::sim::summary_json(*prepared, *world, run);
+    std::ofstream(base + ".svg") << devo::sim::picture_svg(*prepared, *world);
+    if (ec || !std::ofstream(base + ".json", std::ios::app)) {
+        std::fputs(fmt::format("devo: cannot write to {}\n", options.out).c_str(), stderr);
+        return exit_genome_errors;
+    }
+    for (const auto& c : run.checks) {
+        std::fputs(
+            fmt::format("  {} {}: {}\n", c.passed ? "pass" : "FAIL", c.what, c.detail).c_str(),
+            stdout);
+    }
+    std::fputs(fmt::format(
+                   "{} seed {}: {} after {} steps ({:.2f} s){}; wrote {}.json and .svg\n",
+                   prepared->experiment.name, seed, run.passed ? "passed" : "FAILED", run.steps,
+                   run.seconds,
+                   run.settled_at ? fmt::format(", settled at step {}", *run.settled_at) : "", base)
+                   .c_str(),
+               stdout);
+    return run.passed ? 0 : exit_genome_errors;
+}
+
+// devo test: every experiment over its seeds; a line per experiment and a final tally.
+int run_tests(const std::vector<std::string>& paths) {
+    std::vector<std::string> files;
+    for (const std::string& path : paths) {
+        std::error_code ec;
+        if (std::filesystem::is_directory(path, ec)) {
+            for (const auto& entry : std::filesystem::directory_iterator(path)) {
+                if (entry.path().extension() == ".experiment") {
+                    files.push_back(entry.path().string());
+                }
+            }
+        } else {
+            files.push_back(path);
+        }
+    }
+    std::sort(files.begin(), files.end());
+    int passed = 0, failed = 0;
+    for (const std::string& file : files) {
+        auto prepared = load_prepared(file, {});
+        if (!prepared) {
+            ++failed;
+            std::fputs(fmt::format("FAIL {}: does not load\n", file).c_str(), stdout);
+            continue;
+        }
+        for (const auto& expectation : prepared->experiment.expectations) {
+            const auto& seeds =
+                expectation.seeds.empty() ? prepared->experiment.seeds : expectation.seeds;
+            std::size_t good = 0;
+            std::vector<std::int64_t> settled;
+            for (std::uint64_t seed : seeds) {
+                std::unique_ptr<devo::sim::World> world;
+                devo::sim::RunResult run = devo::sim::run_experiment(*prepared, seed, world);
+                good += run.passed ? 1 : 0;
+                if (run.settled_at) {
+                    settled.push_back(*run.settled_at);
+                }
+            }
+            std::sort(settled.begin(), settled.end());
+            bool ok = good >= expectation.required_passes();
+            (ok ? passed : failed) += 1;
+            std::string median =
+                settled.empty() ? "-" : std::to_string(settled[settled.size() / 2]);
+            std::fputs(
+                fmt::format("{} {}: {} of {} seeds passed (need {}); settle step median {}\n",
+                            ok ? "ok  " : "FAIL", prepared->experiment.name, good, seeds.size(),
+                            expectation.required_passes(), median)
+                    .c_str(),
+                stdout);
+        }
+    }
+    std::fputs(fmt::format("{} passed, {} failed\n", passed, failed).c_str(), stdout);
+    return failed == 0 && passed > 0 ? 0 : exit_genome_errors;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -198,6 +309,19 @@ int main(int argc, char** argv) {
     verify_command->add_option("image", image_path, "Image file (.dvb)")->required();
     CLI::App* isa_command = app.add_subcommand("isa", "Print the instruction set table");
 
+    SimOptions sim;
+    CLI::App* sim_command = app.add_subcommand("sim", "Run one simulation of an experiment");
+    sim_command->add_option("experiment", sim.experiment, "Experiment file (.experiment)")
+        ->required();
+    sim_command->add_option("--seed", sim.seed, "Seed (default: the experiment's first)");
+    sim_command->add_option("--set", sim.sets, "Override a genome parameter: NAME=VALUE");
+    sim_command->add_option("--out", sim.out, "Output directory (JSON summary, SVG picture)");
+
+    std::vector<std::string> test_paths;
+    CLI::App* test_command =
+        app.add_subcommand("test", "Run experiments' expectations over their seeds");
+    test_command->add_option("paths", test_paths, "Experiment files or directories")->required();
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -217,6 +341,12 @@ int main(int argc, char** argv) {
     }
     if (build_command->parsed()) {
         return run_build(build);
+    }
+    if (sim_command->parsed()) {
+        return run_sim(sim);
+    }
+    if (test_command->parsed()) {
+        return run_tests(test_paths);
     }
     if (isa_command->parsed()) {
         std::fputs(fmt::format("{:<4} {:<14} {:<7} {:>4} {:>6}  {}\n", "byte", "opcode", "format",

@@ -1,0 +1,612 @@
+// Running experiments: binding to the genome, placement, the overseer, expectations, outputs.
+#include "runtime/sim/run.h"
+
+#include "compiler/bytecode.h"
+#include "compiler/front_end.h"
+#include "compiler/lower.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <random>
+#include <set>
+
+namespace devo::sim {
+
+namespace {
+
+int find_index(const std::vector<std::string>& names, const std::string& name) {
+    auto it = std::find(names.begin(), names.end(), name);
+    return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
+// A parameter value as the genome holds it (reals in thousandths), or an error text.
+std::optional<std::int32_t> param_value(const ir::Param& p,
+                                        const std::variant<std::int64_t, double, bool>& v,
+                                        std::string& error) {
+    double number = 0;
+    if (p.kind == ir::ParamKind::Bool) {
+        if (!std::holds_alternative<bool>(v)) {
+            error = fmt::format("parameter '{}' is a bool: write true or false", p.name);
+            return std::nullopt;
+        }
+        return std::get<bool>(v) ? 1 : 0;
+    }
+    if (std::holds_alternative<bool>(v)) {
+        error = fmt::format("parameter '{}' is a number, not a bool", p.name);
+        return std::nullopt;
+    }
+    number = std::holds_alternative<double>(v) ? std::get<double>(v)
+                                               : static_cast<double>(std::get<std::int64_t>(v));
+    if (p.kind == ir::ParamKind::Int || p.kind == ir::ParamKind::Enum) {
+        if (std::holds_alternative<double>(v) && number != std::floor(number)) {
+            error = fmt::format("parameter '{}' is an integer, not {}", p.name, number);
+            return std::nullopt;
+        }
+    } else {
+        number *= 1000.0; // reals are thousandths
+    }
+    double rounded = std::round(number);
+    if (rounded < p.low || rounded > p.high) {
+        bool real = p.kind == ir::ParamKind::Real;
+        error = real ? fmt::format("{} is outside the range {:.3f}..{:.3f} of '{}'",
+                                   rounded / 1000.0, p.low / 1000.0, p.high / 1000.0, p.name)
+                     : fmt::format("{} is outside the range {}..{} of '{}'", rounded, p.low, p.high,
+                                   p.name);
+        return std::nullopt;
+    }
+    return static_cast<std::int32_t>(rounded);
+}
+
+} // namespace
+
+std::optional<PreparedExperiment> prepare_experiment(const Experiment& experiment,
+                                                     const std::vector<std::string>& overrides,
+                                                     Diagnostics& diagnostics,
+                                                     std::string& genome_report) {
+    PreparedExperiment out;
+    out.experiment = experiment;
+    FrontEndResult genome = check_file(experiment.genome_path);
+    if (!genome.ok()) {
+        genome_report = render(*genome.diagnostics);
+        diagnostics.error(experiment.genome_location, "genome-errors",
+                          "genome '{}' does not check clean", experiment.genome);
+        return std::nullopt;
+    }
+    out.module = lower_genome(*genome.genome, genome.checked, genome.source->text());
+    out.image = encode_image(out.module);
+    out.program = std::make_unique<core::Program>();
+    core::VerifyError error = core::load_program(
+        out.image.data(), static_cast<std::uint32_t>(out.image.size()), *out.program);
+    if (!error.ok()) {
+        diagnostics.error(experiment.genome_location, "internal",
+                          "the genome's image was refused: {}", error.reason);
+        return std::nullopt;
+    }
+    out.vm = std::make_unique<core::Interpreter>(*out.program);
+    for (const auto& p : out.module.params) {
+        out.params.push_back(p.value);
+    }
+    std::vector<std::string> param_names;
+    for (const auto& p : out.module.params) {
+        param_names.push_back(p.name);
+    }
+    for (const ParamValue& pv : experiment.params) {
+        int index = find_index(param_names, pv.name);
+        if (index < 0) {
+            diagnostics.error(pv.name_location, "unknown-param",
+                              "genome '{}' has no parameter '{}'", out.module.name, pv.name);
+            continue;
+        }
+        std::string why;
+        if (auto value =
+                param_value(out.module.params[static_cast<std::size_t>(index)], pv.value, why)) {
+            out.params[static_cast<std::size_t>(index)] = *value;
+        } else {
+            diagnostics.error(pv.value_location, "param-value", "{}", why);
+        }
+    }
+    for (const std::string& o : overrides) {
+        auto eq = o.find('=');
+        std::string name = o.substr(0, eq);
+        int index = eq == std::string::npos ? -1 : find_index(param_names, name);
+        if (index < 0) {
+            diagnostics.error({}, "bad-set",
+                              "--set {}: expected NAME=VALUE with a parameter of genome '{}'", o,
+                              out.module.name);
+            continue;
+        }
+        std::string text = o.substr(eq + 1);
+        std::variant<std::int64_t, double, bool> v;
+        if (text == "true" || text == "false") {
+            v = text == "true";
+        } else {
+            try {
+                std::size_t used = 0;
+                double d = std::stod(text, &used);
+                if (used != text.size()) {
+                    throw std::invalid_argument(text);
+                }
+                v = text.find_first_of(".eE") == std::string::npos
+                        ? std::variant<std::int64_t, double, bool>(static_cast<std::int64_t>(d))
+                        : std::variant<std::int64_t, double, bool>(d);
+            } catch (const std::exception&) {
+                diagnostics.error({}, "bad-set", "--set {}: '{}' is not a number or a bool", o,
+                                  text);
+                continue;
+            }
+        }
+        std::string why;
+        if (auto value = param_value(out.module.params[static_cast<std::size_t>(index)], v, why)) {
+            out.params[static_cast<std::size_t>(index)] = *value;
+        } else {
+            diagnostics.error({}, "bad-set", "--set {}: {}", o, why);
+        }
+    }
+    for (const RobotGroup& group : experiment.robots) {
+        int role = find_index(out.module.roles, group.role);
+        if (role < 0) {
+            diagnostics.error(group.role_location, "unknown-role", "genome '{}' has no role '{}'",
+                              out.module.name, group.role);
+        }
+        out.group_roles.push_back(static_cast<std::uint8_t>(std::max(role, 0)));
+    }
+    const RobotModel* model = find_robot_model(experiment.robot.preset);
+    if (!model) {
+        diagnostics.error(experiment.robot.location, "unknown-robot", "unknown robot '{}'",
+                          experiment.robot.preset);
+        return std::nullopt;
+    }
+    out.world.robot = *model;
+    out.world.robot.radius = experiment.robot.diameter / 2;
+    out.world.arena_width = experiment.arena.width;
+    out.world.arena_height = experiment.arena.height;
+    out.world.neighbourhood = experiment.neighbourhood.model == NeighbourhoodKind::TrimmedDelaunay
+                                  ? NeighbourhoodModel::TrimmedDelaunay
+                                  : NeighbourhoodModel::UnitDisk;
+    out.world.cutoff = experiment.neighbourhood.cutoff > 0 ? experiment.neighbourhood.cutoff
+                                                           : 3.56 * experiment.robot.diameter;
+    out.world.refresh_period = static_cast<int>(experiment.neighbourhood.refresh);
+    out.world.params = out.params;
+    for (const PhaseChange& change : experiment.overseer.phases) {
+        if (find_index(out.module.phases, change.phase) < 0) {
+            diagnostics.error(change.phase_location, "unknown-phase",
+                              "genome '{}' has no phase '{}'", out.module.name, change.phase);
+        }
+    }
+    for (const Expectation& e : experiment.expectations) {
+        if (e.structure) {
+            if (find_index(out.module.roles, e.structure->root_role) < 0) {
+                diagnostics.error(e.structure->root_location, "unknown-role",
+                                  "genome '{}' has no role '{}'", out.module.name,
+                                  e.structure->root_role);
+            }
+            if (const auto* chain = std::get_if<ChainShape>(&e.structure->shape)) {
+                std::vector<std::string> ports;
+                for (const auto& p : out.module.ports) {
+                    ports.push_back(p.name);
+                }
+                if (chain->port && find_index(ports, *chain->port) < 0) {
+                    diagnostics.error(chain->port_location, "unknown-port",
+                                      "genome '{}' has no port '{}'", out.module.name,
+                                      *chain->port);
+                }
+                for (const Legs& legs : chain->legs) {
+                    if (find_index(ports, legs.port) < 0) {
+                        diagnostics.error(legs.port_location, "unknown-port",
+                                          "genome '{}' has no port '{}'", out.module.name,
+                                          legs.port);
+                    }
+                }
+            }
+        }
+        for (const RoleCount& rc : e.counts.roles) {
+            if (find_index(out.module.roles, rc.role) < 0) {
+                diagnostics.error(rc.location, "unknown-role", "genome '{}' has no role '{}'",
+                                  out.module.name, rc.role);
+            }
+        }
+        for (const StateCount& sc : e.counts.states) {
+            bool found = false;
+            for (const auto& slot : out.module.slots) {
+                found = found || slot.name == sc.state;
+            }
+            if (!found) {
+                diagnostics.error(sc.state_location, "unknown-state",
+                                  "genome '{}' has no state '{}'", out.module.name, sc.state);
+            }
+        }
+    }
+    if (diagnostics.has_errors()) {
+        return std::nullopt;
+    }
+    return out;
+}
+
+namespace {
+
+// Positions of every robot of the experiment, group by group, from the run's seed.
+std::vector<AgentSetup> place_robots(const PreparedExperiment& p, std::uint64_t seed) {
+    std::mt19937_64 random(seed * 0x9E3779B97F4A7C15ull + 1);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<AgentSetup> out;
+    const double half_w = p.world.arena_width / 2 - p.world.robot.radius;
+    const double half_h = p.world.arena_height / 2 - p.world.robot.radius;
+    for (std::size_t g = 0; g < p.experiment.robots.size(); ++g) {
+        const RobotGroup& group = p.experiment.robots[g];
+        for (std::int64_t i = 0; i < group.count; ++i) {
+            double x = 0, y = 0;
+            std::visit(
+                [&](const auto& place) {
+                    using T = std::decay_t<decltype(place)>;
+                    if constexpr (std::is_same_v<T, UniformPlacement>) {
+                        x = place.x.min + unit(random) * (place.x.max - place.x.min);
+                        y = place.y.min + unit(random) * (place.y.max - place.y.min);
+                    } else if constexpr (std::is_same_v<T, CentralPlacement>) {
+                        double r = place.radius * std::sqrt(unit(random));
+                        double a = unit(random) * 6.283185307179586;
+                        x = place.center.x + r * std::cos(a);
+                        y = place.center.y + r * std::sin(a);
+                    } else if constexpr (std::is_same_v<T, PeripheryPlacement>) {
+                        double inner2 = place.inner * place.inner,
+                               outer2 = place.outer * place.outer;
+                        double r = std::sqrt(inner2 + unit(random) * (outer2 - inner2));
+                        double a = unit(random) * 6.283185307179586;
+                        x = place.center.x + r * std::cos(a);
+                        y = place.center.y + r * std::sin(a);
+                    } else if constexpr (std::is_same_v<T, GridPlacement>) {
+                        x = place.origin.x + place.spacing * static_cast<double>(i % place.columns);
+                        y = place.origin.y + place.spacing * static_cast<double>(i / place.columns);
+                    } else {
+                        x = place.points[static_cast<std::size_t>(i)].x;
+                        y = place.points[static_cast<std::size_t>(i)].y;
+                    }
+                },
+                group.place);
+            double heading = (unit(random) - 0.5) * 6.283185307179586;
+            out.push_back({p.group_roles[g], std::clamp(x, -half_w, half_w),
+                           std::clamp(y, -half_h, half_h), heading});
+        }
+    }
+    return out;
+}
+
+int port_index(const PreparedExperiment& p, const std::string& name) {
+    for (std::size_t i = 0; i < p.module.ports.size(); ++i) {
+        if (p.module.ports[i].name == name) {
+            return static_cast<int>(i);
+        }
+    }
+    return -1;
+}
+
+// The agents linked below `agent` through P.out links on `port` (-1: any port).
+std::vector<int> children(const World& world, int agent, int port) {
+    std::vector<int> out;
+    const core::Agent& a = world.agent(agent);
+    for (int l = 0; l < a.link_count(); ++l) {
+        if (a.link(l).end == 1 && (port < 0 || a.link(l).port == port)) {
+            out.push_back(a.link(l).peer);
+        }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+int component_size(const World& world, int root) {
+    std::set<int> seen{root};
+    std::vector<int> todo{root};
+    while (!todo.empty()) {
+        int a = todo.back();
+        todo.pop_back();
+        const core::Agent& agent = world.agent(a);
+        for (int l = 0; l < agent.link_count(); ++l) {
+            if (seen.insert(agent.link(l).peer).second) {
+                todo.push_back(agent.link(l).peer);
+            }
+        }
+    }
+    return static_cast<int>(seen.size());
+}
+
+std::string tree_of(const World& world, int agent, int depth = 0) {
+    std::vector<std::string> parts;
+    if (depth < 64) {
+        for (int c : children(world, agent, -1)) {
+            parts.push_back(tree_of(world, c, depth + 1));
+        }
+    }
+    std::sort(parts.begin(), parts.end());
+    std::string out = "(";
+    for (const auto& part : parts) {
+        out += part;
+    }
+    return out + ")";
+}
+
+CheckResult check_structure(const PreparedExperiment& p, const World& world,
+                            const StructureExpectation& s, const std::vector<std::uint8_t>& roles) {
+    int root_role = find_index(p.module.roles, s.root_role);
+    int root = -1;
+    for (int a = 0; a < world.size(); ++a) {
+        if (roles[static_cast<std::size_t>(a)] == root_role) {
+            root = a;
+            break;
+        }
+    }
+    if (root < 0) {
+        return {"structure", false, fmt::format("no robot has role {}", s.root_role)};
+    }
+    if (const auto* tree = std::get_if<TreeShape>(&s.shape)) {
+        std::string found = tree_of(world, root);
+        bool ok = found == canonical_tree(tree->root) &&
+                  component_size(world, root) ==
+                      static_cast<int>(std::count(found.begin(), found.end(), '('));
+        return {fmt::format("structure: tree {}", tree->text), ok, fmt::format("grew {}", found)};
+    }
+    const auto& chain = std::get<ChainShape>(s.shape);
+    int port = chain.port ? port_index(p, *chain.port) : -1;
+    std::vector<int> body{root};
+    while (body.size() < 200) {
+        std::vector<int> next = children(world, body.back(), port);
+        if (next.size() != 1) {
+            if (next.size() > 1) {
+                return {fmt::format("structure: chain of {}", chain.length), false,
+                        fmt::format("agent {} at position {} has {} children", body.back(),
+                                    body.size() - 1, next.size())};
+            }
+            break;
+        }
+        body.push_back(next[0]);
+    }
+    std::string what = fmt::format("structure: chain of {}{}", chain.length,
+                                   chain.port ? " over " + *chain.port : "");
+    std::int64_t expected_size = chain.length;
+    std::string detail = fmt::format("chain of {}", body.size());
+    bool ok = static_cast<std::int64_t>(body.size()) == chain.length;
+    for (const Legs& legs : chain.legs) {
+        what += fmt::format(", legs of {} over {} at", legs.length, legs.port);
+        int leg_port = port_index(p, legs.port);
+        std::set<std::int64_t> at(legs.at.begin(), legs.at.end());
+        for (std::int64_t position : legs.at) {
+            what += fmt::format(" {}", position);
+        }
+        detail += ", legs";
+        for (std::size_t position = 0; position < body.size(); ++position) {
+            int length = 0;
+            int cursor = body[position];
+            for (;;) {
+                std::vector<int> next = children(world, cursor, leg_port);
+                if (next.empty() || length > 64) {
+                    break;
+                }
+                cursor = next[0];
+                ++length;
+            }
+            bool wanted = at.count(static_cast<std::int64_t>(position)) != 0;
+            ok = ok && length == (wanted ? legs.length : 0);
+            if (length > 0) {
+                detail += fmt::format(" {}@{}", length, position);
+            }
+        }
+        expected_size += legs.length * static_cast<std::int64_t>(legs.at.size());
+    }
+    int size = component_size(world, root);
+    ok = ok && size == expected_size;
+    detail += fmt::format(", {} agents linked to the root", size);
+    return {what, ok, detail};
+}
+
+std::vector<CheckResult> check(const PreparedExperiment& p, const World& world,
+                               const Expectation& e, const std::vector<std::uint8_t>& roles) {
+    std::vector<CheckResult> out;
+    if (e.structure) {
+        out.push_back(check_structure(p, world, *e.structure, roles));
+    }
+    int linked = 0;
+    for (int a = 0; a < world.size(); ++a) {
+        linked += world.agent(a).link_count() > 0 ? 1 : 0;
+    }
+    auto range_text = [](const CountRange& r) {
+        return r.min == r.max ? fmt::format("{}", r.min) : fmt::format("{}..{}", r.min, r.max);
+    };
+    if (e.counts.linked) {
+        out.push_back({"linked agents " + range_text(*e.counts.linked),
+                       e.counts.linked->contains(linked), fmt::format("{} linked", linked)});
+    }
+    if (e.counts.unlinked) {
+        int unlinked = world.size() - linked;
+        out.push_back({"unlinked agents " + range_text(*e.counts.unlinked),
+                       e.counts.unlinked->contains(unlinked),
+                       fmt::format("{} unlinked", unlinked)});
+    }
+    for (const RoleCount& rc : e.counts.roles) {
+        int role = find_index(p.module.roles, rc.role);
+        auto n = std::count(roles.begin(), roles.end(), static_cast<std::uint8_t>(role));
+        out.push_back({fmt::format("role {} {}", rc.role, range_text(rc.range)),
+                       rc.range.contains(n), fmt::format("{} agents", n)});
+    }
+    for (const StateCount& sc : e.counts.states) {
+        int slot = -1;
+        for (std::size_t s = 0; s < p.module.slots.size(); ++s) {
+            if (p.module.slots[s].name == sc.state) {
+                slot = static_cast<int>(s);
+            }
+        }
+        std::int64_t want = 0;
+        if (sc.value == "true" || sc.value == "false") {
+            want = sc.value == "true";
+        } else {
+            try {
+                want = std::stoll(sc.value);
+            } catch (const std::exception&) {
+                want = -1; // an enum member: compare by name is not supported yet
+            }
+        }
+        int n = 0;
+        for (int a = 0; a < world.size(); ++a) {
+            n += world.agent(a).slot(slot) == want ? 1 : 0;
+        }
+        out.push_back({fmt::format("state {} = {}: {}", sc.state, sc.value, range_text(sc.range)),
+                       sc.range.contains(n), fmt::format("{} agents", n)});
+    }
+    return out;
+}
+
+bool all_pass(const std::vector<CheckResult>& checks) {
+    return std::all_of(checks.begin(), checks.end(), [](const CheckResult& c) { return c.passed; });
+}
+
+} // namespace
+
+RunResult run_experiment(const PreparedExperiment& p, std::uint64_t seed,
+                         std::unique_ptr<World>& world) {
+    auto start = std::chrono::steady_clock::now();
+    WorldConfig config = p.world;
+    config.seed = static_cast<std::uint32_t>(seed);
+    std::vector<AgentSetup> agents = place_robots(p, seed);
+    std::vector<std::uint8_t> roles;
+    for (const auto& a : agents) {
+        roles.push_back(a.role);
+    }
+    world = std::make_unique<World>(*p.program, *p.vm, config, agents);
+    RunResult result{seed, 0, {}, false, std::nullopt, 0};
+    // Plain overseer timers: each phase change fires `after_quiet` steps after the previous one.
+    std::size_t next_phase = 0;
+    std::int64_t phase_started = 0;
+    std::optional<std::int64_t> holding_since;
+    for (std::int64_t step = 0; step < p.experiment.steps; ++step) {
+        if (next_phase < p.experiment.overseer.phases.size() &&
+            step - phase_started >= p.experiment.overseer.phases[next_phase].timer.after_quiet) {
+            int phase = find_index(p.module.phases, p.experiment.overseer.phases[next_phase].phase);
+            world->set_phase(static_cast<std::uint8_t>(phase));
+            phase_started = step;
+            ++next_phase;
+        }
+        world->step();
+        result.steps = step + 1;
+        if ((step + 1) % 10 == 0 || step + 1 == p.experiment.steps) {
+            bool holds = true;
+            for (const Expectation& e : p.experiment.expectations) {
+                holds = holds && all_pass(check(p, *world, e, roles));
+            }
+            if (holds && !holding_since) {
+                holding_since = step + 1;
+            } else if (!holds) {
+                holding_since.reset();
+            }
+        }
+    }
+    result.passed = true;
+    for (const Expectation& e : p.experiment.expectations) {
+        std::vector<CheckResult> checks = check(p, *world, e, roles);
+        if (e.settled_by) {
+            bool ok = holding_since && *holding_since <= *e.settled_by;
+            checks.push_back({fmt::format("settled by step {}", *e.settled_by), ok,
+                              holding_since ? fmt::format("settled at step {}", *holding_since)
+                                            : "never settled"});
+        }
+        if (e.settled_after) {
+            bool ok = holding_since && *holding_since >= *e.settled_after;
+            checks.push_back({fmt::format("settled after step {}", *e.settled_after), ok,
+                              holding_since ? fmt::format("settled at step {}", *holding_since)
+                                            : "never settled"});
+        }
+        result.passed = result.passed && all_pass(checks);
+        result.checks.insert(result.checks.end(), checks.begin(), checks.end());
+    }
+    result.settled_at = holding_since;
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+std::string summary_json(const PreparedExperiment& p, const World& world, const RunResult& run) {
+    nlohmann::json out;
+    out["experiment"] = p.experiment.name;
+    out["genome"] = p.module.name;
+    out["seed"] = run.seed;
+    out["steps"] = run.steps;
+    out["seconds"] = run.seconds;
+    out["passed"] = run.passed;
+    out["settled_at"] = run.settled_at ? nlohmann::json(*run.settled_at) : nlohmann::json(nullptr);
+    out["world_hash"] = fmt::format("{:016x}", world.hash());
+    for (const auto& c : run.checks) {
+        out["expectations"].push_back(
+            {{"check", c.what}, {"passed", c.passed}, {"detail", c.detail}});
+    }
+    for (int a = 0; a < world.size(); ++a) {
+        nlohmann::json agent{
+            {"id", a}, {"x", world.x(a)}, {"y", world.y(a)}, {"heading", world.heading(a)}};
+        nlohmann::json state;
+        for (std::size_t s = 0; s < p.module.slots.size(); ++s) {
+            std::int32_t v = world.agent(a).slot(static_cast<int>(s));
+            state[p.module.slots[s].name] =
+                v == isa::undefined_value ? nlohmann::json(nullptr) : nlohmann::json(v);
+        }
+        agent["state"] = state;
+        out["agents"].push_back(agent);
+        const core::Agent& core = world.agent(a);
+        for (int l = 0; l < core.link_count(); ++l) {
+            if (core.link(l).end == 1) {
+                out["links"].push_back({{"port", p.module.ports[core.link(l).port].name},
+                                        {"from", a},
+                                        {"to", core.link(l).peer}});
+            }
+        }
+    }
+    return out.dump(2) + "\n";
+}
+
+std::string picture_svg(const PreparedExperiment& p, const World& world) {
+    static const char* role_colours[] = {"#d62728", "#7f7f7f", "#1f77b4",
+                                         "#2ca02c", "#9467bd", "#8c564b"};
+    static const char* port_colours[] = {"#2ca02c", "#d62728", "#1f77b4", "#ff7f0e"};
+    double w = p.world.arena_width, h = p.world.arena_height;
+    std::string out = fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"{} {} {} "
+                                  "{}\" width=\"800\" height=\"{}\">\n"
+                                  "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" "
+                                  "fill=\"white\" stroke=\"black\" stroke-width=\"{}\"/>\n",
+                                  -w / 2, -h / 2, w, h, static_cast<int>(800 * h / w), -w / 2,
+                                  -h / 2, w, h, w / 400);
+    for (auto [a, b] : world.edges()) {
+        out += fmt::format(
+            "<line x1=\"{:.3f}\" y1=\"{:.3f}\" x2=\"{:.3f}\" y2=\"{:.3f}\" stroke=\"#cccccc\" "
+            "stroke-width=\"{:.3f}\"/>\n",
+            world.x(a), -world.y(a), world.x(b), -world.y(b), w / 800);
+    }
+    for (int a = 0; a < world.size(); ++a) {
+        const core::Agent& core = world.agent(a);
+        for (int l = 0; l < core.link_count(); ++l) {
+            if (core.link(l).end == 1) {
+                int b = core.link(l).peer;
+                out += fmt::format(
+                    "<line x1=\"{:.3f}\" y1=\"{:.3f}\" x2=\"{:.3f}\" y2=\"{:.3f}\" stroke=\"{}\" "
+                    "stroke-width=\"{:.3f}\"/>\n",
+                    world.x(a), -world.y(a), world.x(b), -world.y(b),
+                    port_colours[core.link(l).port % 4], p.world.robot.radius / 2);
+            }
+        }
+    }
+    for (int a = 0; a < world.size(); ++a) {
+        int role = 0;
+        for (std::size_t g = 0, first = 0; g < p.experiment.robots.size(); ++g) {
+            if (a >= static_cast<int>(first)) {
+                role = p.group_roles[g];
+            }
+            first += static_cast<std::size_t>(p.experiment.robots[g].count);
+        }
+        out += fmt::format(
+            "<circle cx=\"{:.3f}\" cy=\"{:.3f}\" r=\"{:.3f}\" fill=\"{}\" fill-opacity=\"0.8\" "
+            "stroke=\"black\" stroke-width=\"{:.3f}\"><title>agent {} ({})</title></circle>\n",
+            world.x(a), -world.y(a), p.world.robot.radius, role_colours[role % 6], w / 800, a,
+            p.module.roles.empty() ? "" : p.module.roles[static_cast<std::size_t>(role)]);
+    }
+    return out + "</svg>\n";
+}
+
+} // namespace devo::sim

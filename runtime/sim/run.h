@@ -1,0 +1,62 @@
+// Running experiments: bind an experiment to its compiled genome, run one seed in the world,
+// check the phenotype expectations, and write the summary (JSON) and picture (SVG).
+#pragma once
+
+#include "compiler/diagnostics.h"
+#include "compiler/ir.h"
+#include "runtime/core/vm.h"
+#include "runtime/sim/experiment.h"
+#include "runtime/sim/world.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace devo::sim {
+
+// An experiment whose genome compiled and whose names (params, roles, ports, phases, states)
+// resolved against it.
+struct PreparedExperiment {
+    Experiment experiment;
+    std::vector<std::uint8_t> image;
+    std::unique_ptr<core::Program> program;
+    std::unique_ptr<core::Interpreter> vm;
+    ir::Module module;
+    std::vector<std::int32_t> params;      // every genome param, defaults overridden
+    std::vector<std::uint8_t> group_roles; // per robot group
+    WorldConfig world;
+};
+
+// `overrides` are "name=value" pairs from the command line (after the file's params).
+// Genome diagnostics go to `genome_report` (rendered), experiment ones to `diagnostics`.
+std::optional<PreparedExperiment> prepare_experiment(const Experiment& experiment,
+                                                     const std::vector<std::string>& overrides,
+                                                     Diagnostics& diagnostics,
+                                                     std::string& genome_report);
+
+struct CheckResult {
+    std::string what; // e.g. "structure: chain of 7 over X with legs of 2 at 1, 3, 5"
+    bool passed;
+    std::string detail; // what was found
+};
+
+struct RunResult {
+    std::uint64_t seed;
+    std::int64_t steps;
+    std::vector<CheckResult> checks;        // the expectations at the end of the run
+    bool passed;                            // every check of every expectation
+    std::optional<std::int64_t> settled_at; // first step from which all checks held to the end
+    double seconds;                         // wall time of the run
+};
+
+// Runs `prepared` for one seed; the final world is left in `world` for the outputs.
+RunResult run_experiment(const PreparedExperiment& prepared, std::uint64_t seed,
+                         std::unique_ptr<World>& world);
+
+// The JSON summary of a finished run and the SVG picture of its final state.
+std::string summary_json(const PreparedExperiment& prepared, const World& world,
+                         const RunResult& run);
+std::string picture_svg(const PreparedExperiment& prepared, const World& world);
+
+} // namespace devo::sim
