@@ -219,7 +219,7 @@ int run_sim(const SimOptions& options) {
                    run.settled_at ? fmt::format(", settled at step {}", *run.settled_at) : "", base)
                    .c_str(),
                stdout);
-    return run.passed ? 0 : exit_genome_errors;
+    return 0; // the run happened; whether its expectations held is reported, `devo test` asserts
 }
 
 // devo test: every experiment over its seeds; a line per experiment and a final tally.
