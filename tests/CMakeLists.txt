@@ -100,3 +100,13 @@ target_link_libraries(experiment_tests PRIVATE devo_sim_experiment GTest::gtest_
 target_compile_options(experiment_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(experiment_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 30)
+
+# devo sim and devo test on the command line.
+add_test(NAME cli.sim_runs_an_experiment
+         COMMAND devo sim ${PROJECT_SOURCE_DIR}/genomes/chain_9.experiment --seed 3 --out ${CMAKE_CURRENT_BINARY_DIR}/sim-out)
+set_tests_properties(cli.sim_runs_an_experiment PROPERTIES
+                     PASS_REGULAR_EXPRESSION "chain-9 seed 3: (passed|FAILED) after [0-9]+ steps")
+add_test(NAME cli.sim_missing_experiment COMMAND devo sim ${CMAKE_CURRENT_BINARY_DIR}/none.experiment)
+add_test(NAME cli.sim_bad_set COMMAND devo sim ${PROJECT_SOURCE_DIR}/genomes/chain_9.experiment --set nope=1)
+add_test(NAME cli.test_missing_path COMMAND devo test ${CMAKE_CURRENT_BINARY_DIR}/none.experiment)
+set_tests_properties(cli.sim_missing_experiment cli.sim_bad_set cli.test_missing_path PROPERTIES WILL_FAIL TRUE)
