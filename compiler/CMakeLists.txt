@@ -33,7 +33,8 @@ add_library(devo_front STATIC
   lower.cpp
   bytecode.cpp
   bounds.cpp
-  ast_dump.cpp)
+  ast_dump.cpp
+  suggest.cpp)
 target_include_directories(devo_front PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(devo_front PUBLIC fmt::fmt devo_core PRIVATE devo_grammar)
 target_compile_options(devo_front PRIVATE ${DEVO_WARNINGS})

@@ -1,6 +1,8 @@
 // Name resolution, type checking, range checks and warnings over a parsed genome.
 #include "compiler/check.h"
 
+#include "compiler/suggest.h"
+
 #include <algorithm>
 #include <functional>
 #include <limits>
@@ -93,34 +95,10 @@ Range clamp_to_int32(std::int64_t low, std::int64_t high) {
     return {low, high};
 }
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) {
-        row[j] = j;
-    }
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            std::size_t above = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-            diagonal = above;
-        }
-    }
-    return row[b.size()];
-}
-
 // "; did you mean 'x'?" when a candidate is within two edits, else nothing.
 std::string suggestion(std::string_view wrong, const std::vector<std::string>& candidates) {
-    std::string best;
-    std::size_t best_distance = 3;
-    for (const std::string& candidate : candidates) {
-        std::size_t distance = edit_distance(wrong, candidate);
-        if (distance < best_distance && distance < std::max<std::size_t>(candidate.size(), 2)) {
-            best = candidate;
-            best_distance = distance;
-        }
-    }
+    std::vector<std::string_view> views(candidates.begin(), candidates.end());
+    std::string best = closest_name(wrong, views);
     return best.empty() ? "" : fmt::format("; did you mean '{}'?", best);
 }
 

@@ -2,6 +2,8 @@
 // diagnostic at the node that has it (docs/experiments.md is the format's reference).
 #include "runtime/sim/experiment.h"
 
+#include "compiler/suggest.h"
+
 #include "compiler/front_end.h"
 
 #include <yaml-cpp/yaml.h>
@@ -52,34 +54,9 @@ struct Preset {
 // The simulator's robot models of the same names (runtime/sim/world.cpp).
 constexpr Preset robot_presets[] = {{"thesis", 0.5}, {"psiswarm", 0.108}};
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) {
-        row[j] = j;
-    }
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            std::size_t above = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-            diagonal = above;
-        }
-    }
-    return row[b.size()];
-}
-
 // "; did you mean 'x'?" for a candidate within two edits, else the list of candidates.
 std::string suggestion(std::string_view wrong, std::span<const std::string_view> candidates) {
-    std::string_view best;
-    std::size_t best_distance = 3;
-    for (std::string_view candidate : candidates) {
-        std::size_t distance = edit_distance(wrong, candidate);
-        if (distance < best_distance && distance < std::max<std::size_t>(candidate.size(), 2)) {
-            best = candidate;
-            best_distance = distance;
-        }
-    }
+    std::string best = closest_name(wrong, {candidates.begin(), candidates.end()});
     if (!best.empty()) {
         return fmt::format("; did you mean '{}'?", best);
     }
