@@ -167,9 +167,8 @@ class Checker {
     void block(ast::Block& body);
     void statement(ast::Stmt& s);
     void if_statement(ast::If& s);
-    void assign(ast::Assign& s, Location at);
-    void message_arguments(const ast::Identifier& message, std::vector<ast::ExprPtr>& args,
-                           Location at);
+    void assign(ast::Assign& s);
+    void message_arguments(const ast::Identifier& message, std::vector<ast::ExprPtr>& args);
     void expect_neighbour(ast::ExprPtr& e, const char* role);
     void expect_classes(const std::vector<ast::Identifier>& classes);
 
@@ -177,7 +176,7 @@ class Checker {
     Info expr(ast::ExprPtr& e);
     Info expr_node(ast::Expr& e);
     Info condition(ast::ExprPtr& e, const char* what);
-    Info name(const ast::Identifier& id, Location at);
+    Info name(const ast::Identifier& id);
     Info global_value(const Symbol& symbol, const ast::Identifier& id);
     Info def_value(int index, const ast::Identifier& use);
     Info member(ast::Member& m);
@@ -825,7 +824,7 @@ void Checker::statement(ast::Stmt& s) {
             } else if constexpr (std::is_same_v<T, ast::If>) {
                 if_statement(node);
             } else if constexpr (std::is_same_v<T, ast::Assign>) {
-                assign(node, s.location);
+                assign(node);
             } else if constexpr (std::is_same_v<T, ast::SetPort>) {
                 expect(node.port, SymbolKind::Port);
             } else if constexpr (std::is_same_v<T, ast::SetSource>) {
@@ -834,10 +833,10 @@ void Checker::statement(ast::Stmt& s) {
                 expect(node.gradient, SymbolKind::Gradient);
                 expect_neighbour(node.target, "a handover's target");
             } else if constexpr (std::is_same_v<T, ast::Send>) {
-                message_arguments(node.message, node.arguments, s.location);
+                message_arguments(node.message, node.arguments);
                 expect_neighbour(node.target, "a message's receiver");
             } else if constexpr (std::is_same_v<T, ast::Broadcast>) {
-                message_arguments(node.message, node.arguments, s.location);
+                message_arguments(node.message, node.arguments);
                 expect_classes(node.classes);
             } else if constexpr (std::is_same_v<T, ast::Move>) {
                 if (std::find(motion_names.begin(), motion_names.end(), node.motion.text) ==
@@ -865,7 +864,7 @@ void Checker::if_statement(ast::If& s) {
     }
 }
 
-void Checker::assign(ast::Assign& s, Location at) {
+void Checker::assign(ast::Assign& s) {
     Info value = expr(s.value);
     if (const Local* l = local(s.target.text); l && !l->shadows_global) {
         d_.error(s.target.location, "assign-to-constant",
@@ -907,11 +906,9 @@ void Checker::assign(ast::Assign& s, Location at) {
     if (value.ok() && target.ok()) {
         assignable(value, target, range, s.value->location, fmt::format("'{}'", s.target.text));
     }
-    (void)at;
 }
 
-void Checker::message_arguments(const ast::Identifier& message, std::vector<ast::ExprPtr>& args,
-                                Location at) {
+void Checker::message_arguments(const ast::Identifier& message, std::vector<ast::ExprPtr>& args) {
     const Symbol* symbol = expect(message, SymbolKind::Message);
     std::vector<Info> values;
     for (auto& a : args) {
@@ -933,7 +930,6 @@ void Checker::message_arguments(const ast::Identifier& message, std::vector<ast:
                        args[i]->location, fmt::format("field '{}'", fields[i].name.text));
         }
     }
-    (void)at;
 }
 
 void Checker::expect_neighbour(ast::ExprPtr& e, const char* role) {
@@ -1036,7 +1032,7 @@ Info Checker::expr_node(ast::Expr& e) {
                 }
                 return info;
             } else if constexpr (std::is_same_v<T, ast::Name>) {
-                return name(node.name, e.location);
+                return name(node.name);
             } else if constexpr (std::is_same_v<T, ast::Member>) {
                 return member(node);
             } else if constexpr (std::is_same_v<T, ast::PortStateRef>) {
@@ -1059,7 +1055,7 @@ Info Checker::expr_node(ast::Expr& e) {
         e.node);
 }
 
-Info Checker::name(const ast::Identifier& id, Location at) {
+Info Checker::name(const ast::Identifier& id) {
     if (const Local* l = local(id.text)) {
         return l->info;
     }
@@ -1068,7 +1064,6 @@ Info Checker::name(const ast::Identifier& id, Location at) {
         unknown_name(id, "name");
         return Info::error();
     }
-    (void)at;
     return global_value(*symbol, id);
 }
 

@@ -4,6 +4,7 @@
 namespace devo {
 
 void Diagnostics::add(Severity severity, Location at, std::string code, std::string message) {
+    // The error after the limit is summarised without its location: it is not about one place.
     if (severity == Severity::Error) {
         if (errors_ > error_limit) {
             return;
@@ -14,7 +15,6 @@ void Diagnostics::add(Severity severity, Location at, std::string code, std::str
                                 "too-many-errors",
                                 fmt::format("too many errors ({}); stopping", error_limit),
                                 {}});
-            (void)at;
             return;
         }
         ++errors_;

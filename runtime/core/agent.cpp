@@ -330,8 +330,6 @@ void Agent::handle_link_message(const Message& m) {
     if (m.code >= p.port_count) {
         return;
     }
-    uint8_t in_end = static_cast<uint8_t>(m.code * 2);
-    uint8_t out_end = static_cast<uint8_t>(in_end + 1);
     switch (m.kind) {
     case MessageKind::LinkRequest: {
         // Several requests for one port: the inbox is in sender-id order per step, so the
@@ -369,7 +367,6 @@ void Agent::handle_link_message(const Message& m) {
     default:
         break;
     }
-    (void)out_end;
 }
 
 // An open P.out asks one neighbour at a time: the next one by id after the last one asked,
