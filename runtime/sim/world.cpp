@@ -153,9 +153,15 @@ void World::sense() {
         }
         agents_[i].set_neighbours(table_.data(), static_cast<int>(table_.size()));
     }
+    // Requests and genome messages reach only agents in contact. Accepts and breaks concern a
+    // link, and links outlive contact: they reach their addressee wherever it is (in the lab the
+    // tracking station relays them), so a link is never left half-made by a lost answer.
     for (const auto& m : mail_) {
         const auto& near = adjacent_[m.from];
-        if (m.to < agents_.size() && std::binary_search(near.begin(), near.end(), int{m.to})) {
+        bool about_a_link =
+            m.kind == core::MessageKind::LinkAccept || m.kind == core::MessageKind::LinkBreak;
+        if (m.to < agents_.size() &&
+            (about_a_link || std::binary_search(near.begin(), near.end(), int{m.to}))) {
             agents_[m.to].deliver(m);
         }
     }
@@ -167,31 +173,27 @@ void World::run_genomes() {
     }
 }
 
-// Distance to the nearest robot or wall in front (within the sensor range), or a large value.
-double World::obstacle_ahead(int i) const {
-    const double reach = config_.robot.radius * 2 + config_.robot.sensor_range;
-    double nearest = 1e9;
-    double hx = std::cos(heading_[static_cast<std::size_t>(i)]);
-    double hy = std::sin(heading_[static_cast<std::size_t>(i)]);
-    for (int j : adjacent_[static_cast<std::size_t>(i)]) {
-        double dx = x_[static_cast<std::size_t>(j)] - x_[static_cast<std::size_t>(i)];
-        double dy = y_[static_cast<std::size_t>(j)] - y_[static_cast<std::size_t>(i)];
+// Whether a robot or a wall is within the proximity sensors' reach in the direction `bearing`
+// (radians, relative to the heading; the eight side sensors cover about +-22.5 degrees each).
+bool World::obstacle_at(int i, double bearing) const {
+    const auto idx = static_cast<std::size_t>(i);
+    const RobotModel& r = config_.robot;
+    const double reach = r.radius + r.sensor_range;
+    double direction = heading_[idx] + bearing;
+    double hx = std::cos(direction);
+    double hy = std::sin(direction);
+    for (int j : adjacent_[idx]) {
+        double dx = x_[static_cast<std::size_t>(j)] - x_[idx];
+        double dy = y_[static_cast<std::size_t>(j)] - y_[idx];
         double along = dx * hx + dy * hy;
         double across = std::abs(-dx * hy + dy * hx);
-        if (along > 0 && across < config_.robot.radius * 2 && along < reach) {
-            nearest = std::min(nearest, along);
+        if (along > 0 && across < r.radius * 1.5 && along - r.radius < reach) {
+            return true;
         }
     }
-    double wall_x = hx > 0 ? config_.arena_width / 2 - x_[static_cast<std::size_t>(i)]
-                           : x_[static_cast<std::size_t>(i)] + config_.arena_width / 2;
-    double wall_y = hy > 0 ? config_.arena_height / 2 - y_[static_cast<std::size_t>(i)]
-                           : y_[static_cast<std::size_t>(i)] + config_.arena_height / 2;
-    double to_wall = std::min(std::abs(hx) > 1e-9 ? wall_x / std::abs(hx) : 1e9,
-                              std::abs(hy) > 1e-9 ? wall_y / std::abs(hy) : 1e9);
-    if (to_wall - config_.robot.radius < config_.robot.sensor_range) {
-        nearest = std::min(nearest, to_wall);
-    }
-    return nearest;
+    double px = x_[idx] + hx * reach;
+    double py = y_[idx] + hy * reach;
+    return std::abs(px) > config_.arena_width / 2 || std::abs(py) > config_.arena_height / 2;
 }
 
 // Turns toward the commanded direction, then drives, within the robot's limits for one step.
@@ -226,9 +228,18 @@ void World::move(int i) {
         drive = max_drive;
         break;
     }
-    case isa::Motion::Explore: // on a close obstacle ahead turn left, else keep going
-        turn = obstacle_ahead(i) < 1e8 ? max_turn : 0;
-        drive = obstacle_ahead(i) < 1e8 ? 0 : max_drive;
+    case isa::Motion::Explore:
+        // Thesis 5.1 (alpha): on a close obstacle ahead turn left, and keep it on the right-side
+        // sensors: with nothing on the right, curve right to find it again. Around a flock this
+        // circles it clockwise, passing every open port on its edge.
+        if (obstacle_at(i, 0)) {
+            turn = max_turn;
+        } else if (obstacle_at(i, -two_pi / 4) || obstacle_at(i, -two_pi / 8)) {
+            drive = max_drive;
+        } else {
+            turn = -max_turn / 3;
+            drive = max_drive;
+        }
         break;
     case isa::Motion::Halt:
         break;

@@ -79,7 +79,7 @@ class World {
     void physics();
     void move(int i);
     void resolve_collisions();
-    double obstacle_ahead(int i) const;
+    bool obstacle_at(int i, double bearing) const;
 
     const core::Program& program_;
     WorldConfig config_;

@@ -109,7 +109,7 @@ TEST(World, SameSeedSameWorldHash) {
     EXPECT_NE(first, run(43));
     // Pinned: a change to the core, the genome or the physics that alters a run changes this
     // constant, and the reviewer decides whether it should (Box2D's determinism test).
-    EXPECT_EQ(first, 0x5423880a491873c4ull) << std::hex << "hash 0x" << first;
+    EXPECT_EQ(first, 0xadd5bfe28d3893b5ull) << std::hex << "hash 0x" << first;
 }
 
 } // namespace
