@@ -15,6 +15,7 @@
 #include <numbers>
 #include <set>
 #include <span>
+#include <sstream>
 #include <tuple>
 
 namespace devo::sim {
@@ -586,6 +587,74 @@ std::optional<T> Reader::read_key(const MapView& map, std::string_view key, Read
 
 // ---- The document
 
+// Walks the documents of `text` without building them. yaml-cpp 0.7's LoadAll loops forever on
+// a stray token such as a top-level ',' (its parser returns the same empty document again and
+// again: yaml-cpp issue 1040), and Load silently drops what follows the first document; so the
+// documents are counted here, at most three, and a repeated empty document at one place is
+// reported as the syntax error it is.
+class DocumentProbe : public YAML::EventHandler {
+  public:
+    void OnDocumentStart(const YAML::Mark&) override {
+        depth_ = 0;
+        first_.reset();
+        null_root_ = false;
+    }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark& mark, YAML::anchor_t) override {
+        null_root_ = depth_ == 0 && !first_;
+        seen(mark);
+    }
+    void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { seen(mark); }
+    void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  const std::string&) override {
+        seen(mark);
+    }
+    void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                         YAML::EmitterStyle::value) override {
+        seen(mark);
+        ++depth_;
+    }
+    void OnSequenceEnd() override { --depth_; }
+    void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                    YAML::EmitterStyle::value) override {
+        seen(mark);
+        ++depth_;
+    }
+    void OnMapEnd() override { --depth_; }
+
+    std::optional<YAML::Mark> first() const { return first_; }
+    bool null_root() const { return null_root_; }
+
+  private:
+    void seen(const YAML::Mark& mark) {
+        if (!first_) {
+            first_ = mark;
+        }
+    }
+    int depth_ = 0;
+    std::optional<YAML::Mark> first_;
+    bool null_root_ = false;
+};
+
+void probe_documents(const std::string& text, std::optional<YAML::Mark>& stuck,
+                     std::optional<YAML::Mark>& second) {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentProbe probe;
+    std::optional<YAML::Mark> previous_null;
+    for (int document = 0; document < 3 && parser.HandleNextDocument(probe); ++document) {
+        std::optional<YAML::Mark> first = probe.first();
+        if (probe.null_root() && previous_null && first && first->pos == previous_null->pos) {
+            stuck = first;
+            return;
+        }
+        previous_null = probe.null_root() ? first : std::nullopt;
+        if (document == 1 && !second) {
+            second = first.value_or(YAML::Mark());
+        }
+    }
+}
+
 std::optional<YAML::Node> Reader::parse() {
     const std::string& text = source_.text();
     if (!utf8_valid(text)) {
@@ -596,37 +665,53 @@ std::optional<YAML::Node> Reader::parse() {
         error(source_.location_of(bad), "invalid-utf8", "the file is not valid UTF-8");
         return std::nullopt;
     }
-    std::vector<YAML::Node> documents;
+    std::optional<YAML::Mark> stuck;
+    std::optional<YAML::Mark> second;
+    YAML::Node root;
     try {
-        documents = YAML::LoadAll(text);
+        probe_documents(text, stuck, second);
+        if (!stuck) {
+            root = YAML::Load(text);
+        }
     } catch (const YAML::Exception& e) {
-        Location location = at(e.mark);
-        error(location, "yaml-syntax", "invalid YAML: {}", e.msg);
+        error(at(e.mark), "yaml-syntax", "invalid YAML: {}", e.msg);
         return std::nullopt;
     } catch (const std::exception& e) {
         error({}, "yaml-syntax", "invalid YAML: {}", e.what());
         return std::nullopt;
     }
-    if (documents.empty() || documents[0].IsNull()) {
+    if (stuck) {
+        Location location = at(*stuck);
+        std::string_view line = source_.line(location.line);
+        auto column = static_cast<std::size_t>(stuck->column);
+        char c = column < line.size() ? line[column] : ' ';
+        if (std::isgraph(static_cast<unsigned char>(c))) {
+            error(location, "yaml-syntax", "invalid YAML: unexpected '{}'", c);
+        } else {
+            error(location, "yaml-syntax", "invalid YAML: unexpected text");
+        }
+        return std::nullopt;
+    }
+    if (second) {
+        // Point at the '---' that starts the second document, when there is one.
+        Location location = at(*second);
+        for (std::uint32_t line = location.line; line > 1; --line) {
+            if (source_.line(line - 1).substr(0, 3) == "---") {
+                location = {line - 1, 1};
+                break;
+            }
+        }
+        error(location, "multiple-documents",
+              "an experiment file holds one YAML document; this is a second one");
+        return std::nullopt;
+    }
+    if (!root.IsDefined() || root.IsNull()) {
         error({}, "empty-file",
               "the file holds no experiment; it needs 'experiment', 'genome', 'robots' and "
               "'steps'");
         return std::nullopt;
     }
-    if (documents.size() > 1) {
-        // Point at the '---' that starts the second document, when there is one.
-        Location second = at(documents[1].Mark());
-        for (std::uint32_t line = second.line; line > 1; --line) {
-            if (source_.line(line - 1).substr(0, 3) == "---") {
-                second = {line - 1, 1};
-                break;
-            }
-        }
-        error(second, "multiple-documents",
-              "an experiment file holds one YAML document; this is a second one");
-        return std::nullopt;
-    }
-    return documents[0];
+    return root;
 }
 
 constexpr KeyHint top_hints[] = {

@@ -63,8 +63,8 @@ TEST_P(GoldenExperiment, DiagnosticsMatch) {
     const std::string name = GetParam();
     fs::path expected_path = golden_dir / (name + ".expected");
     std::string actual;
-    auto experiment = load(read_all(golden_dir / (name + ".experiment")), &actual,
-                           name + ".experiment");
+    auto experiment =
+        load(read_all(golden_dir / (name + ".experiment")), &actual, name + ".experiment");
     if (std::getenv("DEVO_UPDATE_GOLDEN")) {
         std::ofstream(expected_path, std::ios::binary) << actual;
         GTEST_SKIP() << "rewrote " << expected_path;
@@ -86,7 +86,8 @@ TEST(GoldenExperimentSet, HasEnoughCases) {
 class ShippedExperiment : public testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedExperiment, LoadsClean) {
-    auto load = load_experiment_file((source_dir / "genomes" / (GetParam() + ".experiment")).string());
+    auto load =
+        load_experiment_file((source_dir / "genomes" / (GetParam() + ".experiment")).string());
     ASSERT_TRUE(load.ok()) << devo::render(*load.diagnostics);
     EXPECT_EQ(load.diagnostics->all().size(), 0u) << devo::render(*load.diagnostics);
     EXPECT_TRUE(fs::exists(load.experiment->genome_path)) << load.experiment->genome_path;
@@ -346,8 +347,8 @@ TEST(ExperimentErrors, SyntaxErrorGoesThroughTheReporter) {
 
 TEST(ExperimentErrors, ColumnsCountCodePoints) {
     std::string rendered;
-    EXPECT_FALSE(load("experiment: \xC3\xA9t\xC3\xA9\ngenome: g\nrobots: []\nsteps: 1\n",
-                      &rendered));
+    EXPECT_FALSE(
+        load("experiment: \xC3\xA9t\xC3\xA9\ngenome: g\nrobots: []\nsteps: 1\n", &rendered));
     EXPECT_NE(rendered.find("test.experiment:1:13: error:"), std::string::npos) << rendered;
     EXPECT_NE(rendered.find("test.experiment:3:9: error: 'robots' is empty"), std::string::npos)
         << rendered;
@@ -447,8 +448,7 @@ TEST(ExperimentTrees, ChainWithLegsAsATree) {
     ChainShape branched{7, "X", {}, {{"Y", 2, {1, 3, 5}, {}, {}}}};
     TreeNode tree = chain_tree(branched);
     EXPECT_EQ(tree_size(tree), 13u);
-    auto expected =
-        std::get<TreeNode>(parse_tree("(s (a (l m) (b (c (l m) (d (e (l m) f))))))"));
+    auto expected = std::get<TreeNode>(parse_tree("(s (a (l m) (b (c (l m) (d (e (l m) f))))))"));
     EXPECT_EQ(canonical_tree(tree), canonical_tree(expected));
 }
 
