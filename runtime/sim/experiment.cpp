@@ -6,6 +6,7 @@
 
 #include "compiler/front_end.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>

@@ -284,6 +284,19 @@ TEST(ExperimentLoad, FullFileGivesEveryField) {
     EXPECT_FALSE(second.settled_by);
 }
 
+TEST(ExperimentLoad, TheExampleInTheDocsLoads) {
+    std::string docs = read_all(source_dir / "docs" / "experiments.md");
+    std::size_t begin = docs.find("```yaml\n");
+    ASSERT_NE(begin, std::string::npos);
+    begin += 8;
+    std::string example = docs.substr(begin, docs.find("```", begin) - begin);
+    std::string rendered;
+    auto e = load(example, &rendered, "genomes/example.experiment");
+    ASSERT_TRUE(e) << rendered;
+    EXPECT_EQ(rendered, "");
+    EXPECT_EQ(e->genome_path, "genomes/branched.genome");
+}
+
 TEST(ExperimentLoad, DefaultsAreTheThesisWorld) {
     std::string rendered;
     auto e = load("experiment: tiny\ngenome: g.genome\nrobots:\n  - { role: seed, count: 1, "
@@ -343,6 +356,17 @@ TEST(ExperimentErrors, SyntaxErrorGoesThroughTheReporter) {
     EXPECT_FALSE(load("experiment: x\nrobots: [1, 2\nsteps: 3\n", &rendered));
     EXPECT_EQ(rendered.rfind("test.experiment:3:6: error: invalid YAML: ", 0), 0u) << rendered;
     EXPECT_NE(rendered.find("[yaml-syntax]"), std::string::npos);
+}
+
+TEST(ExperimentErrors, StrayTokenAfterTheDocument) {
+    // yaml-cpp 0.7 loops forever on this in LoadAll and drops the ',' in Load.
+    std::string rendered;
+    EXPECT_FALSE(load("{ experiment: x },\n", &rendered));
+    EXPECT_EQ(rendered.rfind("test.experiment:1:18: error: invalid YAML: unexpected ','", 0), 0u)
+        << rendered;
+    EXPECT_FALSE(load(",", &rendered));
+    EXPECT_EQ(rendered.rfind("test.experiment:1:1: error: invalid YAML: unexpected ','", 0), 0u)
+        << rendered;
 }
 
 TEST(ExperimentErrors, ColumnsCountCodePoints) {
