@@ -5,15 +5,19 @@ target_include_directories(devo_neighbourhood PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(devo_neighbourhood PRIVATE CGAL::CGAL)
 target_compile_options(devo_neighbourhood PRIVATE ${DEVO_WARNINGS})
 
+add_library(devo_robot_models STATIC robot_model.cpp)
+target_include_directories(devo_robot_models PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(devo_robot_models PRIVATE ${DEVO_WARNINGS})
+
 add_library(devo_sim STATIC world.cpp)
-target_link_libraries(devo_sim PUBLIC devo_core PRIVATE devo_neighbourhood)
+target_link_libraries(devo_sim PUBLIC devo_core devo_robot_models PRIVATE devo_neighbourhood)
 target_compile_options(devo_sim PRIVATE ${DEVO_WARNINGS})
 
 # Experiment files (YAML) loaded into plain data; yaml-cpp is confined to experiment.cpp.
 find_package(yaml-cpp REQUIRED CONFIG)
 add_library(devo_sim_experiment STATIC experiment.cpp)
 target_include_directories(devo_sim_experiment PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(devo_sim_experiment PUBLIC devo_front PRIVATE yaml-cpp)
+target_link_libraries(devo_sim_experiment PUBLIC devo_front devo_robot_models PRIVATE yaml-cpp)
 target_compile_options(devo_sim_experiment PRIVATE ${DEVO_WARNINGS})
 
 # Running experiments: genome binding, placement, overseer timers, expectations, outputs.

@@ -3,6 +3,7 @@
 #include "runtime/sim/experiment.h"
 
 #include "compiler/suggest.h"
+#include "runtime/sim/robot_model.h"
 
 #include "compiler/front_end.h"
 
@@ -48,13 +49,6 @@ constexpr std::size_t max_tree_depth = 256;
 
 // The thesis's cutoff D = 3.56 d (5.2.1), the default for any robot.
 constexpr double default_cutoff_diameters = 3.56;
-
-struct Preset {
-    const char* name;
-    double diameter;
-};
-// The simulator's robot models of the same names (runtime/sim/world.cpp).
-constexpr Preset robot_presets[] = {{"thesis", 0.5}, {"psiswarm", 0.108}};
 
 // "; did you mean 'x'?" for a candidate within two edits, else the list of candidates.
 std::string suggestion(std::string_view wrong, std::span<const std::string_view> candidates) {
@@ -864,14 +858,12 @@ bool Reader::read_preset(const Item& item, Experiment& e) {
     if (!text) {
         return false;
     }
-    std::vector<std::string_view> names;
-    for (const Preset& preset : robot_presets) {
-        if (*text == preset.name) {
-            e.robot = {preset.name, preset.diameter, where(item)};
-            return true;
-        }
-        names.push_back(preset.name);
+    if (const RobotModel* model = find_robot_model(std::string(*text))) {
+        e.robot = {model->name, 2 * model->radius, where(item)};
+        return true;
     }
+    std::vector<std::string> models = robot_model_names();
+    std::vector<std::string_view> names(models.begin(), models.end());
     error(where(item), "unknown-value", "unknown robot preset '{}'{}", *text,
           suggestion(*text, names));
     return false;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "runtime/core/agent.h"
+#include "runtime/sim/robot_model.h"
 
 #include <array>
 #include <cstdint>
@@ -10,19 +11,6 @@
 #include <vector>
 
 namespace devo::sim {
-
-// The robot's body and drive (simulated time in seconds, lengths in world units).
-struct RobotModel {
-    std::string name;
-    double radius;       // body radius
-    double speed;        // maximum drive speed, units per second
-    double turn_rate;    // maximum turn rate, radians per second
-    double sensor_range; // proximity sensors reach this far beyond the body
-    double step_seconds; // simulated time of one step
-};
-
-// The thesis's simulation (diameter 0.5 MU) and the PsiSwarm (metres; psiswarm.md).
-const RobotModel* find_robot_model(const std::string& name);
 
 enum class NeighbourhoodModel { TrimmedDelaunay, UnitDisk };
 
