@@ -46,11 +46,7 @@ std::vector<int> chain_from(StaticWorld& world, int seed, int port) {
 
 TEST(StaticPhenotype, ChainOfFour) {
     CompiledGenome g = devo::testing::compile_file(genome_path("chain.genome"));
-    std::vector<std::int32_t> params;
-    for (const auto& p : g.module.params) {
-        params.push_back(p.value);
-    }
-    params[g.param("x_N")] = 4;
+    std::vector<std::int32_t> params = g.params({{"x_N", 4}});
     StaticWorld world = ring_world(g, 6, params);
     world.run(60);
     std::vector<int> chain = chain_from(world, 0, 0);
@@ -67,12 +63,7 @@ TEST(StaticPhenotype, ChainOfFour) {
 
 TEST(StaticPhenotype, BranchedNineAgentCreature) {
     CompiledGenome g = devo::testing::compile_file(genome_path("branched.genome"));
-    std::vector<std::int32_t> params;
-    for (const auto& p : g.module.params) {
-        params.push_back(p.value);
-    }
-    params[g.param("x_N")] = 5;
-    params[g.param("y_N")] = 3;
+    std::vector<std::int32_t> params = g.params({{"x_N", 5}, {"y_N", 3}});
     StaticWorld world = ring_world(g, 11, params);
     world.run(120);
     std::vector<int> body = chain_from(world, 0, 0);

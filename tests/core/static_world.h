@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <set>
@@ -41,6 +42,18 @@ struct CompiledGenome {
             }
         }
         throw std::runtime_error("no param " + name);
+    }
+    // The genome's default parameters with some set by name (ints as written).
+    std::vector<std::int32_t>
+    params(std::initializer_list<std::pair<const char*, std::int32_t>> set) const {
+        std::vector<std::int32_t> out;
+        for (const auto& p : module.params) {
+            out.push_back(p.value);
+        }
+        for (const auto& [name, value] : set) {
+            out[static_cast<std::size_t>(param(name))] = value;
+        }
+        return out;
     }
     int role(const std::string& name) const {
         for (std::size_t i = 0; i < module.roles.size(); ++i) {

@@ -140,12 +140,7 @@ std::vector<int> chain(const devo::sim::World& world, int from, int port) {
 TEST(WorldPhenotype, ThirteenRobotBranchedCreature) {
     auto genome =
         devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/branched.genome");
-    std::vector<std::int32_t> params;
-    for (const auto& p : genome.module.params) {
-        params.push_back(p.value);
-    }
-    params[genome.param("x_N")] = 7;
-    params[genome.param("y_N")] = 3;
+    std::vector<std::int32_t> params = genome.params({{"x_N", 7}, {"y_N", 3}});
     int grown = 0;
     for (std::uint32_t seed = 1; seed <= 20; ++seed) {
         devo::sim::World world(*genome.program, *genome.vm, thesis_world(seed, params),
