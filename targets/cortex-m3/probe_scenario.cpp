@@ -19,7 +19,7 @@ devo::core::Interpreter interpreter{program};
 constexpr int scene_size = 3;
 constexpr AgentId self = 5;
 constexpr AgentId scene_ids[scene_size] = {3, 7, 9}; // sorted, as the core requires
-constexpr int max_replies = 8;
+constexpr int max_replies = 4;
 
 Neighbour scene[scene_size];
 Message replies[max_replies]; // delivered at the start of the next step
