@@ -112,6 +112,7 @@ add_test(NAME cli.test_missing_path COMMAND devo test ${CMAKE_CURRENT_BINARY_DIR
 set_tests_properties(cli.sim_missing_experiment cli.sim_bad_set cli.test_missing_path PROPERTIES WILL_FAIL TRUE)
 
 # The shipped experiments that reach their bar today (issue 4 asks for all of genomes/).
-add_test(NAME phenotype.chain_9_and_t_shape
+add_test(NAME phenotype.chain_9_t_shape_branched_13
          COMMAND devo test ${PROJECT_SOURCE_DIR}/genomes/chain_9.experiment
-                 ${PROJECT_SOURCE_DIR}/genomes/t_shape.experiment)
+                 ${PROJECT_SOURCE_DIR}/genomes/t_shape.experiment
+                 ${PROJECT_SOURCE_DIR}/genomes/branched_13.experiment)

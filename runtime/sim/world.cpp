@@ -212,14 +212,15 @@ void World::move(int i) {
     }
     case isa::Motion::Explore:
         // Thesis 5.1 (alpha): on a close obstacle ahead turn left, and keep it on the right-side
-        // sensors: with nothing on the right, curve right to find it again. Around a flock this
-        // circles it clockwise, passing every open port on its edge.
+        // sensors: with nothing on the right, curve gently right to find it again (a tight curve
+        // circles on the spot out of everything's reach). Around a flock this circles it
+        // clockwise, passing every open port on its edge.
         if (obstacle_at(i, 0)) {
             turn = max_turn;
         } else if (obstacle_at(i, -two_pi / 4) || obstacle_at(i, -two_pi / 8)) {
             drive = max_drive;
         } else {
-            turn = -max_turn / 3;
+            turn = -max_turn / 8;
             drive = max_drive;
         }
         break;

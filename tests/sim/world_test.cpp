@@ -109,7 +109,7 @@ TEST(World, SameSeedSameWorldHash) {
     EXPECT_NE(first, run(43));
     // Pinned: a change to the core, the genome or the physics that alters a run changes this
     // constant, and the reviewer decides whether it should (Box2D's determinism test).
-    EXPECT_EQ(first, 0xadd5bfe28d3893b5ull) << std::hex << "hash 0x" << first;
+    EXPECT_EQ(first, 0x3977d8a44e532d98ull) << std::hex << "hash 0x" << first;
 }
 
 } // namespace
@@ -155,7 +155,7 @@ TEST(WorldPhenotype, ThirteenRobotBranchedCreature) {
         }
         grown += ok ? 1 : 0;
     }
-    EXPECT_GE(grown, 15) << grown << " of 20 seeds grew the creature";
+    EXPECT_GE(grown, 17) << grown << " of 20 seeds grew the creature";
 }
 
 } // namespace
