@@ -464,7 +464,7 @@ bool all_pass(const std::vector<CheckResult>& checks) {
 } // namespace
 
 RunResult run_experiment(const PreparedExperiment& p, std::uint64_t seed,
-                         std::unique_ptr<World>& world) {
+                         std::unique_ptr<World>& world, const RunObserver& observer) {
     auto start = std::chrono::steady_clock::now();
     WorldConfig config = p.world;
     config.seed = static_cast<std::uint32_t>(seed);
@@ -489,6 +489,10 @@ RunResult run_experiment(const PreparedExperiment& p, std::uint64_t seed,
         }
         world->step();
         result.steps = step + 1;
+        if (observer.every > 0 &&
+            ((step + 1) % observer.every == 0 || step + 1 == p.experiment.steps)) {
+            observer.observe(*world, step + 1);
+        }
         if ((step + 1) % 10 == 0 || step + 1 == p.experiment.steps) {
             bool holds = true;
             for (const Expectation& e : p.experiment.expectations) {
@@ -560,6 +564,39 @@ std::string summary_json(const PreparedExperiment& p, const World& world, const 
         }
     }
     return out.dump(2) + "\n";
+}
+
+std::string trace_header(const PreparedExperiment& p, std::uint64_t seed) {
+    nlohmann::json header{
+        {"experiment", p.experiment.name}, {"genome", p.module.name}, {"seed", seed}};
+    for (const auto& slot : p.module.slots) {
+        header["slots"].push_back(slot.name);
+    }
+    for (const auto& role : p.module.roles) {
+        header["roles"].push_back(role);
+    }
+    return header.dump() + "\n";
+}
+
+std::string trace_line(const PreparedExperiment& p, const World& world, std::int64_t step) {
+    nlohmann::json line{{"step", step}};
+    for (int a = 0; a < world.size(); ++a) {
+        const core::Agent& core = world.agent(a);
+        nlohmann::json slots = nlohmann::json::array();
+        for (int s = 0; s < static_cast<int>(p.module.slots.size()); ++s) {
+            std::int32_t v = core.slot(s);
+            slots.push_back(v == isa::undefined_value ? nlohmann::json(nullptr)
+                                                      : nlohmann::json(v));
+        }
+        line["agents"].push_back({{"id", a},
+                                  {"x", std::round(world.x(a) * 1000) / 1000},
+                                  {"y", std::round(world.y(a) * 1000) / 1000},
+                                  {"heading", std::round(world.heading(a) * 1000) / 1000},
+                                  {"phase", core.phase()},
+                                  {"links", core.link_count()},
+                                  {"slots", slots}});
+    }
+    return line.dump() + "\n";
 }
 
 std::string picture_svg(const PreparedExperiment& p, const World& world) {

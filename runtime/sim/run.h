@@ -8,6 +8,7 @@
 #include "runtime/sim/experiment.h"
 #include "runtime/sim/world.h"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -50,9 +51,22 @@ struct RunResult {
     double seconds;                         // wall time of the run
 };
 
+// Called every `every` steps of a run (and after its last), e.g. to write a trace.
+struct RunObserver {
+    std::int64_t every = 0; // 0: never
+    std::function<void(const World& world, std::int64_t step)> observe;
+};
+
 // Runs `prepared` for one seed; the final world is left in `world` for the outputs.
 RunResult run_experiment(const PreparedExperiment& prepared, std::uint64_t seed,
-                         std::unique_ptr<World>& world);
+                         std::unique_ptr<World>& world, const RunObserver& observer = {});
+
+// The trace's first line: the experiment, seed, genome, and the names of the slots.
+std::string trace_header(const PreparedExperiment& prepared, std::uint64_t seed);
+
+// One line of the JSON Lines trace: the step, and every agent's position, heading, phase,
+// link count and slot values (null for an undefined gradient value).
+std::string trace_line(const PreparedExperiment& prepared, const World& world, std::int64_t step);
 
 // The JSON summary of a finished run and the SVG picture of its final state.
 std::string summary_json(const PreparedExperiment& prepared, const World& world,

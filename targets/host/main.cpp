@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 namespace {
@@ -172,6 +173,7 @@ struct SimOptions {
     std::optional<std::uint64_t> seed;
     std::vector<std::string> sets;
     std::string out = "devo-out";
+    std::int64_t trace_every = 10;
 };
 
 // Loads and binds an experiment; prints its diagnostics; null on any error.
@@ -196,11 +198,23 @@ int run_sim(const SimOptions& options) {
         return exit_genome_errors;
     }
     std::uint64_t seed = options.seed.value_or(prepared->experiment.seeds.front());
-    std::unique_ptr<devo::sim::World> world;
-    devo::sim::RunResult run = devo::sim::run_experiment(*prepared, seed, world);
     std::error_code ec;
     std::filesystem::create_directories(options.out, ec);
     std::string base = fmt::format("{}/{}-seed{}", options.out, prepared->experiment.name, seed);
+    std::ofstream trace(base + ".trace.jsonl");
+    trace << devo::sim::trace_header(*prepared, seed);
+    const bool interactive = isatty(fileno(stderr)) != 0; // a progress line on a terminal
+    devo::sim::RunObserver observer;
+    observer.every = options.trace_every;
+    observer.observe = [&](const devo::sim::World& w, std::int64_t step) {
+        trace << devo::sim::trace_line(*prepared, w, step);
+        if (interactive && step % 1000 == 0 && step < prepared->experiment.steps) {
+            std::fputs(fmt::format("  step {} of {}\r", step, prepared->experiment.steps).c_str(),
+                       stderr);
+        }
+    };
+    std::unique_ptr<devo::sim::World> world;
+    devo::sim::RunResult run = devo::sim::run_experiment(*prepared, seed, world, observer);
     std::ofstream(base + ".json") << devo::sim::summary_json(*prepared, *world, run);
     std::ofstream(base + ".svg") << devo::sim::picture_svg(*prepared, *world);
     if (ec || !std::ofstream(base + ".json", std::ios::app)) {
@@ -212,13 +226,14 @@ int run_sim(const SimOptions& options) {
             fmt::format("  {} {}: {}\n", c.passed ? "pass" : "FAIL", c.what, c.detail).c_str(),
             stdout);
     }
-    std::fputs(fmt::format(
-                   "{} seed {}: {} after {} steps ({:.2f} s){}; wrote {}.json and .svg\n",
-                   prepared->experiment.name, seed, run.passed ? "passed" : "FAILED", run.steps,
-                   run.seconds,
-                   run.settled_at ? fmt::format(", settled at step {}", *run.settled_at) : "", base)
-                   .c_str(),
-               stdout);
+    std::fputs(
+        fmt::format(
+            "{} seed {}: {} after {} steps ({:.2f} s){}; wrote {}.json, .trace.jsonl and .svg\n",
+            prepared->experiment.name, seed, run.passed ? "passed" : "FAILED", run.steps,
+            run.seconds, run.settled_at ? fmt::format(", settled at step {}", *run.settled_at) : "",
+            base)
+            .c_str(),
+        stdout);
     return 0; // the run happened; whether its expectations held is reported, `devo test` asserts
 }
 
@@ -315,7 +330,12 @@ int main(int argc, char** argv) {
         ->required();
     sim_command->add_option("--seed", sim.seed, "Seed (default: the experiment's first)");
     sim_command->add_option("--set", sim.sets, "Override a genome parameter: NAME=VALUE");
-    sim_command->add_option("--out", sim.out, "Output directory (JSON summary, SVG picture)");
+    sim_command->add_option("--out", sim.out,
+                            "Output directory (JSON summary, trace, SVG picture)");
+    sim_command
+        ->add_option("--trace-every", sim.trace_every,
+                     "Steps between trace lines (0: no trace); default 10")
+        ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
 
     std::vector<std::string> test_paths;
     CLI::App* test_command =

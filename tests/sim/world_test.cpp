@@ -1,5 +1,6 @@
 // The simulator: neighbourhood graphs, collisions, and deterministic runs of shipped genomes.
 #include "runtime/sim/neighbourhood.h"
+#include "runtime/sim/run.h"
 #include "runtime/sim/world.h"
 #include "tests/core/static_world.h"
 
@@ -156,6 +157,50 @@ TEST(WorldPhenotype, ThirteenRobotBranchedCreature) {
         grown += ok ? 1 : 0;
     }
     EXPECT_GE(grown, 17) << grown << " of 20 seeds grew the creature";
+}
+
+} // namespace
+
+namespace {
+
+TEST(Run, ExperimentRunsWithATraceEveryKSteps) {
+    auto load = devo::sim::load_experiment_file(std::string(DEVO_SOURCE_DIR) +
+                                                "/genomes/chain_9.experiment");
+    ASSERT_TRUE(load.ok()) << devo::render(*load.diagnostics);
+    std::string genome_report;
+    auto prepared = devo::sim::prepare_experiment(*load.experiment, {"x_N=4"}, *load.diagnostics,
+                                                  genome_report);
+    ASSERT_TRUE(prepared) << devo::render(*load.diagnostics) << genome_report;
+    std::vector<std::int64_t> observed;
+    devo::sim::RunObserver observer{
+        500, [&](const devo::sim::World&, std::int64_t step) { observed.push_back(step); }};
+    std::unique_ptr<devo::sim::World> world;
+    devo::sim::RunResult run = devo::sim::run_experiment(*prepared, 1, world, observer);
+    ASSERT_GT(prepared->experiment.steps, 500);
+    EXPECT_EQ(observed.front(), 500);
+    EXPECT_EQ(observed.back(), prepared->experiment.steps);
+    EXPECT_FALSE(run.passed) << "x_N = 4 grows a 4-chain, not the 9-chain the file expects";
+    std::string header = devo::sim::trace_header(*prepared, 1);
+    EXPECT_NE(header.find("\"slots\":[\"x_g\""), std::string::npos) << header;
+    std::string line = devo::sim::trace_line(*prepared, *world, run.steps);
+    EXPECT_EQ(line.rfind("{\"agents\":[", 0), 0u) << line.substr(0, 80);
+    EXPECT_EQ(line.back(), '\n');
+}
+
+TEST(Run, BadOverridesAreErrors) {
+    auto load = devo::sim::load_experiment_file(std::string(DEVO_SOURCE_DIR) +
+                                                "/genomes/chain_9.experiment");
+    ASSERT_TRUE(load.ok());
+    std::string genome_report;
+    auto prepared = devo::sim::prepare_experiment(*load.experiment, {"x_N=500", "nope=1", "x_N"},
+                                                  *load.diagnostics, genome_report);
+    EXPECT_FALSE(prepared);
+    std::string text = devo::render(*load.diagnostics);
+    EXPECT_NE(text.find("--set x_N=500: 500 is outside the range 1..64 of 'x_N'"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("--set nope=1: expected NAME=VALUE"), std::string::npos) << text;
+    EXPECT_EQ(load.diagnostics->error_count(), 3u) << text;
 }
 
 } // namespace
