@@ -72,19 +72,17 @@ void BM_BranchedVm(benchmark::State& state) {
                  "free", "free", "free"},
                 0);
 }
+// Four sources, nine body agents and three limb agents on the circle.
+const std::vector<std::string> body_limbs_roles = {
+    "north_source", "south_source", "east_source", "west_source", "body_bot",
+    "body_bot",     "limb_bot",     "body_bot",    "body_bot",    "limb_bot",
+    "body_bot",     "body_bot",     "limb_bot"};
+
 void BM_BodyLimbsVmPhaseBody(benchmark::State& state) {
-    agent_steps(state, "body_limbs.genome",
-                {"north_source", "south_source", "east_source", "west_source", "body_bot",
-                 "body_bot", "limb_bot", "body_bot", "body_bot", "limb_bot", "body_bot", "body_bot",
-                 "limb_bot"},
-                0);
+    agent_steps(state, "body_limbs.genome", body_limbs_roles, 0);
 }
 void BM_BodyLimbsVmPhaseLimbs(benchmark::State& state) {
-    agent_steps(state, "body_limbs.genome",
-                {"north_source", "south_source", "east_source", "west_source", "body_bot",
-                 "body_bot", "limb_bot", "body_bot", "body_bot", "limb_bot", "body_bot", "body_bot",
-                 "limb_bot"},
-                1);
+    agent_steps(state, "body_limbs.genome", body_limbs_roles, 1);
 }
 
 BENCHMARK(BM_BranchedVm)->Arg(6)->Arg(12);

@@ -52,6 +52,12 @@ enum class MessageKind : uint8_t {
     Handover,    // `code` is the gradient
 };
 
+// Accepts and breaks concern a link, and links outlive contact: a world delivers them to their
+// addressee wherever it is (the lab's station relays them); other messages need contact.
+constexpr bool delivered_out_of_contact(MessageKind kind) {
+    return kind == MessageKind::LinkAccept || kind == MessageKind::LinkBreak;
+}
+
 struct Message {
     AgentId from;
     AgentId to;

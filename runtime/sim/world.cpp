@@ -135,13 +135,10 @@ void World::sense() {
         }
         agents_[i].set_neighbours(table_.data(), static_cast<int>(table_.size()));
     }
-    // Requests and genome messages reach only agents in contact. Accepts and breaks concern a
-    // link, and links outlive contact: they reach their addressee wherever it is (in the lab the
-    // tracking station relays them), so a link is never left half-made by a lost answer.
+    // Genome messages and link requests need contact; link answers do not (agent.h).
     for (const auto& m : mail_) {
         const auto& near = adjacent_[m.from];
-        bool about_a_link =
-            m.kind == core::MessageKind::LinkAccept || m.kind == core::MessageKind::LinkBreak;
+        bool about_a_link = core::delivered_out_of_contact(m.kind);
         if (m.to < agents_.size() &&
             (about_a_link || std::binary_search(near.begin(), near.end(), int{m.to}))) {
             agents_[m.to].deliver(m);

@@ -160,8 +160,7 @@ class StaticWorld {
         }
         for (const auto& m : mail) {
             // As in the simulator: link answers reach their addressee wherever it is.
-            bool about_a_link =
-                m.kind == core::MessageKind::LinkAccept || m.kind == core::MessageKind::LinkBreak;
+            bool about_a_link = core::delivered_out_of_contact(m.kind);
             bool in_contact = adjacent_[m.from].count(m.to) != 0;
             if (m.to < agents_.size() && (in_contact || about_a_link)) {
                 agents_[m.to].deliver(m);
