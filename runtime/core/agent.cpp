@@ -15,45 +15,6 @@ int32_t spring_value(const int32_t* params, const SpringOperand& o) {
 
 } // namespace
 
-// ---------------------------------------------------------------- broadcast records
-
-// A slot's bits, LOW-relative, little-endian within the record: at most 5 bytes to touch.
-int32_t read_record(const Program& p, const uint8_t* record, uint16_t slot) {
-    const SlotInfo& s = p.slots[slot];
-    int shift = s.bit_offset & 7;
-    const uint8_t* at = record + (s.bit_offset >> 3);
-    int bytes = (shift + s.bit_width + 7) >> 3;
-    uint64_t word = 0;
-    for (int i = 0; i < bytes; ++i) {
-        word |= static_cast<uint64_t>(at[i]) << (8 * i);
-    }
-    uint64_t mask = s.bit_width == 32 ? 0xFFFFFFFFull : (1ull << s.bit_width) - 1;
-    uint32_t raw = static_cast<uint32_t>(word >> shift & mask);
-    if (s.kind == SlotKind::GradientValue) {
-        return raw == 0 ? isa::undefined_value : static_cast<int32_t>(raw - 1) + s.low;
-    }
-    return static_cast<int32_t>(raw + static_cast<uint32_t>(s.low));
-}
-
-void write_record(const Program& p, uint8_t* record, uint16_t slot, int32_t value) {
-    const SlotInfo& s = p.slots[slot];
-    uint32_t raw;
-    if (s.kind == SlotKind::GradientValue) {
-        raw = value == isa::undefined_value ? 0 : static_cast<uint32_t>(value - s.low) + 1;
-    } else {
-        raw = static_cast<uint32_t>(value) - static_cast<uint32_t>(s.low);
-    }
-    int shift = s.bit_offset & 7;
-    uint8_t* at = record + (s.bit_offset >> 3);
-    int bytes = (shift + s.bit_width + 7) >> 3;
-    uint64_t mask = (s.bit_width == 32 ? 0xFFFFFFFFull : (1ull << s.bit_width) - 1) << shift;
-    uint64_t bits = (static_cast<uint64_t>(raw) << shift) & mask;
-    for (int i = 0; i < bytes; ++i) {
-        uint8_t byte_mask = static_cast<uint8_t>(mask >> (8 * i));
-        at[i] = static_cast<uint8_t>((at[i] & ~byte_mask) | static_cast<uint8_t>(bits >> (8 * i)));
-    }
-}
-
 // ---------------------------------------------------------------- set-up and the world
 
 void Agent::start(const Program& program, const GenomeCode& code, AgentId id, uint8_t role,
@@ -496,11 +457,6 @@ void Agent::publish() {
 
 // ---------------------------------------------------------------- genome actions
 
-void Agent::store(uint16_t slot, int32_t value) {
-    const SlotInfo& s = program_->slots[slot];
-    slots_[slot] = semantics::clamp(value, s.low, s.high);
-}
-
 int Agent::find_neighbour(AgentId id) const {
     int low = 0;
     int high = neighbour_count_ - 1;
@@ -518,13 +474,6 @@ int Agent::find_neighbour(AgentId id) const {
     return -1;
 }
 
-int32_t Agent::neighbour_field(int32_t neighbour, uint16_t slot) const {
-    if (neighbour < 0 || neighbour >= neighbour_count_) {
-        return program_->slots[slot].kind == SlotKind::GradientValue ? isa::undefined_value : 0;
-    }
-    return read_record(*program_, neighbours_[neighbour].record, slot);
-}
-
 int32_t Agent::neighbour_distance(int32_t neighbour) const {
     return neighbour >= 0 && neighbour < neighbour_count_ ? neighbours_[neighbour].distance : 0;
 }
@@ -533,11 +482,6 @@ int32_t Agent::neighbour_angle(int32_t neighbour) const {
     return neighbour >= 0 && neighbour < neighbour_count_
                ? fixed::bau_to_degrees(neighbours_[neighbour].angle)
                : 0;
-}
-
-bool Agent::neighbour_in_class(int32_t neighbour, uint8_t cls) const {
-    return neighbour >= 0 && neighbour < neighbour_count_ &&
-           neighbours_[neighbour].neighbour_class == cls;
 }
 
 bool Agent::linked_with(int32_t neighbour, uint8_t selector) const {

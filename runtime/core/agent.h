@@ -6,6 +6,8 @@
 
 #include "runtime/core/fixed.h"
 #include "runtime/core/program.h"
+#include "runtime/core/record.h"
+#include "runtime/core/semantics.h"
 
 #include <stdint.h>
 
@@ -126,13 +128,23 @@ class Agent {
 
     // ---- what genome code reaches (the GenomeCode implementations call these)
     int32_t load(uint16_t slot) const { return slots_[slot]; }
-    void store(uint16_t slot, int32_t value);
+    void store(uint16_t slot, int32_t value) {
+        const SlotInfo& s = program_->slots[slot];
+        slots_[slot] = semantics::clamp(value, s.low, s.high);
+    }
+    // Stores a value the caller has already clamped to the slot's range.
+    void store_in_range(uint16_t slot, int32_t value) { slots_[slot] = value; }
     int32_t param(uint16_t index) const { return params_[index]; }
     int32_t& local(uint8_t index) { return locals_[index]; }
     int32_t neighbour_field(int32_t neighbour, uint16_t slot) const;
+    bool is_neighbour(int32_t neighbour) const {
+        return neighbour >= 0 && neighbour < neighbour_count_;
+    }
     int32_t neighbour_distance(int32_t neighbour) const;
     int32_t neighbour_angle(int32_t neighbour) const;
-    bool neighbour_in_class(int32_t neighbour, uint8_t cls) const;
+    bool neighbour_in_class(int32_t neighbour, uint8_t cls) const {
+        return is_neighbour(neighbour) && neighbours_[neighbour].neighbour_class == cls;
+    }
     bool linked_with(int32_t neighbour, uint8_t selector) const;
     int32_t current(uint8_t depth) const { return current_[depth]; }
     void set_current(uint8_t depth, int32_t neighbour) { current_[depth] = neighbour; }
@@ -202,8 +214,21 @@ class Agent {
 };
 
 // Reads slot `slot` from a broadcast record (UNDEFINED for an undefined gradient value).
-int32_t read_record(const Program& program, const uint8_t* record, uint16_t slot);
+inline int32_t read_record(const Program& program, const uint8_t* record, uint16_t slot) {
+    const SlotInfo& s = program.slots[slot];
+    return read_field(record, s.bit_offset, s.bit_width, s.low, s.kind == SlotKind::GradientValue);
+}
 // Writes `value` into slot `slot` of a broadcast record.
-void write_record(const Program& program, uint8_t* record, uint16_t slot, int32_t value);
+inline void write_record(const Program& program, uint8_t* record, uint16_t slot, int32_t value) {
+    const SlotInfo& s = program.slots[slot];
+    write_field(record, s.bit_offset, s.bit_width, s.low, s.kind == SlotKind::GradientValue, value);
+}
+
+inline int32_t Agent::neighbour_field(int32_t neighbour, uint16_t slot) const {
+    if (!is_neighbour(neighbour)) {
+        return program_->slots[slot].kind == SlotKind::GradientValue ? isa::undefined_value : 0;
+    }
+    return read_record(*program_, neighbours_[neighbour].record, slot);
+}
 
 } // namespace devo::core

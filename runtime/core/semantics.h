@@ -108,4 +108,123 @@ constexpr int32_t clamp(int32_t value, int32_t low, int32_t high) {
     return value < low ? low : value > high ? high : value;
 }
 
+// The operators as instructions: the one map from an arithmetic, comparison or test opcode to
+// its meaning. The VM calls these with a constant opcode; the C++ back end emits calls to them.
+constexpr bool is_binary(isa::Opcode op) {
+    using O = isa::Opcode;
+    switch (op) {
+    case O::ADD:
+    case O::SUB:
+    case O::MUL:
+    case O::DIV:
+    case O::MOD:
+    case O::MIN:
+    case O::MAX:
+    case O::HADD:
+    case O::HSUB:
+    case O::HMUL:
+    case O::HDIV:
+    case O::HMOD:
+    case O::HMIN:
+    case O::HMAX:
+    case O::EQ:
+    case O::NE:
+    case O::LT:
+    case O::LE:
+    case O::GT:
+    case O::GE:
+    case O::HLT:
+    case O::HLE:
+    case O::HGT:
+    case O::HGE:
+    case O::DEFINED_OR:
+        return true;
+    default:
+        return false;
+    }
+}
+constexpr bool is_unary(isa::Opcode op) {
+    using O = isa::Opcode;
+    return op == O::NEG || op == O::ABS || op == O::HNEG || op == O::HABS || op == O::NOT ||
+           op == O::DEFINED;
+}
+
+constexpr int32_t binary(isa::Opcode op, int32_t a, int32_t b) {
+    using O = isa::Opcode;
+    switch (op) {
+    case O::ADD:
+        return add(a, b);
+    case O::SUB:
+        return sub(a, b);
+    case O::MUL:
+        return mul(a, b);
+    case O::DIV:
+        return div(a, b);
+    case O::MOD:
+        return mod(a, b);
+    case O::MIN:
+        return min(a, b);
+    case O::MAX:
+        return max(a, b);
+    case O::HADD:
+        return hops_add(a, b);
+    case O::HSUB:
+        return hops_sub(a, b);
+    case O::HMUL:
+        return hops_mul(a, b);
+    case O::HDIV:
+        return hops_div(a, b);
+    case O::HMOD:
+        return hops_mod(a, b);
+    case O::HMIN:
+        return hops_min(a, b);
+    case O::HMAX:
+        return hops_max(a, b);
+    case O::EQ:
+        return a == b;
+    case O::NE:
+        return a != b;
+    case O::LT:
+        return a < b;
+    case O::LE:
+        return a <= b;
+    case O::GT:
+        return a > b;
+    case O::GE:
+        return a >= b;
+    case O::HLT:
+        return hops_lt(a, b);
+    case O::HLE:
+        return hops_le(a, b);
+    case O::HGT:
+        return hops_gt(a, b);
+    case O::HGE:
+        return hops_ge(a, b);
+    case O::DEFINED_OR:
+        return defined_or(a, b);
+    default:
+        return 0;
+    }
+}
+
+constexpr int32_t unary(isa::Opcode op, int32_t a) {
+    using O = isa::Opcode;
+    switch (op) {
+    case O::NEG:
+        return neg(a);
+    case O::ABS:
+        return abs(a);
+    case O::HNEG:
+        return hops_neg(a);
+    case O::HABS:
+        return hops_abs(a);
+    case O::NOT:
+        return a == 0;
+    case O::DEFINED:
+        return defined(a);
+    default:
+        return 0;
+    }
+}
+
 } // namespace devo::semantics

@@ -96,13 +96,6 @@ int32_t Interpreter::call(Agent& agent, uint16_t function) const {
     int32_t fields[ProgramLimits::fields];
 #define POP() (stack[--sp])
 #define PUSH(v) (stack[sp++] = (v))
-#define BINARY(expr)                                                                               \
-    {                                                                                              \
-        int32_t b = POP();                                                                         \
-        int32_t a = POP();                                                                         \
-        PUSH(expr);                                                                                \
-        break;                                                                                     \
-    }
     for (;;) {
         auto op = static_cast<Opcode>(*pc);
         const uint8_t* operand = pc + 1;
@@ -156,82 +149,60 @@ int32_t Interpreter::call(Agent& agent, uint16_t function) const {
         case Opcode::PHASE:
             PUSH(agent.phase());
             break;
-        case Opcode::ADD:
-            BINARY(s::add(a, b))
-        case Opcode::SUB:
-            BINARY(s::sub(a, b))
-        case Opcode::MUL:
-            BINARY(s::mul(a, b))
-        case Opcode::DIV:
-            BINARY(s::div(a, b))
-        case Opcode::MOD:
-            BINARY(s::mod(a, b))
-        case Opcode::NEG:
-            stack[sp - 1] = s::neg(stack[sp - 1]);
-            break;
-        case Opcode::ABS:
-            stack[sp - 1] = s::abs(stack[sp - 1]);
-            break;
-        case Opcode::MIN:
-            BINARY(s::min(a, b))
-        case Opcode::MAX:
-            BINARY(s::max(a, b))
-        case Opcode::HADD:
-            BINARY(s::hops_add(a, b))
-        case Opcode::HSUB:
-            BINARY(s::hops_sub(a, b))
-        case Opcode::HMUL:
-            BINARY(s::hops_mul(a, b))
-        case Opcode::HDIV:
-            BINARY(s::hops_div(a, b))
-        case Opcode::HMOD:
-            BINARY(s::hops_mod(a, b))
-        case Opcode::HNEG:
-            stack[sp - 1] = s::hops_neg(stack[sp - 1]);
-            break;
-        case Opcode::HABS:
-            stack[sp - 1] = s::hops_abs(stack[sp - 1]);
-            break;
-        case Opcode::HMIN:
-            BINARY(s::hops_min(a, b))
-        case Opcode::HMAX:
-            BINARY(s::hops_max(a, b))
-        case Opcode::EQ:
-            BINARY(a == b)
-        case Opcode::NE:
-            BINARY(a != b)
-        case Opcode::LT:
-            BINARY(a < b)
-        case Opcode::LE:
-            BINARY(a <= b)
-        case Opcode::GT:
-            BINARY(a > b)
-        case Opcode::GE:
-            BINARY(a >= b)
-        case Opcode::HLT:
-            BINARY(s::hops_lt(a, b))
-        case Opcode::HLE:
-            BINARY(s::hops_le(a, b))
-        case Opcode::HGT:
-            BINARY(s::hops_gt(a, b))
-        case Opcode::HGE:
-            BINARY(s::hops_ge(a, b))
-        case Opcode::NOT:
-            stack[sp - 1] = stack[sp - 1] == 0;
-            break;
-        case Opcode::DEFINED:
-            stack[sp - 1] = s::defined(stack[sp - 1]);
-            break;
-        case Opcode::DEFINED_OR:
-            BINARY(s::defined_or(a, b))
+#define DEVO_VM_BINARY(NAME)                                                                       \
+    case Opcode::NAME: {                                                                           \
+        int32_t b = POP();                                                                         \
+        stack[sp - 1] = s::binary(Opcode::NAME, stack[sp - 1], b);                                 \
+        break;                                                                                     \
+    }
+#define DEVO_VM_UNARY(NAME)                                                                        \
+    case Opcode::NAME:                                                                             \
+        stack[sp - 1] = s::unary(Opcode::NAME, stack[sp - 1]);                                     \
+        break;
+            DEVO_VM_BINARY(ADD)
+            DEVO_VM_BINARY(SUB)
+            DEVO_VM_BINARY(MUL)
+            DEVO_VM_BINARY(DIV)
+            DEVO_VM_BINARY(MOD)
+            DEVO_VM_BINARY(MIN)
+            DEVO_VM_BINARY(MAX)
+            DEVO_VM_BINARY(HADD)
+            DEVO_VM_BINARY(HSUB)
+            DEVO_VM_BINARY(HMUL)
+            DEVO_VM_BINARY(HDIV)
+            DEVO_VM_BINARY(HMOD)
+            DEVO_VM_BINARY(HMIN)
+            DEVO_VM_BINARY(HMAX)
+            DEVO_VM_BINARY(EQ)
+            DEVO_VM_BINARY(NE)
+            DEVO_VM_BINARY(LT)
+            DEVO_VM_BINARY(LE)
+            DEVO_VM_BINARY(GT)
+            DEVO_VM_BINARY(GE)
+            DEVO_VM_BINARY(HLT)
+            DEVO_VM_BINARY(HLE)
+            DEVO_VM_BINARY(HGT)
+            DEVO_VM_BINARY(HGE)
+            DEVO_VM_BINARY(DEFINED_OR)
+            DEVO_VM_UNARY(NEG)
+            DEVO_VM_UNARY(ABS)
+            DEVO_VM_UNARY(HNEG)
+            DEVO_VM_UNARY(HABS)
+            DEVO_VM_UNARY(NOT)
+            DEVO_VM_UNARY(DEFINED)
+#undef DEVO_VM_BINARY
+#undef DEVO_VM_UNARY
         case Opcode::IS_CLASS:
             stack[sp - 1] = agent.neighbour_in_class(stack[sp - 1], operand[0]);
             break;
         case Opcode::LINKED:
             stack[sp - 1] = agent.linked_with(stack[sp - 1], operand[0]);
             break;
-        case Opcode::RANDOM:
-            BINARY(agent.random(a, b))
+        case Opcode::RANDOM: {
+            int32_t high = POP();
+            stack[sp - 1] = agent.random(stack[sp - 1], high);
+            break;
+        }
         case Opcode::QUERY:
             PUSH(query(agent, operand));
             break;
@@ -306,7 +277,6 @@ int32_t Interpreter::call(Agent& agent, uint16_t function) const {
     }
 #undef POP
 #undef PUSH
-#undef BINARY
 }
 
 } // namespace devo::core

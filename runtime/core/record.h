@@ -1,0 +1,49 @@
+// Broadcast records: each broadcast slot is a bit field, LOW-relative, little-endian within the
+// record (a gradient value stores 0 for UNDEFINED and value - LOW + 1 otherwise). Header-only
+// so that the generated C++ reads a field with its layout folded to constants. Freestanding.
+#pragma once
+
+#include "runtime/core/isa.h"
+
+#include <stdint.h>
+
+namespace devo::core {
+
+// A field spans at most 5 bytes (a 32-bit field at a shift of up to 7).
+inline int32_t read_field(const uint8_t* record, uint16_t bit_offset, uint8_t bit_width,
+                          int32_t low, bool gradient) {
+    int shift = bit_offset & 7;
+    const uint8_t* at = record + (bit_offset >> 3);
+    int bytes = (shift + bit_width + 7) >> 3;
+    uint64_t word = 0;
+    for (int i = 0; i < bytes; ++i) {
+        word |= static_cast<uint64_t>(at[i]) << (8 * i);
+    }
+    uint64_t mask = bit_width == 32 ? 0xFFFFFFFFull : (1ull << bit_width) - 1;
+    uint32_t raw = static_cast<uint32_t>(word >> shift & mask);
+    if (gradient) {
+        return raw == 0 ? isa::undefined_value : static_cast<int32_t>(raw - 1) + low;
+    }
+    return static_cast<int32_t>(raw + static_cast<uint32_t>(low));
+}
+
+inline void write_field(uint8_t* record, uint16_t bit_offset, uint8_t bit_width, int32_t low,
+                        bool gradient, int32_t value) {
+    uint32_t raw;
+    if (gradient) {
+        raw = value == isa::undefined_value ? 0 : static_cast<uint32_t>(value - low) + 1;
+    } else {
+        raw = static_cast<uint32_t>(value) - static_cast<uint32_t>(low);
+    }
+    int shift = bit_offset & 7;
+    uint8_t* at = record + (bit_offset >> 3);
+    int bytes = (shift + bit_width + 7) >> 3;
+    uint64_t mask = (bit_width == 32 ? 0xFFFFFFFFull : (1ull << bit_width) - 1) << shift;
+    uint64_t bits = (static_cast<uint64_t>(raw) << shift) & mask;
+    for (int i = 0; i < bytes; ++i) {
+        uint8_t byte_mask = static_cast<uint8_t>(mask >> (8 * i));
+        at[i] = static_cast<uint8_t>((at[i] & ~byte_mask) | static_cast<uint8_t>(bits >> (8 * i)));
+    }
+}
+
+} // namespace devo::core
