@@ -32,6 +32,10 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   add_compile_options(-ivfsoverlay ${PROJECT_BINARY_DIR}/antlr-clang-overlay.yaml)
 endif()
 
+# Executables export their symbols: code of the generated-C++ engine, loaded at run time,
+# calls the agent core linked into them.
+set(CMAKE_ENABLE_EXPORTS ON)
+
 enable_testing()
 
 add_subdirectory(runtime)

@@ -1,4 +1,4 @@
-// Agent steps per second on the VM: one whole core step (sense, fields, handlers, rules, links,
+// Agent steps per second on each engine (the VM and the generated C++): one whole core step (sense, fields, handlers, rules, links,
 // motion, broadcast) of a grown structure, each agent seeing 6 or 12 neighbours.
 #include "tests/core/static_world.h"
 
@@ -7,6 +7,7 @@
 namespace {
 
 using devo::testing::CompiledGenome;
+using devo::testing::Engine;
 using devo::testing::StaticWorld;
 
 // A clique of neighbours + 1 agents on a circle (so each sees `neighbours` others), grown for
@@ -15,8 +16,10 @@ struct Setup {
     CompiledGenome genome;
     std::unique_ptr<StaticWorld> world;
 
-    Setup(const std::string& file, int neighbours, const std::vector<std::string>& roles) {
-        genome = devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/" + file);
+    Setup(const std::string& file, Engine engine, int neighbours,
+          const std::vector<std::string>& roles) {
+        genome = devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/" + file,
+                                             engine);
         int agents = neighbours + 1;
         std::vector<StaticWorld::Position> positions;
         std::vector<std::pair<int, int>> edges;
@@ -34,9 +37,9 @@ struct Setup {
     }
 };
 
-void agent_steps(benchmark::State& state, const std::string& file,
+void agent_steps(benchmark::State& state, const std::string& file, Engine engine,
                  const std::vector<std::string>& roles, int phase) {
-    Setup setup(file, static_cast<int>(state.range(0)), roles);
+    Setup setup(file, engine, static_cast<int>(state.range(0)), roles);
     if (phase > 0) {
         setup.world->set_phase(static_cast<std::uint8_t>(phase));
         setup.world->run(50);
@@ -66,29 +69,45 @@ void agent_steps(benchmark::State& state, const std::string& file,
         benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 
-void BM_BranchedVm(benchmark::State& state) {
-    agent_steps(state, "branched.genome",
-                {"seed", "free", "free", "free", "free", "free", "free", "free", "free", "free",
-                 "free", "free", "free"},
-                0);
-}
+const std::vector<std::string> branched_roles = {"seed", "free", "free", "free", "free",
+                                                 "free", "free", "free", "free", "free",
+                                                 "free", "free", "free"};
 // Four sources, nine body agents and three limb agents on the circle.
 const std::vector<std::string> body_limbs_roles = {
     "north_source", "south_source", "east_source", "west_source", "body_bot",
     "body_bot",     "limb_bot",     "body_bot",    "body_bot",    "limb_bot",
     "body_bot",     "body_bot",     "limb_bot"};
 
-void BM_BodyLimbsVmPhaseBody(benchmark::State& state) {
-    agent_steps(state, "body_limbs.genome", body_limbs_roles, 0);
+// Names: Branched/ENGINE/NEIGHBOURS, BodyLimbsPhaseBody/..., BodyLimbsPhaseLimbs/...
+void register_all() {
+    struct Case {
+        const char* name;
+        const char* file;
+        const std::vector<std::string>* roles;
+        int phase;
+    };
+    const Case cases[] = {{"Branched", "branched.genome", &branched_roles, 0},
+                          {"BodyLimbsPhaseBody", "body_limbs.genome", &body_limbs_roles, 0},
+                          {"BodyLimbsPhaseLimbs", "body_limbs.genome", &body_limbs_roles, 1}};
+    for (const Case& c : cases) {
+        for (auto [engine, engine_name] : {std::pair{Engine::Vm, "vm"}, {Engine::Cpp, "cpp"}}) {
+            benchmark::RegisterBenchmark(
+                (std::string(c.name) + "/" + engine_name).c_str(),
+                [c, engine = engine](benchmark::State& state) {
+                    agent_steps(state, c.file, engine, *c.roles, c.phase);
+                })
+                ->Arg(6)
+                ->Arg(12);
+        }
+    }
 }
-void BM_BodyLimbsVmPhaseLimbs(benchmark::State& state) {
-    agent_steps(state, "body_limbs.genome", body_limbs_roles, 1);
-}
-
-BENCHMARK(BM_BranchedVm)->Arg(6)->Arg(12);
-BENCHMARK(BM_BodyLimbsVmPhaseBody)->Arg(6)->Arg(12);
-BENCHMARK(BM_BodyLimbsVmPhaseLimbs)->Arg(6)->Arg(12);
 
 } // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    register_all();
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

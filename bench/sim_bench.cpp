@@ -30,7 +30,7 @@ void whole_step(benchmark::State& state) {
         agents.push_back({static_cast<std::uint8_t>(i % 13 == 0 ? 0 : 1), coordinate(random),
                           coordinate(random), angle(random)});
     }
-    devo::sim::World world(*genome.program, *genome.vm, config, agents);
+    devo::sim::World world(*genome.program, *genome.code, config, agents);
     for (int i = 0; i < 20; ++i) {
         world.step();
     }

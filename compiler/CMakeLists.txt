@@ -32,9 +32,18 @@ add_library(devo_front STATIC
   ir.cpp
   lower.cpp
   bytecode.cpp
+  emit_cpp.cpp
   bounds.cpp
   ast_dump.cpp
   suggest.cpp)
 target_include_directories(devo_front PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(devo_front PUBLIC fmt::fmt devo_core PRIVATE devo_grammar)
 target_compile_options(devo_front PRIVATE ${DEVO_WARNINGS})
+
+# The generated-C++ engine on the host: compiles a genome's C++ and loads it (dlopen). The
+# executables that use it export their symbols (CMAKE_ENABLE_EXPORTS) for the loaded code.
+add_library(devo_cpp_engine STATIC cpp_engine.cpp)
+target_link_libraries(devo_cpp_engine PUBLIC devo_front PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(devo_cpp_engine PRIVATE ${DEVO_WARNINGS})
+target_compile_definitions(devo_cpp_engine PRIVATE DEVO_HOST_CXX="${CMAKE_CXX_COMPILER}"
+                                                   DEVO_INCLUDE_DIR="${PROJECT_SOURCE_DIR}")

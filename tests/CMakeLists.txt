@@ -2,6 +2,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Genome tests run once per engine: the VM, and the generated C++ (suffix .cpp), whose compiled
+# genomes are cached in the build tree.
+set(DEVO_ENGINE_CACHE "DEVO_CACHE_DIR=${PROJECT_BINARY_DIR}/engine-cache")
+function(devo_discover_on_every_engine target)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 30
+                       PROPERTIES ENVIRONMENT "DEVO_TEST_ENGINE=vm;${DEVO_ENGINE_CACHE}")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 30 TEST_SUFFIX .cpp
+                       PROPERTIES ENVIRONMENT "DEVO_TEST_ENGINE=cpp;${DEVO_ENGINE_CACHE}")
+endfunction()
+
 add_executable(front_end_tests
   unit/diagnostics_test.cpp
   unit/checker_test.cpp
@@ -13,10 +23,10 @@ target_compile_definitions(front_end_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SO
 gtest_discover_tests(front_end_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(core_tests core/phenotype_test.cpp core/core_test.cpp core/disasm_golden_test.cpp core/bounds_test.cpp)
-target_link_libraries(core_tests PRIVATE devo_front devo_core GTest::gtest_main)
+target_link_libraries(core_tests PRIVATE devo_front devo_core devo_cpp_engine GTest::gtest_main)
 target_compile_options(core_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(core_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 30)
+devo_discover_on_every_engine(core_tests)
 
 # The fuzz target's entry point, built into a plain corpus runner for every build.
 add_library(devo_fuzz_front_end OBJECT fuzz/fuzz_front_end.cpp)
@@ -58,7 +68,7 @@ set_tests_properties(cli.check_missing_file PROPERTIES
 # splices, random corruptions), is refused with a reason or runs within its bounds; hand-made
 # corruptions are refused with the precise reason.
 add_executable(image_tests core/image_mutation_test.cpp)
-target_link_libraries(image_tests PRIVATE devo_front devo_core GTest::gtest_main)
+target_link_libraries(image_tests PRIVATE devo_front devo_core devo_cpp_engine GTest::gtest_main)
 target_compile_options(image_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(image_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Under the debug preset's sanitizers, undefined behaviour fails the test instead of a warning.
@@ -88,10 +98,10 @@ endif()
 
 # The host simulator (issue 4).
 add_executable(sim_tests sim/world_test.cpp)
-target_link_libraries(sim_tests PRIVATE devo_sim_run devo_sim devo_front devo_core devo_neighbourhood GTest::gtest_main)
+target_link_libraries(sim_tests PRIVATE devo_cpp_engine devo_sim_run devo_sim devo_front devo_core devo_neighbourhood GTest::gtest_main)
 target_compile_options(sim_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(sim_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30)
+devo_discover_on_every_engine(sim_tests)
 
 # Experiment files (issue 4): golden broken files in golden/experiment, valid files parsed into
 # the expected structure, the shipped genomes/*.experiment clean.

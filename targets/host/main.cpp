@@ -2,6 +2,7 @@
 #include "compiler/ast_dump.h"
 #include "compiler/bounds.h"
 #include "compiler/bytecode.h"
+#include "compiler/emit_cpp.h"
 #include "compiler/front_end.h"
 #include "compiler/lower.h"
 #include "runtime/sim/run.h"
@@ -9,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -56,6 +58,7 @@ struct BuildOptions {
     std::string output;
     std::string emit;
     std::string profile = "host";
+    std::string symbol = "devo_genome";
     bool stats = false;
 };
 
@@ -129,6 +132,20 @@ int run_build(const BuildOptions& options) {
     }
     if (options.emit == "asm") {
         std::fputs(devo::disassemble(*program).c_str(), stdout);
+        return 0;
+    }
+    if (options.emit == "cpp") {
+        std::string source = devo::emit_cpp(*program, options.symbol);
+        if (options.output.empty()) {
+            std::fputs(source.c_str(), stdout);
+            return 0;
+        }
+        std::ofstream out(options.output, std::ios::binary);
+        out << source;
+        if (!out) {
+            std::fputs(fmt::format("devo: cannot write {}\n", options.output).c_str(), stderr);
+            return exit_genome_errors;
+        }
         return 0;
     }
     std::string output = options.output;
@@ -310,7 +327,19 @@ int main(int argc, char** argv) {
     build_command->add_option("file", build.file, "Genome file (.genome)")->required();
     build_command->add_option("-o,--output", build.output, "Image file (default: FILE.dvb)");
     build_command->add_option("--emit", build.emit, "Print a stage instead of writing an image")
-        ->check(CLI::IsMember({"ast", "ir", "asm"}));
+        ->check(CLI::IsMember({"ast", "ir", "asm", "cpp"}));
+    build_command
+        ->add_option("--symbol", build.symbol,
+                     "Prefix of the symbols of --emit=cpp (default devo_genome)")
+        ->check(
+            [](const std::string& name) {
+                bool ok = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0]));
+                for (char c : name) {
+                    ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+                }
+                return ok ? std::string() : std::string("not a C identifier: ") + name;
+            },
+            "C identifier");
     build_command->add_flag("--stats", build.stats, "Print the genome's static bounds");
     build_command->add_option("--profile", build.profile, "Target whose limits the genome must fit")
         ->check(CLI::IsMember(devo::profile_names()));

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "compiler/bytecode.h"
+#include "compiler/cpp_engine.h"
 #include "compiler/front_end.h"
 #include "compiler/lower.h"
 #include "runtime/core/agent.h"
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <initializer_list>
 #include <map>
 #include <memory>
@@ -20,11 +22,28 @@
 
 namespace devo::testing {
 
-// A genome compiled to a verified program, with its interpreter.
+// The engine genome tests run on: DEVO_TEST_ENGINE=vm (the default) or cpp. ctest runs every
+// genome test once per engine.
+enum class Engine { Vm, Cpp };
+inline Engine test_engine() {
+    const char* name = std::getenv("DEVO_TEST_ENGINE");
+    if (name == nullptr || std::string(name) == "vm") {
+        return Engine::Vm;
+    }
+    if (std::string(name) == "cpp") {
+        return Engine::Cpp;
+    }
+    throw std::runtime_error(std::string("DEVO_TEST_ENGINE: unknown engine ") + name);
+}
+
+// A genome compiled to a verified program, with its interpreter and, when the tests run on
+// the generated C++, that engine; `code` is the engine the tests use.
 struct CompiledGenome {
     std::vector<std::uint8_t> image;
     std::unique_ptr<core::Program> program = std::make_unique<core::Program>();
     std::unique_ptr<core::Interpreter> vm;
+    std::unique_ptr<CppEngine> cpp;
+    const core::GenomeCode* code = nullptr;
     ir::Module module;
 
     int slot(const std::string& name) const {
@@ -65,7 +84,8 @@ struct CompiledGenome {
     }
 };
 
-inline CompiledGenome compile_text(const std::string& name, const std::string& text) {
+inline CompiledGenome compile_text(const std::string& name, const std::string& text,
+                                   Engine engine = test_engine()) {
     FrontEndResult result = check_text(name, text);
     if (!result.ok()) {
         throw std::runtime_error(render(*result.diagnostics));
@@ -79,16 +99,25 @@ inline CompiledGenome compile_text(const std::string& name, const std::string& t
         throw std::runtime_error(std::string("verifier: ") + error.reason);
     }
     out.vm = std::make_unique<core::Interpreter>(*out.program);
+    out.code = out.vm.get();
+    if (engine == Engine::Cpp) {
+        std::string reason;
+        out.cpp = CppEngine::load(*out.program, {}, reason);
+        if (!out.cpp) {
+            throw std::runtime_error("generated C++ engine: " + reason);
+        }
+        out.code = &out.cpp->code();
+    }
     return out;
 }
 
-inline CompiledGenome compile_file(const std::string& path) {
+inline CompiledGenome compile_file(const std::string& path, Engine engine = test_engine()) {
     std::string error;
     auto source = read_source(path, error);
     if (!source) {
         throw std::runtime_error(path + ": " + error);
     }
-    return compile_text(path, source->text());
+    return compile_text(path, source->text(), engine);
 }
 
 // Agents at fixed positions; `edges` is the neighbour graph (undirected).
@@ -114,7 +143,7 @@ class StaticWorld {
         }
         params_ = params;
         for (std::size_t i = 0; i < agents_.size(); ++i) {
-            agents_[i].start(*genome.program, *genome.vm, static_cast<core::AgentId>(i),
+            agents_[i].start(*genome.program, *genome.code, static_cast<core::AgentId>(i),
                              static_cast<std::uint8_t>(roles[i]), seed, params_.data());
         }
     }

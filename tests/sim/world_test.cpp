@@ -79,7 +79,7 @@ std::vector<devo::sim::AgentSetup> scattered(int agents, std::uint32_t seed, dou
 TEST(World, RobotsNeverOverlapAndStayInTheArena) {
     auto genome =
         devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/branched.genome");
-    devo::sim::World world(*genome.program, *genome.vm, thesis_world(5, {}), scattered(40, 5, 2.0));
+    devo::sim::World world(*genome.program, *genome.code, thesis_world(5, {}), scattered(40, 5, 2.0));
     for (int step = 0; step < 300; ++step) {
         world.step();
     }
@@ -98,7 +98,7 @@ TEST(World, SameSeedSameWorldHash) {
     auto genome =
         devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/branched.genome");
     auto run = [&](std::uint32_t seed) {
-        devo::sim::World world(*genome.program, *genome.vm, thesis_world(seed, {}),
+        devo::sim::World world(*genome.program, *genome.code, thesis_world(seed, {}),
                                scattered(13, seed, 2.0));
         for (int step = 0; step < 200; ++step) {
             world.step();
@@ -144,7 +144,7 @@ TEST(WorldPhenotype, ThirteenRobotBranchedCreature) {
     std::vector<std::int32_t> params = genome.params({{"x_N", 7}, {"y_N", 3}});
     int grown = 0;
     for (std::uint32_t seed = 1; seed <= 20; ++seed) {
-        devo::sim::World world(*genome.program, *genome.vm, thesis_world(seed, params),
+        devo::sim::World world(*genome.program, *genome.code, thesis_world(seed, params),
                                scattered(13, seed, 2.0));
         for (int step = 0; step < 3000; ++step) {
             world.step();

@@ -1,0 +1,195 @@
+// Compiling and loading generated C++ on the host (POSIX: fork/exec, dlopen).
+#include "compiler/cpp_engine.h"
+
+#include "compiler/emit_cpp.h"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <dlfcn.h>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+#ifndef DEVO_HOST_CXX
+#define DEVO_HOST_CXX "c++"
+#endif
+#ifndef DEVO_INCLUDE_DIR
+#define DEVO_INCLUDE_DIR "."
+#endif
+
+namespace devo {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string from_env(const char* name, const std::string& fallback) {
+    const char* value = std::getenv(name);
+    return value != nullptr && *value != '\0' ? std::string(value) : fallback;
+}
+
+std::string default_cache_dir() {
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0') {
+        return (fs::path(xdg) / "devo").string();
+    }
+    if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
+        return (fs::path(home) / ".cache" / "devo").string();
+    }
+    return (fs::temp_directory_path() / "devo-cache").string();
+}
+
+std::uint64_t hash64(const std::string& text) {
+    std::uint64_t hash = 1469598103934665603ull; // FNV-1a, 64 bits
+    for (unsigned char c : text) {
+        hash = (hash ^ c) * 1099511628211ull;
+    }
+    return hash;
+}
+
+// Runs `argv` with stdout and stderr appended to `log`; true when it exits with status 0.
+bool run(const std::vector<std::string>& argv, const std::string& log) {
+    pid_t pid = fork();
+    if (pid < 0) {
+        return false;
+    }
+    if (pid == 0) {
+        int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (fd >= 0) {
+            dup2(fd, 1);
+            dup2(fd, 2);
+            close(fd);
+        }
+        std::vector<char*> args;
+        for (const std::string& a : argv) {
+            args.push_back(const_cast<char*>(a.c_str()));
+        }
+        args.push_back(nullptr);
+        execvp(args[0], args.data());
+        std::fprintf(stderr, "cannot run %s\n", args[0]);
+        _exit(127);
+    }
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0) {
+        if (errno != EINTR) {
+            return false;
+        }
+    }
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+std::string first_line_of(const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.find("error") != std::string::npos) {
+            return line;
+        }
+    }
+    return "";
+}
+
+} // namespace
+
+std::unique_ptr<CppEngine> CppEngine::load(const core::Program& program,
+                                           const CppEngineOptions& options, std::string& error) {
+    const std::string symbol = "devo_genome";
+    std::string compiler =
+        !options.compiler.empty() ? options.compiler : from_env("DEVO_CXX", DEVO_HOST_CXX);
+    std::string include = !options.include_dir.empty()
+                              ? options.include_dir
+                              : from_env("DEVO_INCLUDE_DIR", DEVO_INCLUDE_DIR);
+    std::string cache = !options.cache_dir.empty() ? options.cache_dir
+                                                   : from_env("DEVO_CACHE_DIR", default_cache_dir());
+    std::vector<std::string> flags = {"-std=c++20", "-O2",         "-fPIC", "-shared",
+                                      "-fno-exceptions", "-fno-rtti", "-w",  "-I" + include};
+    std::string source = emit_cpp(program, symbol);
+    std::string key_text = source + '\n' + compiler;
+    for (const std::string& f : flags) {
+        key_text += ' ' + f;
+    }
+    std::string key = fmt::format("{:016x}", hash64(key_text));
+    std::error_code ec;
+    fs::create_directories(cache, ec);
+    if (ec) {
+        error = fmt::format("cannot create the engine cache {}: {}", cache, ec.message());
+        return nullptr;
+    }
+    fs::path base = fs::path(cache) / ("genome-" + key);
+    std::string object = base.string() + ".so";
+    if (!fs::exists(object)) {
+        // Several processes may compile the same genome at once: each writes its own files
+        // and renames the object into place.
+        std::string unique = fmt::format("{}.{}", base.string(), getpid());
+        std::string cpp = unique + ".cpp";
+        std::string log = base.string() + ".log";
+        {
+            std::ofstream out(cpp, std::ios::binary);
+            out << source;
+            if (!out) {
+                error = fmt::format("cannot write {}", cpp);
+                return nullptr;
+            }
+        }
+        std::vector<std::string> argv = {compiler};
+        argv.insert(argv.end(), flags.begin(), flags.end());
+        argv.insert(argv.end(), {"-o", unique + ".so", cpp});
+        std::string unique_log = unique + ".log";
+        bool compiled = run(argv, unique_log);
+        fs::remove(cpp, ec);
+        if (!compiled) {
+            fs::rename(unique_log, log, ec);
+            fs::remove(unique + ".so", ec);
+            std::string why = first_line_of(log);
+            error = fmt::format("cannot compile the generated C++ with {} (log: {}){}{}", compiler,
+                                log, why.empty() ? "" : ": ", why);
+            return nullptr;
+        }
+        fs::remove(unique_log, ec);
+        fs::rename(unique + ".so", object, ec);
+        if (ec) {
+            error = fmt::format("cannot place {}: {}", object, ec.message());
+            return nullptr;
+        }
+    }
+    void* handle = dlopen(object.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr) {
+        const char* why = dlerror();
+        error = fmt::format("cannot load {}: {}", object, why != nullptr ? why : "unknown");
+        return nullptr;
+    }
+    auto* checksum = static_cast<const std::uint32_t*>(dlsym(handle, "devo_genome_image_checksum"));
+    auto* bytes = static_cast<const std::uint32_t*>(dlsym(handle, "devo_genome_image_bytes"));
+    auto* agent_bytes = static_cast<const std::uint32_t*>(dlsym(handle, "devo_genome_agent_bytes"));
+    using Entry = const core::GenomeCode* (*)();
+    auto entry = reinterpret_cast<Entry>(dlsym(handle, "devo_genome_code"));
+    if (checksum == nullptr || bytes == nullptr || agent_bytes == nullptr || entry == nullptr) {
+        dlclose(handle);
+        error = fmt::format("{} is not a devo engine (symbols missing)", object);
+        return nullptr;
+    }
+    if (*checksum != image_checksum(program) || *bytes != program.image_bytes ||
+        *agent_bytes != sizeof(core::Agent)) {
+        dlclose(handle);
+        error = fmt::format("{} was built for another image or agent layout", object);
+        return nullptr;
+    }
+    std::unique_ptr<CppEngine> engine(new CppEngine());
+    engine->handle_ = handle;
+    engine->code_ = entry();
+    engine->object_ = object;
+    return engine;
+}
+
+CppEngine::~CppEngine() {
+    if (handle_ != nullptr) {
+        dlclose(handle_);
+    }
+}
+
+} // namespace devo

@@ -1,0 +1,393 @@
+// The C++ back end. It walks each function's verified code once, tracking the stack depth
+// (the verifier guarantees one depth per instruction), and writes one statement per
+// instruction with stack entries as locals v0, v1, ...
+#include "compiler/emit_cpp.h"
+
+#include "runtime/core/semantics.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <string_view>
+
+namespace devo {
+
+namespace {
+
+using isa::Opcode;
+
+std::uint16_t u16(const std::uint8_t* p) {
+    return static_cast<std::uint16_t>(p[0] | p[1] << 8);
+}
+std::int32_t i32(const std::uint8_t* p) {
+    return static_cast<std::int32_t>(
+        static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
+        static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24);
+}
+
+// A constant as a C++ expression of type int32_t (INT32_MIN has no literal).
+std::string constant(std::int32_t value) {
+    if (value == INT32_MIN) {
+        return "(-2147483647 - 1)";
+    }
+    return fmt::format("{}", value);
+}
+
+class FunctionWriter {
+  public:
+    FunctionWriter(const core::Program& program, std::uint16_t function, std::string& out)
+        : program_(program), function_(function), out_(out) {}
+
+    void write() {
+        const core::FunctionInfo& info = program_.functions[function_];
+        const std::uint8_t* code = program_.code + info.code_offset;
+        find_targets(code, info.code_bytes);
+        out_ += fmt::format("int32_t f{}([[maybe_unused]] Agent& a) {{\n", function_);
+        if (max_depth_ > 0) {
+            out_ += "    int32_t";
+            for (int i = 0; i < max_depth_; ++i) {
+                out_ += fmt::format("{} v{} = 0", i == 0 ? "" : ",", i);
+            }
+            out_ += ";\n";
+        }
+        int depth = 0;
+        bool reachable = true;
+        for (std::uint32_t pc = 0; pc < info.code_bytes;) {
+            auto op = static_cast<Opcode>(code[pc]);
+            std::uint32_t next =
+                pc + 1 + static_cast<std::uint32_t>(isa::operand_bytes(isa::info(op).format));
+            if (auto target = targets_.find(pc); target != targets_.end()) {
+                out_ += fmt::format("L{}:;\n", pc);
+                depth = target->second;
+                reachable = true;
+            }
+            if (reachable) {
+                reachable = instruction(op, code + pc + 1, next, depth);
+            }
+            pc = next;
+        }
+        if (reachable) {
+            out_ += "    return 0;\n";
+        }
+        out_ += "}\n\n";
+    }
+
+  private:
+    // Every jump target with the stack depth on arrival.
+    void find_targets(const std::uint8_t* code, std::uint32_t bytes) {
+        int depth = 0;
+        bool reachable = true;
+        for (std::uint32_t pc = 0; pc < bytes;) {
+            auto op = static_cast<Opcode>(code[pc]);
+            const std::uint8_t* a = code + pc + 1;
+            std::uint32_t next =
+                pc + 1 + static_cast<std::uint32_t>(isa::operand_bytes(isa::info(op).format));
+            if (auto target = targets_.find(pc); target != targets_.end()) {
+                depth = target->second;
+                reachable = true;
+            }
+            if (reachable) {
+                std::uint32_t to = next + static_cast<std::uint32_t>(static_cast<std::int16_t>(u16(a)));
+                switch (op) {
+                case Opcode::JUMP:
+                    targets_[to] = depth;
+                    reachable = false;
+                    break;
+                case Opcode::JUMP_IF_FALSE:
+                case Opcode::JUMP_IF_TRUE:
+                    targets_[to] = depth - 1;
+                    break;
+                case Opcode::KEEP_IF_FALSE:
+                case Opcode::KEEP_IF_TRUE:
+                    targets_[to] = depth; // the jump keeps the value; falling through pops it
+                    depth -= 1;
+                    break;
+                case Opcode::RETURN:
+                case Opcode::RETURN_VALUE:
+                    reachable = false;
+                    break;
+                default:
+                    break;
+                }
+                depth += effect(op, a);
+                max_depth_ = std::max(max_depth_, depth);
+            }
+            pc = next;
+        }
+    }
+
+    int effect(Opcode op, const std::uint8_t* a) const {
+        const isa::OpcodeInfo& info = isa::info(op);
+        if (info.pops >= 0) {
+            return info.pushes - info.pops;
+        }
+        int fields = program_.messages[a[0]].field_count;
+        return -(fields + (op == Opcode::SEND ? 1 : 0));
+    }
+
+    std::string v(int i) const { return fmt::format("v{}", i); }
+    void line(std::string_view text) {
+        out_ += "    ";
+        out_ += text;
+        out_ += '\n';
+    }
+
+    // Writes one instruction; false when the next one is reached only by a jump.
+    bool instruction(Opcode op, const std::uint8_t* a, std::uint32_t next, int& depth) {
+        const int top = depth - 1;
+        std::uint32_t to = next + static_cast<std::uint32_t>(static_cast<std::int16_t>(u16(a)));
+        if (semantics::is_binary(op)) {
+            line(fmt::format("{0} = S::binary(O::{1}, {0}, {2});", v(top - 1), isa::name(op),
+                             v(top)));
+            depth += effect(op, a);
+            return true;
+        }
+        if (semantics::is_unary(op)) {
+            line(fmt::format("{0} = S::unary(O::{1}, {0});", v(top), isa::name(op)));
+            return true;
+        }
+        switch (op) {
+        case Opcode::PUSH:
+            line(fmt::format("{} = {};", v(depth), constant(i32(a))));
+            break;
+        case Opcode::PUSH_SMALL:
+            line(fmt::format("{} = {};", v(depth), static_cast<std::int8_t>(a[0])));
+            break;
+        case Opcode::LOAD:
+            line(fmt::format("{} = a.load({});", v(depth), u16(a)));
+            break;
+        case Opcode::STORE: {
+            const core::SlotInfo& s = program_.slots[u16(a)];
+            line(fmt::format("a.store_in_range({}, S::clamp({}, {}, {}));", u16(a), v(top),
+                             constant(s.low), constant(s.high)));
+            break;
+        }
+        case Opcode::PARAM:
+            line(fmt::format("{} = a.param({});", v(depth), u16(a)));
+            break;
+        case Opcode::LOCAL_GET:
+            line(fmt::format("{} = a.local({});", v(depth), a[0]));
+            break;
+        case Opcode::LOCAL_SET:
+            line(fmt::format("a.local({}) = {};", a[0], v(top)));
+            break;
+        case Opcode::NFIELD: {
+            const core::SlotInfo& s = program_.slots[u16(a)];
+            bool gradient = s.kind == core::SlotKind::GradientValue;
+            if (!s.broadcast) {
+                // The verifier admits only broadcast slots; keep the VM's path all the same.
+                line(fmt::format("{0} = a.neighbour_field({0}, {1});", v(top), u16(a)));
+                break;
+            }
+            line(fmt::format("{0} = a.is_neighbour({0}) ? read_field(a.neighbour({0}).record, {1}, "
+                             "{2}, {3}, {4}) : {5};",
+                             v(top), s.bit_offset, s.bit_width, constant(s.low),
+                             gradient ? "true" : "false", gradient ? constant(INT32_MIN) : "0"));
+            break;
+        }
+        case Opcode::NDIST:
+            line(fmt::format("{0} = a.neighbour_distance({0});", v(top)));
+            break;
+        case Opcode::NANGLE:
+            line(fmt::format("{0} = a.neighbour_angle({0});", v(top)));
+            break;
+        case Opcode::CURRENT:
+            line(fmt::format("{} = a.current({});", v(depth), a[0]));
+            break;
+        case Opcode::SENDER:
+            line(fmt::format("{} = a.sender();", v(depth)));
+            break;
+        case Opcode::FIELD:
+            line(fmt::format("{} = a.field({});", v(depth), a[0]));
+            break;
+        case Opcode::PHASE:
+            line(fmt::format("{} = a.phase();", v(depth)));
+            break;
+        case Opcode::IS_CLASS:
+            line(fmt::format("{0} = a.neighbour_in_class({0}, {1});", v(top), a[0]));
+            break;
+        case Opcode::LINKED:
+            line(fmt::format("{0} = a.linked_with({0}, {1});", v(top), a[0]));
+            break;
+        case Opcode::RANDOM:
+            line(fmt::format("{0} = a.random({0}, {1});", v(top - 1), v(top)));
+            break;
+        case Opcode::QUERY:
+            query(a, depth);
+            break;
+        case Opcode::JUMP:
+            line(fmt::format("goto L{};", to));
+            return false;
+        case Opcode::JUMP_IF_FALSE:
+            line(fmt::format("if ({} == 0) goto L{};", v(top), to));
+            break;
+        case Opcode::JUMP_IF_TRUE:
+            line(fmt::format("if ({} != 0) goto L{};", v(top), to));
+            break;
+        case Opcode::KEEP_IF_FALSE:
+            line(fmt::format("if ({} == 0) goto L{};", v(top), to));
+            --depth; // falling through pops the value
+            return true;
+        case Opcode::KEEP_IF_TRUE:
+            line(fmt::format("if ({} != 0) goto L{};", v(top), to));
+            --depth;
+            return true;
+        case Opcode::POP:
+            break;
+        case Opcode::PORT_OPEN:
+            line(fmt::format("a.open_port({});", a[0]));
+            break;
+        case Opcode::PORT_CLOSE:
+            line(fmt::format("a.close_port({});", a[0]));
+            break;
+        case Opcode::SOURCE_BECOME:
+            line(fmt::format("a.become_source({});", a[0]));
+            break;
+        case Opcode::SOURCE_STOP:
+            line(fmt::format("a.stop_source({});", a[0]));
+            break;
+        case Opcode::HANDOVER:
+            line(fmt::format("a.handover({}, {});", a[0], v(top)));
+            break;
+        case Opcode::SEND:
+        case Opcode::BROADCAST: {
+            int fields = program_.messages[a[0]].field_count;
+            std::string list;
+            for (int f = 0; f < fields; ++f) {
+                list += fmt::format("{}{}", f == 0 ? "" : ", ", v(depth - fields + f));
+            }
+            std::string array = fmt::format("const int32_t f[Limits::fields] = {{{}}};", list);
+            if (op == Opcode::SEND) {
+                line(fmt::format("{{ {} a.send({}, {}, f); }}", array, a[0],
+                                 v(depth - fields - 1)));
+            } else {
+                line(fmt::format("{{ {} a.broadcast({}, {}u, f); }}", array, a[0],
+                                 static_cast<std::uint32_t>(i32(a + 1))));
+            }
+            break;
+        }
+        case Opcode::MOVE:
+            line(fmt::format("a.move({});", a[0]));
+            break;
+        case Opcode::RETURN:
+            line("return 0;");
+            return false;
+        case Opcode::RETURN_VALUE:
+            line(fmt::format("return {};", v(top)));
+            return false;
+        default:
+            break;
+        }
+        depth += effect(op, a);
+        return true;
+    }
+
+    // QUERY operands: kind u8, depth u8, classes u32, filter u16, value u16. The same loop as
+    // Interpreter::query, with the sub-functions called directly.
+    void query(const std::uint8_t* a, int depth) {
+        auto kind = static_cast<isa::QueryKind>(a[0]);
+        int level = a[1];
+        auto classes = static_cast<std::uint32_t>(i32(a + 2));
+        std::uint16_t filter = u16(a + 6);
+        std::uint16_t value = u16(a + 8);
+        bool lower = kind == isa::QueryKind::Min || kind == isa::QueryKind::ArgMin;
+        line("{");
+        line(fmt::format("    const int32_t saved = a.current({});", level));
+        bool counts = kind == isa::QueryKind::Exists || kind == isa::QueryKind::Count;
+        line(counts ? "    int32_t count = 0;"
+                    : "    int32_t best = undefined, best_neighbour = -1;");
+        line("    for (int32_t n = 0; n < a.neighbour_count(); ++n) {");
+        if (classes != isa::all_classes) {
+            line("        const uint8_t c = a.neighbour(n).neighbour_class;");
+            line(fmt::format("        if (c == 0xFF || !({}u >> c & 1u)) continue;", classes));
+        }
+        line(fmt::format("        a.set_current({}, n);", level));
+        if (filter != isa::no_function) {
+            line(fmt::format("        if (f{}(a) == 0) continue;", filter));
+        }
+        switch (kind) {
+        case isa::QueryKind::Exists:
+            line("        count = 1;");
+            line("        break;");
+            break;
+        case isa::QueryKind::Count:
+            line("        ++count;");
+            break;
+        default:
+            line(fmt::format("        const int32_t x = f{}(a);", value));
+            line("        if (x == undefined) continue;");
+            line(fmt::format("        if (best == undefined || x {} best) {{ best = x; "
+                             "best_neighbour = n; }}",
+                             lower ? "<" : ">"));
+            break;
+        }
+        line("    }");
+        line(fmt::format("    a.set_current({}, saved);", level));
+        const char* result = counts ? "count"
+                             : kind == isa::QueryKind::Min || kind == isa::QueryKind::Max
+                                 ? "best"
+                                 : "best_neighbour";
+        line(fmt::format("    {} = {};", v(depth), result));
+        line("}");
+    }
+
+    const core::Program& program_;
+    std::uint16_t function_;
+    std::string& out_;
+    std::map<std::uint32_t, int> targets_;
+    int max_depth_ = 0;
+};
+
+} // namespace
+
+std::uint32_t image_checksum(const core::Program& program) {
+    return static_cast<std::uint32_t>(i32(program.image + 16));
+}
+
+std::string emit_cpp(const core::Program& program, const std::string& symbol) {
+    std::string name(reinterpret_cast<const char*>(program.name), program.name_length);
+    std::string out = fmt::format(
+        "// Generated by devo from genome `{}` (image of {} bytes, checksum 0x{:08x}).\n"
+        "// The engine for that image alone; regenerate it when the genome changes.\n"
+        "#include \"runtime/core/agent.h\"\n\n"
+        "#include <stdint.h>\n\n"
+        "namespace {{\n\n"
+        "using devo::core::Agent;\n"
+        "using devo::core::read_field;\n"
+        "using Limits = devo::core::ProgramLimits;\n"
+        "using O = devo::isa::Opcode;\n"
+        "namespace S = devo::semantics;\n"
+        "constexpr int32_t undefined = devo::isa::undefined_value;\n\n",
+        name, program.image_bytes, image_checksum(program));
+    for (std::uint16_t f = 0; f < program.function_count; ++f) {
+        out += fmt::format("int32_t f{}(Agent&);\n", f);
+    }
+    out += "\n";
+    for (std::uint16_t f = 0; f < program.function_count; ++f) {
+        FunctionWriter(program, f, out).write();
+    }
+    out += "class Code final : public devo::core::GenomeCode {\n"
+           "  public:\n"
+           "    int32_t call(Agent& a, uint16_t function) const override {\n"
+           "        switch (function) {\n";
+    for (std::uint16_t f = 0; f < program.function_count; ++f) {
+        out += fmt::format("        case {0}: return f{0}(a);\n", f);
+    }
+    out += fmt::format("        }}\n"
+                       "        return 0;\n"
+                       "    }}\n"
+                       "}};\n\n"
+                       "const Code code;\n\n"
+                       "}} // namespace\n\n"
+                       "extern \"C\" {{\n"
+                       "extern const uint32_t {0}_image_checksum = 0x{1:08x}u;\n"
+                       "extern const uint32_t {0}_image_bytes = {2}u;\n"
+                       "extern const uint32_t {0}_agent_bytes = sizeof(devo::core::Agent);\n"
+                       "const devo::core::GenomeCode* {0}_code() {{ return &code; }}\n"
+                       "}}\n",
+                       symbol, image_checksum(program), program.image_bytes);
+    return out;
+}
+
+} // namespace devo
