@@ -1,5 +1,6 @@
-// Agent steps per second on each engine (the VM and the generated C++): one whole core step (sense, fields, handlers, rules, links,
-// motion, broadcast) of a grown structure, each agent seeing 6 or 12 neighbours.
+// Agent steps per second on each engine (the VM and the generated C++): one whole core step (sense,
+// fields, handlers, rules, links, motion, broadcast) of a grown structure, each agent seeing 6 or
+// 12 neighbours.
 #include "tests/core/static_world.h"
 
 #include <benchmark/benchmark.h>
@@ -18,8 +19,8 @@ struct Setup {
 
     Setup(const std::string& file, Engine engine, int neighbours,
           const std::vector<std::string>& roles) {
-        genome = devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/" + file,
-                                             engine);
+        genome =
+            devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/" + file, engine);
         int agents = neighbours + 1;
         std::vector<StaticWorld::Position> positions;
         std::vector<std::pair<int, int>> edges;
@@ -91,11 +92,10 @@ void register_all() {
                           {"BodyLimbsPhaseLimbs", "body_limbs.genome", &body_limbs_roles, 1}};
     for (const Case& c : cases) {
         for (auto [engine, engine_name] : {std::pair{Engine::Vm, "vm"}, {Engine::Cpp, "cpp"}}) {
-            benchmark::RegisterBenchmark(
-                (std::string(c.name) + "/" + engine_name).c_str(),
-                [c, engine = engine](benchmark::State& state) {
-                    agent_steps(state, c.file, engine, *c.roles, c.phase);
-                })
+            benchmark::RegisterBenchmark((std::string(c.name) + "/" + engine_name).c_str(),
+                                         [c, engine = engine](benchmark::State& state) {
+                                             agent_steps(state, c.file, engine, *c.roles, c.phase);
+                                         })
                 ->Arg(6)
                 ->Arg(12);
         }

@@ -11,9 +11,12 @@
 
 namespace {
 
-void whole_step(benchmark::State& state) {
-    static auto genome =
-        devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/branched.genome");
+void whole_step(benchmark::State& state, devo::testing::Engine engine) {
+    static auto vm_genome = devo::testing::compile_file(
+        std::string(DEVO_SOURCE_DIR) + "/genomes/branched.genome", devo::testing::Engine::Vm);
+    static auto cpp_genome = devo::testing::compile_file(
+        std::string(DEVO_SOURCE_DIR) + "/genomes/branched.genome", devo::testing::Engine::Cpp);
+    const auto& genome = engine == devo::testing::Engine::Vm ? vm_genome : cpp_genome;
     const int robots = static_cast<int>(state.range(0));
     const int refresh = static_cast<int>(state.range(1));
     double half = std::sqrt(robots / 13.0) * 2.0;
@@ -43,16 +46,30 @@ void whole_step(benchmark::State& state) {
         benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK(whole_step)
-    ->ArgNames({"robots", "refresh"})
-    ->ArgsProduct({{100, 1000, 10000}, {1, 10}})
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(whole_step)
-    ->ArgNames({"robots", "refresh"})
-    ->ArgsProduct({{100000}, {1, 10}})
-    ->Iterations(10)
-    ->Unit(benchmark::kMillisecond);
+// Names: whole_step/ENGINE/robots:N/refresh:K.
+void register_all() {
+    for (auto [engine, name] :
+         {std::pair{devo::testing::Engine::Vm, "vm"}, {devo::testing::Engine::Cpp, "cpp"}}) {
+        auto run = [engine = engine](benchmark::State& state) { whole_step(state, engine); };
+        std::string base = std::string("whole_step/") + name;
+        benchmark::RegisterBenchmark(base.c_str(), run)
+            ->ArgNames({"robots", "refresh"})
+            ->ArgsProduct({{100, 1000, 10000}, {1, 10}})
+            ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(base.c_str(), run)
+            ->ArgNames({"robots", "refresh"})
+            ->ArgsProduct({{100000}, {1, 10}})
+            ->Iterations(10)
+            ->Unit(benchmark::kMillisecond);
+    }
+}
 
 } // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    register_all();
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

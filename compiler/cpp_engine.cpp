@@ -104,10 +104,11 @@ std::unique_ptr<CppEngine> CppEngine::load(const core::Program& program,
     std::string include = !options.include_dir.empty()
                               ? options.include_dir
                               : from_env("DEVO_INCLUDE_DIR", DEVO_INCLUDE_DIR);
-    std::string cache = !options.cache_dir.empty() ? options.cache_dir
-                                                   : from_env("DEVO_CACHE_DIR", default_cache_dir());
-    std::vector<std::string> flags = {"-std=c++20", "-O2",         "-fPIC", "-shared",
-                                      "-fno-exceptions", "-fno-rtti", "-w",  "-I" + include};
+    std::string cache = !options.cache_dir.empty()
+                            ? options.cache_dir
+                            : from_env("DEVO_CACHE_DIR", default_cache_dir());
+    std::vector<std::string> flags = {"-std=c++20",      "-O2",       "-fPIC", "-shared",
+                                      "-fno-exceptions", "-fno-rtti", "-w",    "-I" + include};
     std::string source = emit_cpp(program, symbol);
     std::string key_text = source + '\n' + compiler;
     for (const std::string& f : flags) {

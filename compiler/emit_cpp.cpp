@@ -88,7 +88,8 @@ class FunctionWriter {
                 reachable = true;
             }
             if (reachable) {
-                std::uint32_t to = next + static_cast<std::uint32_t>(static_cast<std::int16_t>(u16(a)));
+                std::uint32_t to =
+                    next + static_cast<std::uint32_t>(static_cast<std::int16_t>(u16(a)));
                 switch (op) {
                 case Opcode::JUMP:
                     targets_[to] = depth;
@@ -259,8 +260,8 @@ class FunctionWriter {
             }
             std::string array = fmt::format("const int32_t f[Limits::fields] = {{{}}};", list);
             if (op == Opcode::SEND) {
-                line(fmt::format("{{ {} a.send({}, {}, f); }}", array, a[0],
-                                 v(depth - fields - 1)));
+                line(
+                    fmt::format("{{ {} a.send({}, {}, f); }}", array, a[0], v(depth - fields - 1)));
             } else {
                 line(fmt::format("{{ {} a.broadcast({}, {}u, f); }}", array, a[0],
                                  static_cast<std::uint32_t>(i32(a + 1))));

@@ -121,8 +121,8 @@ add_test(NAME cli.sim_bad_set COMMAND devo sim ${PROJECT_SOURCE_DIR}/genomes/cha
 add_test(NAME cli.test_missing_path COMMAND devo test ${CMAKE_CURRENT_BINARY_DIR}/none.experiment)
 set_tests_properties(cli.sim_missing_experiment cli.sim_bad_set cli.test_missing_path PROPERTIES WILL_FAIL TRUE)
 
-# The shipped experiments that reach their bar today (issue 4 asks for all of genomes/).
-add_test(NAME phenotype.chain_9_t_shape_branched_13
-         COMMAND devo test ${PROJECT_SOURCE_DIR}/genomes/chain_9.experiment
-                 ${PROJECT_SOURCE_DIR}/genomes/t_shape.experiment
-                 ${PROJECT_SOURCE_DIR}/genomes/branched_13.experiment)
+# Every shipped experiment reaches its bar, on every engine.
+add_test(NAME phenotype.genomes COMMAND devo test ${PROJECT_SOURCE_DIR}/genomes)
+add_test(NAME phenotype.genomes.cpp COMMAND devo test --engine cpp ${PROJECT_SOURCE_DIR}/genomes)
+set_tests_properties(phenotype.genomes phenotype.genomes.cpp PROPERTIES
+                     ENVIRONMENT "${DEVO_ENGINE_CACHE}")

@@ -23,5 +23,5 @@ target_compile_options(devo_sim_experiment PRIVATE ${DEVO_WARNINGS})
 # Running experiments: genome binding, placement, overseer timers, expectations, outputs.
 find_package(nlohmann_json REQUIRED CONFIG)
 add_library(devo_sim_run STATIC run.cpp)
-target_link_libraries(devo_sim_run PUBLIC devo_sim devo_sim_experiment devo_front PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(devo_sim_run PUBLIC devo_sim devo_sim_experiment devo_front devo_cpp_engine PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(devo_sim_run PRIVATE ${DEVO_WARNINGS})

@@ -64,6 +64,21 @@ std::optional<std::int32_t> param_value(const ir::Param& p,
 
 } // namespace
 
+bool use_engine(PreparedExperiment& prepared, Engine engine, std::string& error) {
+    if (engine == Engine::Vm) {
+        prepared.code = prepared.vm.get();
+        return true;
+    }
+    if (!prepared.cpp) {
+        prepared.cpp = CppEngine::load(*prepared.program, {}, error);
+        if (!prepared.cpp) {
+            return false;
+        }
+    }
+    prepared.code = &prepared.cpp->code();
+    return true;
+}
+
 std::optional<PreparedExperiment> prepare_experiment(const Experiment& experiment,
                                                      const std::vector<std::string>& overrides,
                                                      Diagnostics& diagnostics,
@@ -88,6 +103,7 @@ std::optional<PreparedExperiment> prepare_experiment(const Experiment& experimen
         return std::nullopt;
     }
     out.vm = std::make_unique<core::Interpreter>(*out.program);
+    out.code = out.vm.get();
     for (const auto& p : out.module.params) {
         out.params.push_back(p.value);
     }
@@ -473,7 +489,7 @@ RunResult run_experiment(const PreparedExperiment& p, std::uint64_t seed,
     for (const auto& a : agents) {
         roles.push_back(a.role);
     }
-    world = std::make_unique<World>(*p.program, *p.vm, config, agents);
+    world = std::make_unique<World>(*p.program, *p.code, config, agents);
     RunResult result{seed, 0, {}, false, std::nullopt, 0};
     // Plain overseer timers: each phase change fires `after_quiet` steps after the previous one.
     std::size_t next_phase = 0;

@@ -2,6 +2,7 @@
 // check the phenotype expectations, and write the summary (JSON) and picture (SVG).
 #pragma once
 
+#include "compiler/cpp_engine.h"
 #include "compiler/diagnostics.h"
 #include "compiler/ir.h"
 #include "runtime/core/vm.h"
@@ -23,6 +24,8 @@ struct PreparedExperiment {
     std::vector<std::uint8_t> image;
     std::unique_ptr<core::Program> program;
     std::unique_ptr<core::Interpreter> vm;
+    std::unique_ptr<CppEngine> cpp;         // loaded by use_engine(Engine::Cpp)
+    const core::GenomeCode* code = nullptr; // the engine runs use: vm or cpp
     ir::Module module;
     std::vector<std::int32_t> params;      // every genome param, defaults overridden
     std::vector<std::uint8_t> group_roles; // per robot group
@@ -35,6 +38,11 @@ std::optional<PreparedExperiment> prepare_experiment(const Experiment& experimen
                                                      const std::vector<std::string>& overrides,
                                                      Diagnostics& diagnostics,
                                                      std::string& genome_report);
+
+// The engines a genome can run on: the bytecode VM, or its generated C++ compiled on the host.
+enum class Engine { Vm, Cpp };
+// Switches `prepared` to `engine`; false with a one-line reason if the engine cannot be had.
+bool use_engine(PreparedExperiment& prepared, Engine engine, std::string& error);
 
 struct CheckResult {
     std::string what; // e.g. "structure: chain of 7 over X with legs of 2 at 1, 3, 5"

@@ -14,6 +14,9 @@ namespace {
 constexpr double two_pi = 6.283185307179586;
 
 double wrap(double angle) {
+    if (angle >= -two_pi / 2 && angle < two_pi / 2) {
+        return angle; // the common case: no division
+    }
     angle = std::fmod(angle, two_pi);
     if (angle >= two_pi / 2) {
         angle -= two_pi;
@@ -21,6 +24,41 @@ double wrap(double angle) {
         angle += two_pi;
     }
     return angle;
+}
+
+// atan2 to about 2e-8 radians (a bau is 9.6e-5), several times faster than libm's: the octant
+// reduction brings the argument to |t| <= tan(pi/8), where atan's series to t^15 suffices.
+double fast_atan2(double y, double x) {
+    double ax = std::abs(x), ay = std::abs(y);
+    double big = ax > ay ? ax : ay;
+    double small = ax > ay ? ay : ax;
+    if (big == 0) {
+        return 0;
+    }
+    // atan(small / big) in 0..pi/4; above tan(pi/8) as pi/4 + atan((small - big) / (small + big)).
+    constexpr double tan_pi_8 = 0.41421356237309503;
+    bool upper = small > tan_pi_8 * big;
+    double z = upper ? (small - big) / (small + big) : small / big;
+    double z2 = z * z;
+    double series =
+        z * (1 + z2 * (-1.0 / 3 +
+                       z2 * (1.0 / 5 +
+                             z2 * (-1.0 / 7 +
+                                   z2 * (1.0 / 9 +
+                                         z2 * (-1.0 / 11 + z2 * (1.0 / 13 + z2 * (-1.0 / 15))))))));
+    double angle = (upper ? two_pi / 8 : 0) + series;
+    if (ay > ax) {
+        angle = two_pi / 4 - angle;
+    }
+    if (x < 0) {
+        angle = two_pi / 2 - angle;
+    }
+    return y < 0 ? -angle : angle;
+}
+
+// Rounds to the nearest integer, halves away from zero (as std::lround), without the libm call.
+std::int32_t round_to_int(double value) {
+    return static_cast<std::int32_t>(value < 0 ? value - 0.5 : value + 0.5);
 }
 
 std::uint32_t next_random(std::uint32_t& state) {
@@ -31,7 +69,7 @@ std::uint32_t next_random(std::uint32_t& state) {
 }
 
 std::int32_t to_bau(double radians) {
-    return static_cast<std::int32_t>(std::lround(wrap(radians) / two_pi * 65536.0));
+    return round_to_int(wrap(radians) / two_pi * 65536.0);
 }
 
 double from_bau(std::int32_t bau) {
@@ -114,17 +152,17 @@ void World::sense() {
         mail_.begin(), mail_.end(),
         [](const core::Message& a, const core::Message& b) { return a.from < b.from; });
     for (std::size_t i = 0; i < agents_.size(); ++i) {
-        table_.clear();
-        for (int j : adjacent_[i]) {
-            core::Neighbour n{};
+        table_.resize(adjacent_[i].size());
+        const int record_bytes = program_.broadcast_bytes();
+        for (std::size_t k = 0; k < adjacent_[i].size(); ++k) {
+            const auto j = static_cast<std::size_t>(adjacent_[i][k]);
+            core::Neighbour& n = table_[k]; // the core reads only the record's first bytes
             n.id = static_cast<core::AgentId>(j);
-            double dx = x_[static_cast<std::size_t>(j)] - x_[i];
-            double dy = y_[static_cast<std::size_t>(j)] - y_[i];
-            n.angle = to_bau(std::atan2(dy, dx) - heading_[i]);
-            n.distance = static_cast<std::int32_t>(std::lround(std::hypot(dx, dy) * 1000.0));
-            const std::uint8_t* record = agents_[static_cast<std::size_t>(j)].record();
-            std::copy(record, record + program_.broadcast_bytes(), n.record);
-            table_.push_back(n);
+            double dx = x_[j] - x_[i];
+            double dy = y_[j] - y_[i];
+            n.angle = to_bau(fast_atan2(dy, dx) - heading_[i]);
+            n.distance = round_to_int(std::sqrt(dx * dx + dy * dy) * 1000.0);
+            std::copy_n(agents_[j].record(), record_bytes, n.record);
         }
         if (table_.size() > static_cast<std::size_t>(core::CoreLimits::neighbours)) {
             std::stable_sort(table_.begin(), table_.end(),
@@ -152,15 +190,12 @@ void World::run_genomes() {
     }
 }
 
-// Whether a robot or a wall is within the proximity sensors' reach in the direction `bearing`
-// (radians, relative to the heading; the eight side sensors cover about +-22.5 degrees each).
-bool World::obstacle_at(int i, double bearing) const {
+// Whether a robot or a wall is within the proximity sensors' reach in the direction of the
+// unit vector (hx, hy) (the eight side sensors cover about +-22.5 degrees each).
+bool World::obstacle_at(int i, double hx, double hy) const {
     const auto idx = static_cast<std::size_t>(i);
     const RobotModel& r = config_.robot;
     const double reach = r.radius + r.sensor_range;
-    double direction = heading_[idx] + bearing;
-    double hx = std::cos(direction);
-    double hy = std::sin(direction);
     for (int j : adjacent_[idx]) {
         double dx = x_[static_cast<std::size_t>(j)] - x_[idx];
         double dy = y_[static_cast<std::size_t>(j)] - y_[idx];
@@ -190,14 +225,8 @@ void World::move(int i) {
         drive = command.distance / 1000.0;
         break;
     case isa::Motion::Search: { // toward the flock's centre of mass (the tracker's direction)
-        double cx = 0, cy = 0;
-        for (std::size_t j = 0; j < x_.size(); ++j) {
-            cx += x_[j];
-            cy += y_[j];
-        }
-        cx /= static_cast<double>(x_.size());
-        cy /= static_cast<double>(y_.size());
-        turn = wrap(std::atan2(cy - y_[idx], cx - x_[idx]) - heading_[idx]);
+        double cx = centre_x_, cy = centre_y_;
+        turn = wrap(fast_atan2(cy - y_[idx], cx - x_[idx]) - heading_[idx]);
         drive = std::hypot(cx - x_[idx], cy - y_[idx]) > r.radius * 4 ? max_drive : 0;
         break;
     }
@@ -212,15 +241,22 @@ void World::move(int i) {
         // sensors: with nothing on the right, curve gently right to find it again (a tight curve
         // circles on the spot out of everything's reach). Around a flock this circles it
         // clockwise, passing every open port on its edge.
-        if (obstacle_at(i, 0)) {
-            turn = max_turn;
-        } else if (obstacle_at(i, -two_pi / 4) || obstacle_at(i, -two_pi / 8)) {
-            drive = max_drive;
-        } else {
-            turn = -max_turn / 8;
-            drive = max_drive;
+        {
+            // The sensors ahead, to the right (-90 degrees) and ahead-right (-45 degrees).
+            double c = std::cos(heading_[idx]);
+            double s = std::sin(heading_[idx]);
+            constexpr double half_sqrt2 = 0.70710678118654752;
+            if (obstacle_at(i, c, s)) {
+                turn = max_turn;
+            } else if (obstacle_at(i, s, -c) ||
+                       obstacle_at(i, (c + s) * half_sqrt2, (s - c) * half_sqrt2)) {
+                drive = max_drive;
+            } else {
+                turn = -max_turn / 8;
+                drive = max_drive;
+            }
+            break;
         }
-        break;
     case isa::Motion::Halt:
         break;
     }
@@ -231,8 +267,10 @@ void World::move(int i) {
     bool facing = command.motion != isa::Motion::Springs ||
                   std::abs(wrap(from_bau(command.turn))) <= max_turn;
     drive = facing ? std::clamp(drive, 0.0, max_drive) : 0;
-    x_[idx] += drive * std::cos(heading_[idx]);
-    y_[idx] += drive * std::sin(heading_[idx]);
+    if (drive > 0) {
+        x_[idx] += drive * std::cos(heading_[idx]);
+        y_[idx] += drive * std::sin(heading_[idx]);
+    }
 }
 
 // No overlap: every overlapping pair is pushed apart along its axis, in a few relaxation
@@ -247,10 +285,11 @@ void World::resolve_collisions() {
             auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
             double dx = x_[ib] - x_[ia];
             double dy = y_[ib] - y_[ia];
-            double d = std::hypot(dx, dy);
-            if (d >= diameter) {
+            double d2 = dx * dx + dy * dy;
+            if (d2 >= diameter * diameter) {
                 continue;
             }
+            double d = std::sqrt(d2);
             double ux = d > 1e-12 ? dx / d : 1.0;
             double uy = d > 1e-12 ? dy / d : 0.0;
             double push = (diameter - d) / 2;
@@ -271,6 +310,14 @@ void World::resolve_collisions() {
 }
 
 void World::physics() {
+    // The centre of mass as the step began: every searching robot heads for the same point.
+    double cx = 0, cy = 0;
+    for (std::size_t j = 0; j < x_.size(); ++j) {
+        cx += x_[j];
+        cy += y_[j];
+    }
+    centre_x_ = x_.empty() ? 0 : cx / static_cast<double>(x_.size());
+    centre_y_ = y_.empty() ? 0 : cy / static_cast<double>(y_.size());
     for (int i = 0; i < size(); ++i) {
         move(i);
     }

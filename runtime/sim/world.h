@@ -67,7 +67,7 @@ class World {
     void physics();
     void move(int i);
     void resolve_collisions();
-    bool obstacle_at(int i, double bearing) const;
+    bool obstacle_at(int i, double hx, double hy) const;
 
     const core::Program& program_;
     WorldConfig config_;
@@ -75,6 +75,7 @@ class World {
     // Hot per-agent data, indexed by agent id.
     std::vector<double> x_, y_, heading_;
     std::vector<std::uint32_t> random_;      // per-agent generator for motion primitives
+    double centre_x_ = 0, centre_y_ = 0;     // the flock's centre of mass this step
     std::vector<std::pair<int, int>> edges_; // the current neighbourhood, i < j
     std::vector<std::vector<int>> adjacent_;
     std::vector<core::Message> mail_;

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -191,11 +192,16 @@ struct SimOptions {
     std::vector<std::string> sets;
     std::string out = "devo-out";
     std::int64_t trace_every = 10;
+    std::string engine = "vm";
 };
+
+const std::map<std::string, devo::sim::Engine> engine_names = {{"vm", devo::sim::Engine::Vm},
+                                                               {"cpp", devo::sim::Engine::Cpp}};
 
 // Loads and binds an experiment; prints its diagnostics; null on any error.
 std::optional<devo::sim::PreparedExperiment> load_prepared(const std::string& path,
-                                                           const std::vector<std::string>& sets) {
+                                                           const std::vector<std::string>& sets,
+                                                           const std::string& engine) {
     devo::sim::ExperimentLoad load = devo::sim::load_experiment_file(path);
     if (!load.ok()) {
         std::fputs(devo::render(*load.diagnostics).c_str(), stderr);
@@ -206,11 +212,16 @@ std::optional<devo::sim::PreparedExperiment> load_prepared(const std::string& pa
         devo::sim::prepare_experiment(*load.experiment, sets, *load.diagnostics, genome_report);
     std::fputs(genome_report.c_str(), stderr);
     std::fputs(devo::render(*load.diagnostics).c_str(), stderr);
+    std::string error;
+    if (prepared && !devo::sim::use_engine(*prepared, engine_names.at(engine), error)) {
+        std::fputs(fmt::format("devo: {}: engine {}: {}\n", path, engine, error).c_str(), stderr);
+        return std::nullopt;
+    }
     return prepared;
 }
 
 int run_sim(const SimOptions& options) {
-    auto prepared = load_prepared(options.experiment, options.sets);
+    auto prepared = load_prepared(options.experiment, options.sets, options.engine);
     if (!prepared) {
         return exit_genome_errors;
     }
@@ -255,7 +266,7 @@ int run_sim(const SimOptions& options) {
 }
 
 // devo test: every experiment over its seeds; a line per experiment and a final tally.
-int run_tests(const std::vector<std::string>& paths) {
+int run_tests(const std::vector<std::string>& paths, const std::string& engine) {
     std::vector<std::string> files;
     for (const std::string& path : paths) {
         std::error_code ec;
@@ -272,7 +283,7 @@ int run_tests(const std::vector<std::string>& paths) {
     std::sort(files.begin(), files.end());
     int passed = 0, failed = 0;
     for (const std::string& file : files) {
-        auto prepared = load_prepared(file, {});
+        auto prepared = load_prepared(file, {}, engine);
         if (!prepared) {
             ++failed;
             std::fputs(fmt::format("FAIL {}: does not load\n", file).c_str(), stdout);
@@ -365,11 +376,18 @@ int main(int argc, char** argv) {
         ->add_option("--trace-every", sim.trace_every,
                      "Steps between trace lines (0: no trace); default 10")
         ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
+    const std::string engine_help =
+        "Engine: vm (bytecode, the default) or cpp (generated C++, compiled once and cached)";
+    sim_command->add_option("--engine", sim.engine, engine_help)
+        ->check(CLI::IsMember({"vm", "cpp"}));
 
     std::vector<std::string> test_paths;
     CLI::App* test_command =
         app.add_subcommand("test", "Run experiments' expectations over their seeds");
     test_command->add_option("paths", test_paths, "Experiment files or directories")->required();
+    std::string test_engine = "vm";
+    test_command->add_option("--engine", test_engine, engine_help)
+        ->check(CLI::IsMember({"vm", "cpp"}));
 
     try {
         app.parse(argc, argv);
@@ -395,7 +413,7 @@ int main(int argc, char** argv) {
         return run_sim(sim);
     }
     if (test_command->parsed()) {
-        return run_tests(test_paths);
+        return run_tests(test_paths, test_engine);
     }
     if (isa_command->parsed()) {
         std::fputs(fmt::format("{:<4} {:<14} {:<7} {:>4} {:>6}  {}\n", "byte", "opcode", "format",

@@ -110,7 +110,7 @@ TEST(World, SameSeedSameWorldHash) {
     EXPECT_NE(first, run(43));
     // Pinned: a change to the core, the genome or the physics that alters a run changes this
     // constant, and the reviewer decides whether it should (Box2D's determinism test).
-    EXPECT_EQ(first, 0x3977d8a44e532d98ull) << std::hex << "hash 0x" << first;
+    EXPECT_EQ(first, 0x14b498acb25840b5ull) << std::hex << "hash 0x" << first;
 }
 
 } // namespace

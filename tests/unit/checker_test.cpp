@@ -119,14 +119,14 @@ TEST(ShippedGenomes, BranchedDeclaresAlgorithmOne) {
     ASSERT_EQ(g.ports.size(), 2u);
     EXPECT_EQ(g.ports[0].name.text, "X");
     EXPECT_EQ(g.ports[1].name.text, "Y");
-    ASSERT_EQ(g.gradients.size(), 3u);
+    ASSERT_EQ(g.gradients.size(), 4u);
     EXPECT_EQ(g.gradients[0].link_port->text, "X");
     std::vector<std::string> classes;
     for (const auto& c : g.classes) {
         classes.push_back(c.name.text);
     }
-    EXPECT_EQ(classes,
-              (std::vector<std::string>{"linked_pair", "structure", "free_lab", "outside"}));
+    EXPECT_EQ(classes, (std::vector<std::string>{"linked_pair", "structure", "toward_recruiter",
+                                                 "free_lab", "outside"}));
     ASSERT_EQ(g.roles.size(), 2u);
     EXPECT_EQ(g.roles[0].text, "seed");
 }
