@@ -93,8 +93,10 @@ echo "cortex-m3: ld --print-memory-usage (RAM includes the stack):"
 awk '/Linking.*size_probe\.elf/ { mine = 1 } mine && /^Memory region/ { n = 3; mine = 0 }
      n > 0 { print "    " $0; n-- }' "$build/build.log"
 
-# Per component, from the linker map (input sections kept after --gc-sections).
-echo "cortex-m3: flash / ram by component:"
+# Per component, from the linker map (input sections kept after --gc-sections). Link-time
+# optimisation merges the core, the VM, the verifier and the probe into one unit, so they are
+# one line here; `nm` below still names the largest functions.
+echo "cortex-m3: flash / ram by component (core, VM, verifier and probe are one LTO unit):"
 awk '
     /^Linker script and memory map/ { in_map = 1; next }
     !in_map { next }
@@ -114,7 +116,7 @@ awk '
         else if (obj ~ /genome_image/) part = "genome image"
         else if (obj ~ /libgcc/) part = "libgcc (64-bit division)"
         else if (obj ~ /runtime_support|startup/) part = "start-up, memcpy/memset"
-        else part = "probe: Program, Agent, scene"
+        else part = "core + VM + verifier + probe"
         if (out == ".text" || out == ".ARM.exidx" || out == ".init_array") flash_of[part] += size
         else if (out == ".data") { flash_of[part] += size; ram_of[part] += size }
         else if (out == ".bss") ram_of[part] += size
