@@ -23,6 +23,7 @@ struct Slot {
     std::int32_t init;
     std::uint16_t bit_offset = 0; // in the broadcast record, when broadcast
     std::uint8_t bit_width = 0;
+    std::vector<std::string> members = {}; // an enum state's member names, by value; else empty
 };
 
 enum class ParamKind : std::uint8_t { Int, Real, Bool, Enum };

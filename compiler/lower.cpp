@@ -144,6 +144,15 @@ void Lowerer::lay_out_slots() {
         state_slot_.push_back(add_slot(s.name.text, ir::SlotKind::State, s.broadcast,
                                        static_cast<std::int32_t>(r.low),
                                        static_cast<std::int32_t>(r.high), init));
+        if (s.type.kind == ast::TypeSpec::Kind::Named) {
+            for (const auto& e : g_.enums) {
+                if (e.name.text == s.type.name.text) {
+                    for (const auto& member : e.members) {
+                        m_.slots.back().members.push_back(member.text);
+                    }
+                }
+            }
+        }
     }
     for (std::size_t i = 0; i < g_.relays.size(); ++i) {
         const auto& relay = g_.relays[i];

@@ -4,11 +4,14 @@
 #include "compiler/bytecode.h"
 #include "compiler/front_end.h"
 #include "compiler/lower.h"
+#include "compiler/suggest.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -60,6 +63,84 @@ std::optional<std::int32_t> param_value(const ir::Param& p,
         return std::nullopt;
     }
     return static_cast<std::int32_t>(rounded);
+}
+
+std::string did_you_mean(const std::string& wrong, const std::vector<std::string>& names);
+
+// The value a state count asks for: an enum member by name, true/false or a whole number.
+std::optional<std::int32_t> state_value(const ir::Slot& slot, const std::string& text,
+                                        std::string& why) {
+    if (!slot.members.empty()) {
+        int member = find_index(slot.members, text);
+        if (member < 0) {
+            why = fmt::format("'{}' is not a member of state '{}' ({}){}", text, slot.name,
+                              fmt::join(slot.members, ", "), did_you_mean(text, slot.members));
+            return std::nullopt;
+        }
+        return member;
+    }
+    if (text == "true" || text == "false") {
+        return text == "true" ? 1 : 0;
+    }
+    std::int32_t value = 0;
+    auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size()) {
+        why = fmt::format("state '{}' holds numbers; '{}' is not one", slot.name, text);
+        return std::nullopt;
+    }
+    return value;
+}
+
+std::string did_you_mean(const std::string& wrong, const std::vector<std::string>& names) {
+    std::vector<std::string_view> candidates(names.begin(), names.end());
+    std::string best = closest_name(wrong, candidates);
+    return best.empty() ? "" : fmt::format("; did you mean '{}'?", best);
+}
+
+// The overseer's events name gradients, messages, ports and roles of the genome.
+OverseerTimer resolve_timer(const ir::Module& module, const QuietTimer& timer,
+                            Diagnostics& diagnostics) {
+    OverseerTimer out;
+    out.after_quiet = timer.after_quiet;
+    std::vector<std::string> gradients, messages, ports;
+    for (const auto& g : module.gradients) {
+        gradients.push_back(g.name);
+    }
+    for (const auto& m : module.messages) {
+        messages.push_back(m.name);
+    }
+    for (const auto& p : module.ports) {
+        ports.push_back(p.name);
+    }
+    for (const QuietEvent& e : timer.quiet_on) {
+        EventWatch watch{e.event, {}, -1};
+        const bool about_gradients =
+            e.event == OverseerEvent::GradientChanged || e.event == OverseerEvent::SourceMoved;
+        const std::vector<std::string>& names = about_gradients                     ? gradients
+                                                : e.event == OverseerEvent::Message ? messages
+                                                                                    : ports;
+        const char* kind = about_gradients                     ? "gradient"
+                           : e.event == OverseerEvent::Message ? "message"
+                                                               : "port";
+        for (std::size_t i = 0; i < e.names.size(); ++i) {
+            int index = find_index(names, e.names[i]);
+            if (index < 0) {
+                Location at = i < e.name_locations.size() ? e.name_locations[i] : e.location;
+                diagnostics.error(at, "unknown-name", "genome '{}' has no {} '{}'{}", module.name,
+                                  kind, e.names[i], did_you_mean(e.names[i], names));
+            }
+            watch.indices.push_back(index);
+        }
+        if (e.role) {
+            watch.role = find_index(module.roles, *e.role);
+            if (watch.role < 0) {
+                diagnostics.error(e.role_location, "unknown-role", "genome '{}' has no role '{}'{}",
+                                  module.name, *e.role, did_you_mean(*e.role, module.roles));
+            }
+        }
+        out.watches.push_back(std::move(watch));
+    }
+    return out;
 }
 
 } // namespace
@@ -189,10 +270,18 @@ std::optional<PreparedExperiment> prepare_experiment(const Experiment& experimen
     out.world.refresh_period = static_cast<int>(experiment.neighbourhood.refresh);
     out.world.params = out.params;
     for (const PhaseChange& change : experiment.overseer.phases) {
-        if (find_index(out.module.phases, change.phase) < 0) {
+        int phase = find_index(out.module.phases, change.phase);
+        if (phase < 0) {
             diagnostics.error(change.phase_location, "unknown-phase",
-                              "genome '{}' has no phase '{}'", out.module.name, change.phase);
+                              "genome '{}' has no phase '{}'{}", out.module.name, change.phase,
+                              did_you_mean(change.phase, out.module.phases));
         }
+        OverseerTimer timer = resolve_timer(out.module, change.timer, diagnostics);
+        timer.phase = phase;
+        out.phase_timers.push_back(std::move(timer));
+    }
+    if (experiment.overseer.end) {
+        out.end_timer = resolve_timer(out.module, *experiment.overseer.end, diagnostics);
     }
     for (const Expectation& e : experiment.expectations) {
         if (e.structure) {
@@ -227,13 +316,21 @@ std::optional<PreparedExperiment> prepare_experiment(const Experiment& experimen
             }
         }
         for (const StateCount& sc : e.counts.states) {
-            bool found = false;
-            for (const auto& slot : out.module.slots) {
-                found = found || slot.name == sc.state;
+            const ir::Slot* slot = nullptr;
+            std::vector<std::string> names;
+            for (const auto& candidate : out.module.slots) {
+                names.push_back(candidate.name);
+                slot = candidate.name == sc.state ? &candidate : slot;
             }
-            if (!found) {
+            if (slot == nullptr) {
                 diagnostics.error(sc.state_location, "unknown-state",
-                                  "genome '{}' has no state '{}'", out.module.name, sc.state);
+                                  "genome '{}' has no state '{}'{}", out.module.name, sc.state,
+                                  did_you_mean(sc.state, names));
+                continue;
+            }
+            std::string why;
+            if (!state_value(*slot, sc.value, why)) {
+                diagnostics.error(sc.value_location, "state-value", "{}", why);
             }
         }
     }
@@ -453,16 +550,9 @@ std::vector<CheckResult> check(const PreparedExperiment& p, const World& world,
                 slot = static_cast<int>(s);
             }
         }
-        std::int64_t want = 0;
-        if (sc.value == "true" || sc.value == "false") {
-            want = sc.value == "true";
-        } else {
-            try {
-                want = std::stoll(sc.value);
-            } catch (const std::exception&) {
-                want = -1; // an enum member: compare by name is not supported yet
-            }
-        }
+        std::string why; // checked in prepare_experiment
+        std::int32_t want =
+            state_value(p.module.slots[static_cast<std::size_t>(slot)], sc.value, why).value_or(0);
         int n = 0;
         for (int a = 0; a < world.size(); ++a) {
             n += world.agent(a).slot(slot) == want ? 1 : 0;
@@ -479,6 +569,136 @@ bool all_pass(const std::vector<CheckResult>& checks) {
 
 } // namespace
 
+namespace {
+
+// The overseer's view of what changed in the last step: each agent's gradient values, source
+// flags and links before and after it, and the messages it sent during it.
+class EventMonitor {
+  public:
+    EventMonitor(const PreparedExperiment& p, const std::vector<std::uint8_t>& roles,
+                 const World& world)
+        : p_(p), roles_(roles) {
+        snapshot(world, now_);
+    }
+
+    void observe(const World& world) {
+        std::swap(before_, now_);
+        snapshot(world, now_);
+        world_ = &world;
+    }
+
+    // Whether any of `timer`'s events happened in the last step.
+    bool any(const OverseerTimer& timer) const {
+        for (const EventWatch& w : timer.watches) {
+            if (happened(w)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+  private:
+    struct Snapshot {
+        std::vector<std::int32_t> values;              // agent-major, per gradient
+        std::vector<std::int32_t> sources;             // agent-major, per gradient
+        std::vector<std::vector<std::uint32_t>> links; // per agent: peer << 8 | port, sorted
+    };
+
+    void snapshot(const World& world, Snapshot& s) const {
+        const auto& gradients = p_.module.gradients;
+        s.values.clear();
+        s.sources.clear();
+        s.links.resize(static_cast<std::size_t>(world.size()));
+        for (int a = 0; a < world.size(); ++a) {
+            const core::Agent& agent = world.agent(a);
+            for (const auto& g : gradients) {
+                s.values.push_back(agent.slot(g.value_slot));
+                s.sources.push_back(agent.slot(g.source_slot));
+            }
+            auto& links = s.links[static_cast<std::size_t>(a)];
+            links.clear();
+            for (int l = 0; l < agent.link_count(); ++l) {
+                links.push_back(static_cast<std::uint32_t>(agent.link(l).peer) << 8 |
+                                agent.link(l).port);
+            }
+            std::sort(links.begin(), links.end());
+        }
+    }
+
+    static bool limited_to(const EventWatch& w, int index) {
+        return w.indices.empty() ||
+               std::find(w.indices.begin(), w.indices.end(), index) != w.indices.end();
+    }
+
+    // A link of `from` missing in `to`, on a port the watch counts.
+    static bool link_missing(const EventWatch& w, const std::vector<std::uint32_t>& from,
+                             const std::vector<std::uint32_t>& to) {
+        for (std::uint32_t link : from) {
+            if (limited_to(w, static_cast<int>(link & 0xFF)) &&
+                !std::binary_search(to.begin(), to.end(), link)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    bool happened(const EventWatch& w) const {
+        if (world_ == nullptr) {
+            return false;
+        }
+        const std::size_t gradients = p_.module.gradients.size();
+        for (std::size_t a = 0; a < roles_.size(); ++a) {
+            if (w.role >= 0 && roles_[a] != w.role) {
+                continue;
+            }
+            switch (w.event) {
+            case OverseerEvent::GradientChanged:
+            case OverseerEvent::SourceMoved: {
+                const auto& was =
+                    w.event == OverseerEvent::GradientChanged ? before_.values : before_.sources;
+                const auto& is =
+                    w.event == OverseerEvent::GradientChanged ? now_.values : now_.sources;
+                for (std::size_t g = 0; g < gradients; ++g) {
+                    if (limited_to(w, static_cast<int>(g)) &&
+                        was[a * gradients + g] != is[a * gradients + g]) {
+                        return true;
+                    }
+                }
+                break;
+            }
+            case OverseerEvent::LinkFormed:
+                if (link_missing(w, now_.links[a], before_.links[a])) {
+                    return true;
+                }
+                break;
+            case OverseerEvent::LinkBroken:
+                if (link_missing(w, before_.links[a], now_.links[a])) {
+                    return true;
+                }
+                break;
+            case OverseerEvent::Message: {
+                const core::Agent& agent = world_->agent(static_cast<int>(a));
+                for (int m = 0; m < agent.outbox_size(); ++m) {
+                    const core::Message& message = agent.outbox(m);
+                    if (message.kind == core::MessageKind::User && limited_to(w, message.code)) {
+                        return true;
+                    }
+                }
+                break;
+            }
+            }
+        }
+        return false;
+    }
+
+    const PreparedExperiment& p_;
+    const std::vector<std::uint8_t>& roles_;
+    const World* world_ = nullptr;
+    Snapshot before_, now_;
+};
+
+} // namespace
+
 RunResult run_experiment(const PreparedExperiment& p, std::uint64_t seed,
                          std::unique_ptr<World>& world, const RunObserver& observer) {
     auto start = std::chrono::steady_clock::now();
@@ -490,26 +710,48 @@ RunResult run_experiment(const PreparedExperiment& p, std::uint64_t seed,
         roles.push_back(a.role);
     }
     world = std::make_unique<World>(*p.program, *p.code, config, agents);
-    RunResult result{seed, 0, {}, false, std::nullopt, 0};
-    // Plain overseer timers: each phase change fires `after_quiet` steps after the previous one.
+    RunResult result{seed, 0, {}, {}, false, std::nullopt, 0};
+    // The overseer: quiet timers, each restarted by its events; the end timer is armed once
+    // the last phase change has fired. It observes the world and sets phases, nothing else.
+    EventMonitor monitor(p, roles, *world);
     std::size_t next_phase = 0;
-    std::int64_t phase_started = 0;
+    std::int64_t phase_quiet_since = 0;
+    bool end_armed = p.phase_timers.empty();
+    std::int64_t end_quiet_since = 0;
     std::optional<std::int64_t> holding_since;
     for (std::int64_t step = 0; step < p.experiment.steps; ++step) {
-        if (next_phase < p.experiment.overseer.phases.size() &&
-            step - phase_started >= p.experiment.overseer.phases[next_phase].timer.after_quiet) {
-            int phase = find_index(p.module.phases, p.experiment.overseer.phases[next_phase].phase);
-            world->set_phase(static_cast<std::uint8_t>(phase));
-            phase_started = step;
+        if (next_phase < p.phase_timers.size() &&
+            step - phase_quiet_since >= p.phase_timers[next_phase].after_quiet) {
+            const OverseerTimer& timer = p.phase_timers[next_phase];
+            world->set_phase(static_cast<std::uint8_t>(timer.phase));
+            result.overseer.phase_changes.emplace_back(
+                p.module.phases[static_cast<std::size_t>(timer.phase)], step);
+            phase_quiet_since = step;
             ++next_phase;
+            if (next_phase == p.phase_timers.size()) {
+                end_armed = true;
+                end_quiet_since = step;
+            }
+        }
+        if (end_armed && p.end_timer && step - end_quiet_since >= p.end_timer->after_quiet) {
+            result.overseer.ended_by_timer = true;
+            break;
         }
         world->step();
         result.steps = step + 1;
+        monitor.observe(*world);
+        if (next_phase < p.phase_timers.size() && monitor.any(p.phase_timers[next_phase])) {
+            phase_quiet_since = step + 1;
+        }
+        if (end_armed && p.end_timer && monitor.any(*p.end_timer)) {
+            end_quiet_since = step + 1;
+        }
         if (observer.every > 0 &&
             ((step + 1) % observer.every == 0 || step + 1 == p.experiment.steps)) {
             observer.observe(*world, step + 1);
         }
-        if ((step + 1) % 10 == 0 || step + 1 == p.experiment.steps) {
+        if ((step + 1) % 10 == 0 || step + 1 == p.experiment.steps ||
+            (p.end_timer && end_armed && step + 1 - end_quiet_since >= p.end_timer->after_quiet)) {
             bool holds = true;
             for (const Expectation& e : p.experiment.expectations) {
                 holds = holds && all_pass(check(p, *world, e, roles));
@@ -555,6 +797,11 @@ std::string summary_json(const PreparedExperiment& p, const World& world, const 
     out["passed"] = run.passed;
     out["settled_at"] = run.settled_at ? nlohmann::json(*run.settled_at) : nlohmann::json(nullptr);
     out["world_hash"] = fmt::format("{:016x}", world.hash());
+    out["overseer"]["phase_changes"] = nlohmann::json::array();
+    for (const auto& [phase, step] : run.overseer.phase_changes) {
+        out["overseer"]["phase_changes"].push_back({{"phase", phase}, {"step", step}});
+    }
+    out["overseer"]["ended_by"] = run.overseer.ended_by_timer ? "end timer" : "steps";
     for (const auto& c : run.checks) {
         out["expectations"].push_back(
             {{"check", c.what}, {"passed", c.passed}, {"detail", c.detail}});
@@ -565,8 +812,12 @@ std::string summary_json(const PreparedExperiment& p, const World& world, const 
         nlohmann::json state;
         for (std::size_t s = 0; s < p.module.slots.size(); ++s) {
             std::int32_t v = world.agent(a).slot(static_cast<int>(s));
+            const auto& members = p.module.slots[s].members;
             state[p.module.slots[s].name] =
-                v == isa::undefined_value ? nlohmann::json(nullptr) : nlohmann::json(v);
+                v == isa::undefined_value ? nlohmann::json(nullptr)
+                : v >= 0 && static_cast<std::size_t>(v) < members.size()
+                    ? nlohmann::json(members[static_cast<std::size_t>(v)]) // an enum member
+                    : nlohmann::json(v);
         }
         agent["state"] = state;
         out["agents"].push_back(agent);

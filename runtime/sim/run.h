@@ -17,6 +17,20 @@
 
 namespace devo::sim {
 
+// An overseer event with its names resolved against the genome.
+struct EventWatch {
+    OverseerEvent event;
+    std::vector<int> indices; // gradients, messages or ports it is limited to; empty: any
+    int role = -1;            // only agents of this role; -1: any
+};
+
+// A quiet timer with its events resolved: fires after `after_quiet` steps without any of them.
+struct OverseerTimer {
+    std::int64_t after_quiet = 0;
+    std::vector<EventWatch> watches;
+    int phase = -1; // the phase it enters; -1 for the end timer
+};
+
 // An experiment whose genome compiled and whose names (params, roles, ports, phases, states)
 // resolved against it.
 struct PreparedExperiment {
@@ -30,6 +44,8 @@ struct PreparedExperiment {
     std::vector<std::int32_t> params;      // every genome param, defaults overridden
     std::vector<std::uint8_t> group_roles; // per robot group
     WorldConfig world;
+    std::vector<OverseerTimer> phase_timers; // in order: each starts when the previous fires
+    std::optional<OverseerTimer> end_timer;  // starts when the last phase timer has fired
 };
 
 // `overrides` are "name=value" pairs from the command line (after the file's params).
@@ -50,9 +66,16 @@ struct CheckResult {
     std::string detail; // what was found
 };
 
+// What the overseer did in a run: the step of each phase change, and why the run ended.
+struct OverseerLog {
+    std::vector<std::pair<std::string, std::int64_t>> phase_changes; // phase, step
+    bool ended_by_timer = false; // the end timer fired (else `steps` ended the run)
+};
+
 struct RunResult {
     std::uint64_t seed;
     std::int64_t steps;
+    OverseerLog overseer;
     std::vector<CheckResult> checks;        // the expectations at the end of the run
     bool passed;                            // every check of every expectation
     std::optional<std::int64_t> settled_at; // first step from which all checks held to the end
