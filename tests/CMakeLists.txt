@@ -97,7 +97,7 @@ else()
 endif()
 
 # The host simulator (issue 4).
-add_executable(sim_tests sim/world_test.cpp)
+add_executable(sim_tests sim/world_test.cpp sim/overseer_test.cpp)
 target_link_libraries(sim_tests PRIVATE devo_cpp_engine devo_sim_run devo_sim devo_front devo_core devo_neighbourhood GTest::gtest_main)
 target_compile_options(sim_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(sim_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
