@@ -98,7 +98,8 @@ endif()
 
 # The host simulator (issue 4).
 add_executable(sim_tests sim/world_test.cpp sim/overseer_test.cpp)
-target_link_libraries(sim_tests PRIVATE devo_cpp_engine devo_sim_run devo_sim devo_front devo_core devo_neighbourhood GTest::gtest_main)
+find_package(Threads REQUIRED)
+target_link_libraries(sim_tests PRIVATE Threads::Threads devo_cpp_engine devo_sim_run devo_sim devo_front devo_core devo_neighbourhood GTest::gtest_main)
 target_compile_options(sim_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(sim_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 devo_discover_on_every_engine(sim_tests)
@@ -121,8 +122,8 @@ add_test(NAME cli.sim_bad_set COMMAND devo sim ${PROJECT_SOURCE_DIR}/genomes/cha
 add_test(NAME cli.test_missing_path COMMAND devo test ${CMAKE_CURRENT_BINARY_DIR}/none.experiment)
 set_tests_properties(cli.sim_missing_experiment cli.sim_bad_set cli.test_missing_path PROPERTIES WILL_FAIL TRUE)
 
-# Every shipped experiment reaches its bar, on every engine.
+# Every shipped experiment reaches its bar, on every engine (the longest tests: started first).
 add_test(NAME phenotype.genomes COMMAND devo test ${PROJECT_SOURCE_DIR}/genomes)
 add_test(NAME phenotype.genomes.cpp COMMAND devo test --engine cpp ${PROJECT_SOURCE_DIR}/genomes)
 set_tests_properties(phenotype.genomes phenotype.genomes.cpp PROPERTIES
-                     ENVIRONMENT "${DEVO_ENGINE_CACHE}")
+                     ENVIRONMENT "${DEVO_ENGINE_CACHE}" COST 10000)

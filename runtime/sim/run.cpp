@@ -710,7 +710,7 @@ RunResult run_experiment(const PreparedExperiment& p, std::uint64_t seed,
         roles.push_back(a.role);
     }
     world = std::make_unique<World>(*p.program, *p.code, config, agents);
-    RunResult result{seed, 0, {}, {}, false, std::nullopt, 0};
+    RunResult result{seed, 0, {}, {}, {}, false, std::nullopt, 0};
     // The overseer: quiet timers, each restarted by its events; the end timer is armed once
     // the last phase change has fired. It observes the world and sets phases, nothing else.
     EventMonitor monitor(p, roles, *world);
@@ -778,6 +778,7 @@ RunResult run_experiment(const PreparedExperiment& p, std::uint64_t seed,
                               holding_since ? fmt::format("settled at step {}", *holding_since)
                                             : "never settled"});
         }
+        result.expectations_passed.push_back(all_pass(checks));
         result.passed = result.passed && all_pass(checks);
         result.checks.insert(result.checks.end(), checks.begin(), checks.end());
     }

@@ -77,6 +77,7 @@ struct RunResult {
     std::int64_t steps;
     OverseerLog overseer;
     std::vector<CheckResult> checks;        // the expectations at the end of the run
+    std::vector<bool> expectations_passed;  // per expectation block: all its checks
     bool passed;                            // every check of every expectation
     std::optional<std::int64_t> settled_at; // first step from which all checks held to the end
     double seconds;                         // wall time of the run

@@ -1,5 +1,6 @@
 # The devo command line.
 add_executable(devo main.cpp)
-target_link_libraries(devo PRIVATE devo_front devo_sim_run CLI11::CLI11 fmt::fmt)
+find_package(Threads REQUIRED)
+target_link_libraries(devo PRIVATE devo_front devo_sim_run CLI11::CLI11 fmt::fmt Threads::Threads)
 target_compile_options(devo PRIVATE ${DEVO_WARNINGS})
 set_target_properties(devo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -10,6 +10,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +21,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <unistd.h>
 #include <vector>
 
@@ -266,7 +269,7 @@ int run_sim(const SimOptions& options) {
 }
 
 // devo test: every experiment over its seeds; a line per experiment and a final tally.
-int run_tests(const std::vector<std::string>& paths, const std::string& engine) {
+int run_tests(const std::vector<std::string>& paths, const std::string& engine, int jobs) {
     std::vector<std::string> files;
     for (const std::string& path : paths) {
         std::error_code ec;
@@ -289,15 +292,41 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine) 
             std::fputs(fmt::format("FAIL {}: does not load\n", file).c_str(), stdout);
             continue;
         }
-        for (const auto& expectation : prepared->experiment.expectations) {
-            const auto& seeds =
-                expectation.seeds.empty() ? prepared->experiment.seeds : expectation.seeds;
+        // Every seed any block names runs once; runs are independent, so they share `jobs`
+        // threads, and the tallies do not depend on which thread ran what.
+        const auto& experiment = prepared->experiment;
+        std::vector<std::uint64_t> seeds(experiment.seeds.begin(), experiment.seeds.end());
+        for (const auto& expectation : experiment.expectations) {
+            seeds.insert(seeds.end(), expectation.seeds.begin(), expectation.seeds.end());
+        }
+        std::sort(seeds.begin(), seeds.end());
+        seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+        std::vector<devo::sim::RunResult> runs(seeds.size());
+        std::atomic<std::size_t> next{0};
+        auto worker = [&] {
+            for (std::size_t i = next++; i < seeds.size(); i = next++) {
+                std::unique_ptr<devo::sim::World> world;
+                runs[i] = devo::sim::run_experiment(*prepared, seeds[i], world);
+            }
+        };
+        std::vector<std::thread> threads;
+        for (int t = 1; t < std::min<int>(jobs, static_cast<int>(seeds.size())); ++t) {
+            threads.emplace_back(worker);
+        }
+        worker();
+        for (auto& thread : threads) {
+            thread.join();
+        }
+        for (std::size_t e = 0; e < experiment.expectations.size(); ++e) {
+            const auto& expectation = experiment.expectations[e];
+            const auto& block_seeds =
+                expectation.seeds.empty() ? experiment.seeds : expectation.seeds;
             std::size_t good = 0;
             std::vector<std::int64_t> settled;
-            for (std::uint64_t seed : seeds) {
-                std::unique_ptr<devo::sim::World> world;
-                devo::sim::RunResult run = devo::sim::run_experiment(*prepared, seed, world);
-                good += run.passed ? 1 : 0;
+            for (std::uint64_t seed : block_seeds) {
+                auto at = std::lower_bound(seeds.begin(), seeds.end(), seed) - seeds.begin();
+                const devo::sim::RunResult& run = runs[static_cast<std::size_t>(at)];
+                good += run.expectations_passed[e] ? 1 : 0;
                 if (run.settled_at) {
                     settled.push_back(*run.settled_at);
                 }
@@ -309,10 +338,11 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine) 
                 settled.empty() ? "-" : std::to_string(settled[settled.size() / 2]);
             std::fputs(
                 fmt::format("{} {}: {} of {} seeds passed (need {}); settle step median {}\n",
-                            ok ? "ok  " : "FAIL", prepared->experiment.name, good, seeds.size(),
+                            ok ? "ok  " : "FAIL", experiment.name, good, block_seeds.size(),
                             expectation.required_passes(), median)
                     .c_str(),
                 stdout);
+            std::fflush(stdout);
         }
     }
     std::fputs(fmt::format("{} passed, {} failed\n", passed, failed).c_str(), stdout);
@@ -388,6 +418,12 @@ int main(int argc, char** argv) {
     std::string test_engine = "vm";
     test_command->add_option("--engine", test_engine, engine_help)
         ->check(CLI::IsMember({"vm", "cpp"}));
+    int test_jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    test_command
+        ->add_option("-j,--jobs", test_jobs,
+                     "Seeds run in parallel (default: the machine's cores); results do not "
+                     "depend on it")
+        ->check(CLI::Range(1, 256));
 
     try {
         app.parse(argc, argv);
@@ -413,7 +449,7 @@ int main(int argc, char** argv) {
         return run_sim(sim);
     }
     if (test_command->parsed()) {
-        return run_tests(test_paths, test_engine);
+        return run_tests(test_paths, test_engine, test_jobs);
     }
     if (isa_command->parsed()) {
         std::fputs(fmt::format("{:<4} {:<14} {:<7} {:>4} {:>6}  {}\n", "byte", "opcode", "format",

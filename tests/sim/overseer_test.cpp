@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 namespace {
 
@@ -242,6 +243,35 @@ seeds: [1]
     EXPECT_TRUE(run.passed);
     ASSERT_EQ(run.checks.size(), 2u);
     EXPECT_EQ(run.checks[0].detail, "6 agents");
+}
+
+} // namespace
+
+namespace {
+
+// devo test runs seeds on several threads: a run must not depend on what runs beside it.
+TEST(Run, RunsOnThreadsMatchRunsOneAfterAnother) {
+    auto p = prepare(std::string(DEVO_SOURCE_DIR) + "/genomes/branched_13.experiment");
+    ASSERT_TRUE(p.experiment) << p.errors;
+    const std::vector<std::uint64_t> seeds = {1, 2, 3, 4, 5, 6};
+    auto run_one = [&](std::uint64_t seed) {
+        std::unique_ptr<devo::sim::World> world;
+        auto run = devo::sim::run_experiment(*p.experiment, seed, world);
+        return std::pair{world->hash(), run.settled_at};
+    };
+    std::vector<std::pair<std::uint64_t, std::optional<std::int64_t>>> sequential,
+        threaded(seeds.size());
+    for (std::uint64_t seed : seeds) {
+        sequential.push_back(run_one(seed));
+    }
+    std::vector<std::thread> threads;
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+        threads.emplace_back([&, i] { threaded[i] = run_one(seeds[i]); });
+    }
+    for (auto& t : threads) {
+        t.join();
+    }
+    EXPECT_EQ(sequential, threaded);
 }
 
 } // namespace
