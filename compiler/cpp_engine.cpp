@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
@@ -110,9 +112,30 @@ std::unique_ptr<CppEngine> CppEngine::load(const core::Program& program,
     std::vector<std::string> flags = {"-std=c++20",      "-O2",       "-fPIC", "-shared",
                                       "-fno-exceptions", "-fno-rtti", "-w",    "-I" + include};
     std::string source = emit_cpp(program, symbol);
+    // The key covers what the object is built from: the source, the compiler and its flags,
+    // and the core headers the source includes (their inline code is compiled into it).
     std::string key_text = source + '\n' + compiler;
     for (const std::string& f : flags) {
         key_text += ' ' + f;
+    }
+    std::error_code list_error;
+    std::vector<fs::path> headers;
+    for (const auto& entry :
+         fs::directory_iterator(fs::path(include) / "runtime" / "core", list_error)) {
+        if (entry.path().extension() == ".h") {
+            headers.push_back(entry.path());
+        }
+    }
+    if (list_error || headers.empty()) {
+        error =
+            fmt::format("no agent core headers in {}/runtime/core (set DEVO_INCLUDE_DIR)", include);
+        return nullptr;
+    }
+    std::sort(headers.begin(), headers.end());
+    for (const fs::path& header : headers) {
+        std::ifstream in(header, std::ios::binary);
+        key_text += '\n' + header.filename().string() + '\n';
+        key_text.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     }
     std::string key = fmt::format("{:016x}", hash64(key_text));
     std::error_code ec;

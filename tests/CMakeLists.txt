@@ -122,6 +122,18 @@ add_test(NAME cli.sim_bad_set COMMAND devo sim ${PROJECT_SOURCE_DIR}/genomes/cha
 add_test(NAME cli.test_missing_path COMMAND devo test ${CMAKE_CURRENT_BINARY_DIR}/none.experiment)
 set_tests_properties(cli.sim_missing_experiment cli.sim_bad_set cli.test_missing_path PROPERTIES WILL_FAIL TRUE)
 
+# The generated C++: warning-free under the strictest flags, for every shipped genome; and a
+# compiler that fails is a one-line reason naming its log.
+foreach(genome chain branched t_shape body_limbs)
+  add_test(NAME cpp_engine.${genome}_compiles_warning_free
+           COMMAND sh -c "'$<TARGET_FILE:devo>' build --emit cpp '${PROJECT_SOURCE_DIR}/genomes/${genome}.genome' -o '${CMAKE_CURRENT_BINARY_DIR}/${genome}.generated.cpp' && '${CMAKE_CXX_COMPILER}' -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -Wshadow -Werror -fno-exceptions -fno-rtti -I'${PROJECT_SOURCE_DIR}' '${CMAKE_CURRENT_BINARY_DIR}/${genome}.generated.cpp'")
+endforeach()
+add_test(NAME cpp_engine.failing_compiler_is_reported
+         COMMAND devo sim --engine cpp ${PROJECT_SOURCE_DIR}/genomes/chain_9.experiment --out ${CMAKE_CURRENT_BINARY_DIR}/sim-out)
+set_tests_properties(cpp_engine.failing_compiler_is_reported PROPERTIES
+                     ENVIRONMENT "DEVO_CXX=false;DEVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/failing-cache"
+                     PASS_REGULAR_EXPRESSION "engine cpp: cannot compile the generated C\\+\\+ with false \\(log: .*failing-cache/genome-[0-9a-f]+\\.log\\)")
+
 # Every shipped experiment reaches its bar, on every engine (the longest tests: started first).
 add_test(NAME phenotype.genomes COMMAND devo test ${PROJECT_SOURCE_DIR}/genomes)
 add_test(NAME phenotype.genomes.cpp COMMAND devo test --engine cpp ${PROJECT_SOURCE_DIR}/genomes)

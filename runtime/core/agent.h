@@ -106,6 +106,12 @@ class Agent {
     // ---- what the world does around a step
     // Replaces the neighbour table (sorted by id; at most CoreLimits::neighbours entries).
     void set_neighbours(const Neighbour* neighbours, int count);
+    // The same, written in place: the caller fills the `count` entries returned (sorted by id;
+    // `count` at most CoreLimits::neighbours).
+    Neighbour* replace_neighbours(int count) {
+        neighbour_count_ = count < CoreLimits::neighbours ? count : CoreLimits::neighbours;
+        return neighbours_;
+    }
     bool deliver(const Message& message); // false: the inbox is full and the message is lost
     void set_phase(uint8_t phase);
     void step();

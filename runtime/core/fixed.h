@@ -133,17 +133,16 @@ constexpr Polar to_polar(int32_t vx, int32_t vy) {
         angle = half_turn;
     }
     for (int i = 0; i < 15; ++i) {
+        // Rotate toward y = 0: clockwise while y > 0. Branch-free (the direction is data,
+        // and a mispredicted branch per round costs more than the round): with m = 0 the
+        // terms are added as they are, with m = -1 negated ((v ^ -1) + 1 = -v).
+        int64_t m = -static_cast<int64_t>(y <= 0);
+        int32_t m32 = static_cast<int32_t>(m);
         int64_t dx = y >> i;
         int64_t dy = x >> i;
-        if (y > 0) {
-            x += dx;
-            y -= dy;
-            angle += detail::cordic_angles[i];
-        } else {
-            x -= dx;
-            y += dy;
-            angle -= detail::cordic_angles[i];
-        }
+        x += (dx ^ m) - m;
+        y -= (dy ^ m) - m;
+        angle += (detail::cordic_angles[i] ^ m32) - m32;
     }
     int64_t length = ((x >> 16) * detail::cordic_gain_q16 + (int64_t{1} << 15)) >> 16;
     return {wrap_angle(angle), static_cast<int32_t>(length)};

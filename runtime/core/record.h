@@ -4,20 +4,43 @@
 #pragma once
 
 #include "runtime/core/isa.h"
+#include "runtime/core/program.h"
 
 #include <stdint.h>
 
 namespace devo::core {
+
+// Every record (a neighbour's, the agent's own) is ProgramLimits::broadcast_bytes long, so a
+// field that starts at least 8 bytes before the end is read and written with one 8-byte
+// little-endian access; the few others byte by byte.
+namespace detail {
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "records are little-endian");
+inline uint64_t load_le64(const uint8_t* p) {
+    uint64_t v;
+    __builtin_memcpy(&v, p, 8);
+    return v;
+}
+inline void store_le64(uint8_t* p, uint64_t v) {
+    __builtin_memcpy(p, &v, 8);
+}
+inline bool wide_access(uint16_t bit_offset) {
+    return (bit_offset >> 3) + 8 <= ProgramLimits::broadcast_bytes;
+}
+} // namespace detail
 
 // A field spans at most 5 bytes (a 32-bit field at a shift of up to 7).
 inline int32_t read_field(const uint8_t* record, uint16_t bit_offset, uint8_t bit_width,
                           int32_t low, bool gradient) {
     int shift = bit_offset & 7;
     const uint8_t* at = record + (bit_offset >> 3);
-    int bytes = (shift + bit_width + 7) >> 3;
     uint64_t word = 0;
-    for (int i = 0; i < bytes; ++i) {
-        word |= static_cast<uint64_t>(at[i]) << (8 * i);
+    if (detail::wide_access(bit_offset)) {
+        word = detail::load_le64(at);
+    } else {
+        int bytes = (shift + bit_width + 7) >> 3;
+        for (int i = 0; i < bytes; ++i) {
+            word |= static_cast<uint64_t>(at[i]) << (8 * i);
+        }
     }
     uint64_t mask = bit_width == 32 ? 0xFFFFFFFFull : (1ull << bit_width) - 1;
     uint32_t raw = static_cast<uint32_t>(word >> shift & mask);
@@ -40,6 +63,10 @@ inline void write_field(uint8_t* record, uint16_t bit_offset, uint8_t bit_width,
     int bytes = (shift + bit_width + 7) >> 3;
     uint64_t mask = (bit_width == 32 ? 0xFFFFFFFFull : (1ull << bit_width) - 1) << shift;
     uint64_t bits = (static_cast<uint64_t>(raw) << shift) & mask;
+    if (detail::wide_access(bit_offset)) {
+        detail::store_le64(at, (detail::load_le64(at) & ~mask) | bits);
+        return;
+    }
     for (int i = 0; i < bytes; ++i) {
         uint8_t byte_mask = static_cast<uint8_t>(mask >> (8 * i));
         at[i] = static_cast<uint8_t>((at[i] & ~byte_mask) | static_cast<uint8_t>(bits >> (8 * i)));

@@ -4,6 +4,20 @@
 
 #include "runtime/core/semantics.h"
 
+// Threaded dispatch (labels as values, a GCC and clang extension) on the host; the robot keeps
+// the switch, which is smaller. Both run the same handlers.
+#ifndef DEVO_VM_THREADED
+#if defined(__GNUC__) && !defined(DEVO_TARGET_PSISWARM)
+#define DEVO_VM_THREADED 1
+#else
+#define DEVO_VM_THREADED 0
+#endif
+#endif
+
+#if DEVO_VM_THREADED && defined(__GNUC__)
+#pragma GCC diagnostic ignored "-Wpedantic" // labels as values
+#endif
+
 namespace devo::core {
 
 namespace {
@@ -96,69 +110,91 @@ int32_t Interpreter::call(Agent& agent, uint16_t function) const {
     int32_t fields[ProgramLimits::fields];
 #define POP() (stack[--sp])
 #define PUSH(v) (stack[sp++] = (v))
+#if DEVO_VM_THREADED
+    // Each handler jumps straight to the next one: one indirect jump per handler predicts far
+    // better than the switch's single one. The table has a label for every opcode of isa.h.
+#define DEVO_VM_LABEL(name, format, pops, pushes, meaning) &&op_##name,
+    static void* const handlers[] = {DEVO_OPCODES(DEVO_VM_LABEL)};
+#undef DEVO_VM_LABEL
+#define TARGET(name)                                                                               \
+    case Opcode::name:                                                                             \
+        op_##name:
+#define TARGET_COUNT() case Opcode::Count:
+#define DISPATCH()                                                                                 \
+    do {                                                                                           \
+        op = static_cast<Opcode>(*pc);                                                             \
+        operand = pc + 1;                                                                          \
+        pc = operand + operand_sizes.bytes[*pc];                                                   \
+        goto* handlers[static_cast<int>(op)];                                                      \
+    } while (0)
+#else
+#define TARGET(name) case Opcode::name:
+#define TARGET_COUNT() case Opcode::Count:
+#define DISPATCH() continue
+#endif
     for (;;) {
         auto op = static_cast<Opcode>(*pc);
         const uint8_t* operand = pc + 1;
         pc = operand + operand_sizes.bytes[*pc];
         switch (op) {
-        case Opcode::PUSH:
+            TARGET(PUSH)
             PUSH(read_i32(operand));
-            break;
-        case Opcode::PUSH_SMALL:
+            DISPATCH();
+            TARGET(PUSH_SMALL)
             PUSH(static_cast<int8_t>(operand[0]));
-            break;
-        case Opcode::LOAD:
+            DISPATCH();
+            TARGET(LOAD)
             PUSH(agent.load(read_u16(operand)));
-            break;
-        case Opcode::STORE:
+            DISPATCH();
+            TARGET(STORE)
             agent.store(read_u16(operand), POP());
-            break;
-        case Opcode::PARAM:
+            DISPATCH();
+            TARGET(PARAM)
             PUSH(agent.param(read_u16(operand)));
-            break;
-        case Opcode::LOCAL_GET:
+            DISPATCH();
+            TARGET(LOCAL_GET)
             PUSH(agent.local(operand[0]));
-            break;
-        case Opcode::LOCAL_SET:
+            DISPATCH();
+            TARGET(LOCAL_SET)
             agent.local(operand[0]) = POP();
-            break;
-        case Opcode::NFIELD: {
-            int32_t n = POP();
-            PUSH(agent.neighbour_field(n, read_u16(operand)));
-            break;
-        }
-        case Opcode::NDIST: {
-            int32_t n = POP();
-            PUSH(agent.neighbour_distance(n));
-            break;
-        }
-        case Opcode::NANGLE: {
-            int32_t n = POP();
-            PUSH(agent.neighbour_angle(n));
-            break;
-        }
-        case Opcode::CURRENT:
+            DISPATCH();
+            TARGET(NFIELD) {
+                int32_t n = POP();
+                PUSH(agent.neighbour_field(n, read_u16(operand)));
+                DISPATCH();
+            }
+            TARGET(NDIST) {
+                int32_t n = POP();
+                PUSH(agent.neighbour_distance(n));
+                DISPATCH();
+            }
+            TARGET(NANGLE) {
+                int32_t n = POP();
+                PUSH(agent.neighbour_angle(n));
+                DISPATCH();
+            }
+            TARGET(CURRENT)
             PUSH(agent.current(operand[0]));
-            break;
-        case Opcode::SENDER:
+            DISPATCH();
+            TARGET(SENDER)
             PUSH(agent.sender());
-            break;
-        case Opcode::FIELD:
+            DISPATCH();
+            TARGET(FIELD)
             PUSH(agent.field(operand[0]));
-            break;
-        case Opcode::PHASE:
+            DISPATCH();
+            TARGET(PHASE)
             PUSH(agent.phase());
-            break;
+            DISPATCH();
 #define DEVO_VM_BINARY(NAME)                                                                       \
-    case Opcode::NAME: {                                                                           \
+    TARGET(NAME) {                                                                                 \
         int32_t b = POP();                                                                         \
         stack[sp - 1] = s::binary(Opcode::NAME, stack[sp - 1], b);                                 \
-        break;                                                                                     \
+        DISPATCH();                                                                                \
     }
 #define DEVO_VM_UNARY(NAME)                                                                        \
-    case Opcode::NAME:                                                                             \
-        stack[sp - 1] = s::unary(Opcode::NAME, stack[sp - 1]);                                     \
-        break;
+    TARGET(NAME)                                                                                   \
+    stack[sp - 1] = s::unary(Opcode::NAME, stack[sp - 1]);                                         \
+    DISPATCH();
             DEVO_VM_BINARY(ADD)
             DEVO_VM_BINARY(SUB)
             DEVO_VM_BINARY(MUL)
@@ -192,84 +228,85 @@ int32_t Interpreter::call(Agent& agent, uint16_t function) const {
             DEVO_VM_UNARY(DEFINED)
 #undef DEVO_VM_BINARY
 #undef DEVO_VM_UNARY
-        case Opcode::IS_CLASS:
+            TARGET(IS_CLASS)
             stack[sp - 1] = agent.neighbour_in_class(stack[sp - 1], operand[0]);
-            break;
-        case Opcode::LINKED:
+            DISPATCH();
+            TARGET(LINKED)
             stack[sp - 1] = agent.linked_with(stack[sp - 1], operand[0]);
-            break;
-        case Opcode::RANDOM: {
-            int32_t high = POP();
-            stack[sp - 1] = agent.random(stack[sp - 1], high);
-            break;
-        }
-        case Opcode::QUERY:
+            DISPATCH();
+            TARGET(RANDOM) {
+                int32_t high = POP();
+                stack[sp - 1] = agent.random(stack[sp - 1], high);
+                DISPATCH();
+            }
+            TARGET(QUERY)
             PUSH(query(agent, operand));
-            break;
-        case Opcode::JUMP:
+            DISPATCH();
+            TARGET(JUMP)
             pc += static_cast<int16_t>(read_u16(operand));
-            break;
-        case Opcode::JUMP_IF_FALSE:
+            DISPATCH();
+            TARGET(JUMP_IF_FALSE)
             if (POP() == 0) {
                 pc += static_cast<int16_t>(read_u16(operand));
             }
-            break;
-        case Opcode::JUMP_IF_TRUE:
+            DISPATCH();
+            TARGET(JUMP_IF_TRUE)
             if (POP() != 0) {
                 pc += static_cast<int16_t>(read_u16(operand));
             }
-            break;
-        case Opcode::KEEP_IF_FALSE:
+            DISPATCH();
+            TARGET(KEEP_IF_FALSE)
             if (stack[sp - 1] == 0) {
                 pc += static_cast<int16_t>(read_u16(operand));
             } else {
                 --sp;
             }
-            break;
-        case Opcode::KEEP_IF_TRUE:
+            DISPATCH();
+            TARGET(KEEP_IF_TRUE)
             if (stack[sp - 1] != 0) {
                 pc += static_cast<int16_t>(read_u16(operand));
             } else {
                 --sp;
             }
-            break;
-        case Opcode::POP:
+            DISPATCH();
+            TARGET(POP)
             --sp;
-            break;
-        case Opcode::PORT_OPEN:
+            DISPATCH();
+            TARGET(PORT_OPEN)
             agent.open_port(operand[0]);
-            break;
-        case Opcode::PORT_CLOSE:
+            DISPATCH();
+            TARGET(PORT_CLOSE)
             agent.close_port(operand[0]);
-            break;
-        case Opcode::SOURCE_BECOME:
+            DISPATCH();
+            TARGET(SOURCE_BECOME)
             agent.become_source(operand[0]);
-            break;
-        case Opcode::SOURCE_STOP:
+            DISPATCH();
+            TARGET(SOURCE_STOP)
             agent.stop_source(operand[0]);
-            break;
-        case Opcode::HANDOVER:
+            DISPATCH();
+            TARGET(HANDOVER)
             agent.handover(operand[0], POP());
-            break;
-        case Opcode::SEND:
-        case Opcode::BROADCAST: {
-            int count = program_.messages[operand[0]].field_count;
-            for (int f = count - 1; f >= 0; --f) {
-                fields[f] = POP();
+            DISPATCH();
+            TARGET(SEND)
+            TARGET(BROADCAST) {
+                int count = program_.messages[operand[0]].field_count;
+                for (int f = count - 1; f >= 0; --f) {
+                    fields[f] = POP();
+                }
+                if (op == Opcode::SEND) {
+                    agent.send(operand[0], POP(), fields);
+                } else {
+                    agent.broadcast(operand[0], static_cast<uint32_t>(read_i32(operand + 1)),
+                                    fields);
+                }
+                DISPATCH();
             }
-            if (op == Opcode::SEND) {
-                agent.send(operand[0], POP(), fields);
-            } else {
-                agent.broadcast(operand[0], static_cast<uint32_t>(read_i32(operand + 1)), fields);
-            }
-            break;
-        }
-        case Opcode::MOVE:
+            TARGET(MOVE)
             agent.move(operand[0]);
-            break;
-        case Opcode::RETURN:
+            DISPATCH();
+            TARGET(RETURN)
             return 0;
-        case Opcode::RETURN_VALUE:
+            TARGET(RETURN_VALUE)
             return stack[sp - 1];
         case Opcode::Count:
             return 0;
@@ -277,6 +314,9 @@ int32_t Interpreter::call(Agent& agent, uint16_t function) const {
     }
 #undef POP
 #undef PUSH
+#undef TARGET
+#undef TARGET_COUNT
+#undef DISPATCH
 }
 
 } // namespace devo::core

@@ -111,7 +111,6 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
         agents_[i].start(program, code, static_cast<core::AgentId>(i), agents[i].role, config_.seed,
                          config_.params.data());
     }
-    adjacent_.resize(agents.size());
     refresh_neighbourhood();
 }
 
@@ -127,16 +126,31 @@ void World::refresh_neighbourhood() {
     } else {
         unit_disk(x_, y_, config_.cutoff, edges_);
     }
-    for (auto& list : adjacent_) {
-        list.clear();
+    // Adjacency in one flat array (CSR). With the edges sorted, each agent's neighbours come
+    // out in id order: first those below it (edges (x, i)), then those above (edges (i, y)).
+    if (!std::is_sorted(edges_.begin(), edges_.end())) {
+        std::sort(edges_.begin(), edges_.end());
     }
+    const std::size_t n = agents_.size();
+    adjacency_start_.assign(n + 1, 0);
     for (auto [a, b] : edges_) {
-        adjacent_[static_cast<std::size_t>(a)].push_back(b);
-        adjacent_[static_cast<std::size_t>(b)].push_back(a);
+        ++adjacency_start_[static_cast<std::size_t>(a) + 1];
+        ++adjacency_start_[static_cast<std::size_t>(b) + 1];
     }
-    for (auto& list : adjacent_) {
-        std::sort(list.begin(), list.end());
+    for (std::size_t i = 0; i < n; ++i) {
+        adjacency_start_[i + 1] += adjacency_start_[i];
     }
+    adjacency_.resize(2 * edges_.size());
+    std::vector<int>& fill = scratch_fill_;
+    fill.assign(adjacency_start_.begin(), adjacency_start_.end() - 1);
+    for (std::size_t e = 0; e < edges_.size(); ++e) {
+        auto [a, b] = edges_[e];
+        int k = static_cast<int>(e);
+        adjacency_[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] = {b, k, false};
+        adjacency_[static_cast<std::size_t>(fill[static_cast<std::size_t>(b)]++)] = {a, k, true};
+    }
+    edge_angle_.resize(edges_.size());
+    edge_distance_.resize(edges_.size());
 }
 
 // Each agent's neighbour table (nearest first when over capacity, then by id) with the
@@ -151,37 +165,60 @@ void World::sense() {
     std::stable_sort(
         mail_.begin(), mail_.end(),
         [](const core::Message& a, const core::Message& b) { return a.from < b.from; });
+    // The geometry of each edge once: its length, and its direction from the first end (the
+    // second end sees the first half a turn the other way).
+    for (std::size_t e = 0; e < edges_.size(); ++e) {
+        auto a = static_cast<std::size_t>(edges_[e].first);
+        auto b = static_cast<std::size_t>(edges_[e].second);
+        double dx = x_[b] - x_[a];
+        double dy = y_[b] - y_[a];
+        edge_angle_[e] = to_bau(fast_atan2(dy, dx));
+        edge_distance_[e] = round_to_int(std::sqrt(dx * dx + dy * dy) * 1000.0);
+    }
+    const int record_bytes = program_.broadcast_bytes();
     for (std::size_t i = 0; i < agents_.size(); ++i) {
-        table_.resize(adjacent_[i].size());
-        const int record_bytes = program_.broadcast_bytes();
-        for (std::size_t k = 0; k < adjacent_[i].size(); ++k) {
-            const auto j = static_cast<std::size_t>(adjacent_[i][k]);
-            core::Neighbour& n = table_[k]; // the core reads only the record's first bytes
-            n.id = static_cast<core::AgentId>(j);
-            double dx = x_[j] - x_[i];
-            double dy = y_[j] - y_[i];
-            n.angle = to_bau(fast_atan2(dy, dx) - heading_[i]);
-            n.distance = round_to_int(std::sqrt(dx * dx + dy * dy) * 1000.0);
-            std::copy_n(agents_[j].record(), record_bytes, n.record);
+        const auto first = static_cast<std::size_t>(adjacency_start_[i]);
+        const auto count = static_cast<std::size_t>(adjacency_start_[i + 1]) - first;
+        const std::int32_t heading = to_bau(heading_[i]);
+        const bool over = count > static_cast<std::size_t>(core::CoreLimits::neighbours);
+        // Within capacity the table is written in place; over it, sorted here first.
+        core::Neighbour* table = over ? (table_.resize(count), table_.data())
+                                      : agents_[i].replace_neighbours(static_cast<int>(count));
+        for (std::size_t k = 0; k < count; ++k) {
+            const Adjacent& adjacent = adjacency_[first + k];
+            const auto e = static_cast<std::size_t>(adjacent.edge);
+            core::Neighbour& n = table[k]; // the core reads only the record's first bytes
+            n.id = static_cast<core::AgentId>(adjacent.agent);
+            n.angle = fixed::wrap_angle(edge_angle_[e] +
+                                        (adjacent.reversed ? fixed::half_turn : 0) - heading);
+            n.distance = edge_distance_[e];
+            std::copy_n(agents_[static_cast<std::size_t>(adjacent.agent)].record(), record_bytes,
+                        n.record);
         }
-        if (table_.size() > static_cast<std::size_t>(core::CoreLimits::neighbours)) {
+        if (over) {
             std::stable_sort(table_.begin(), table_.end(),
                              [](const auto& a, const auto& b) { return a.distance < b.distance; });
             table_.resize(core::CoreLimits::neighbours);
             std::sort(table_.begin(), table_.end(),
                       [](const auto& a, const auto& b) { return a.id < b.id; });
+            agents_[i].set_neighbours(table_.data(), static_cast<int>(table_.size()));
         }
-        agents_[i].set_neighbours(table_.data(), static_cast<int>(table_.size()));
     }
     // Genome messages and link requests need contact; link answers do not (agent.h).
     for (const auto& m : mail_) {
-        const auto& near = adjacent_[m.from];
         bool about_a_link = core::delivered_out_of_contact(m.kind);
-        if (m.to < agents_.size() &&
-            (about_a_link || std::binary_search(near.begin(), near.end(), int{m.to}))) {
+        if (m.to < agents_.size() && (about_a_link || adjacent(m.from, m.to))) {
             agents_[m.to].deliver(m);
         }
     }
+}
+
+bool World::adjacent(int a, int b) const {
+    auto begin = adjacency_.begin() + adjacency_start_[static_cast<std::size_t>(a)];
+    auto end = adjacency_.begin() + adjacency_start_[static_cast<std::size_t>(a) + 1];
+    return std::binary_search(
+        begin, end, Adjacent{b, 0, false},
+        [](const Adjacent& x, const Adjacent& y) { return x.agent < y.agent; });
 }
 
 void World::run_genomes() {
@@ -196,7 +233,8 @@ bool World::obstacle_at(int i, double hx, double hy) const {
     const auto idx = static_cast<std::size_t>(i);
     const RobotModel& r = config_.robot;
     const double reach = r.radius + r.sensor_range;
-    for (int j : adjacent_[idx]) {
+    for (int k = adjacency_start_[idx]; k < adjacency_start_[idx + 1]; ++k) {
+        const auto j = adjacency_[static_cast<std::size_t>(k)].agent;
         double dx = x_[static_cast<std::size_t>(j)] - x_[idx];
         double dy = y_[static_cast<std::size_t>(j)] - y_[idx];
         double along = dx * hx + dy * hy;

@@ -76,8 +76,20 @@ class World {
     std::vector<double> x_, y_, heading_;
     std::vector<std::uint32_t> random_;      // per-agent generator for motion primitives
     double centre_x_ = 0, centre_y_ = 0;     // the flock's centre of mass this step
-    std::vector<std::pair<int, int>> edges_; // the current neighbourhood, i < j
-    std::vector<std::vector<int>> adjacent_;
+    std::vector<std::pair<int, int>> edges_; // the current neighbourhood, i < j, sorted
+    struct Adjacent {
+        int agent;
+        int edge;      // index into edges_
+        bool reversed; // this agent is the edge's second end
+    };
+    bool adjacent(int a, int b) const;
+    // Each agent's neighbours, in id order: adjacency_[adjacency_start_[i] .. [i + 1]).
+    std::vector<int> adjacency_start_;
+    std::vector<Adjacent> adjacency_;
+    std::vector<int> scratch_fill_;
+    // Per edge, this step: direction from its first end (bau, world frame) and length.
+    std::vector<std::int32_t> edge_angle_;
+    std::vector<std::int32_t> edge_distance_;
     std::vector<core::Message> mail_;
     std::vector<core::Neighbour> table_; // scratch
     std::uint64_t steps_ = 0;

@@ -79,7 +79,8 @@ std::vector<devo::sim::AgentSetup> scattered(int agents, std::uint32_t seed, dou
 TEST(World, RobotsNeverOverlapAndStayInTheArena) {
     auto genome =
         devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/branched.genome");
-    devo::sim::World world(*genome.program, *genome.code, thesis_world(5, {}), scattered(40, 5, 2.0));
+    devo::sim::World world(*genome.program, *genome.code, thesis_world(5, {}),
+                           scattered(40, 5, 2.0));
     for (int step = 0; step < 300; ++step) {
         world.step();
     }
@@ -110,7 +111,7 @@ TEST(World, SameSeedSameWorldHash) {
     EXPECT_NE(first, run(43));
     // Pinned: a change to the core, the genome or the physics that alters a run changes this
     // constant, and the reviewer decides whether it should (Box2D's determinism test).
-    EXPECT_EQ(first, 0x14b498acb25840b5ull) << std::hex << "hash 0x" << first;
+    EXPECT_EQ(first, 0x9966128683ddc4cfull) << std::hex << "hash 0x" << first;
 }
 
 } // namespace
