@@ -27,36 +27,56 @@ std::pair<int, int> ordered(int a, int b) {
 void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
                       std::vector<std::pair<int, int>>& edges) {
     edges.clear();
-    std::vector<std::pair<Kernel::Point_2, int>> points;
-    points.reserve(x.size());
+    // Kept between calls (one per thread): the simulator rebuilds the graph every step.
+    thread_local std::vector<std::pair<Kernel::Point_2, int>> points;
+    thread_local std::vector<Delaunay::Vertex_handle> vertex_of;
+    thread_local std::vector<int> around;
+    points.clear();
     for (std::size_t i = 0; i < x.size(); ++i) {
         points.emplace_back(Kernel::Point_2(x[i], y[i]), static_cast<int>(i));
     }
     Delaunay triangulation;
     triangulation.insert(points.begin(), points.end()); // spatially sorted insertion
-    double limit = cutoff * cutoff;
-    for (auto e = triangulation.finite_edges_begin(); e != triangulation.finite_edges_end(); ++e) {
-        auto a = e->first->vertex(Delaunay::cw(e->second));
-        auto b = e->first->vertex(Delaunay::ccw(e->second));
-        if (CGAL::squared_distance(a->point(), b->point()) <= limit) {
-            edges.push_back(ordered(a->info(), b->info()));
+    const double limit = cutoff * cutoff;
+    // Edges in sorted order without sorting them all: vertex by vertex in index order, each
+    // with its higher-numbered Delaunay neighbours within the cutoff, sorted.
+    vertex_of.assign(x.size(), Delaunay::Vertex_handle());
+    for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end();
+         ++v) {
+        vertex_of[static_cast<std::size_t>(v->info())] = v;
+    }
+    bool coincident = false;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        Delaunay::Vertex_handle v = vertex_of[i];
+        if (v == Delaunay::Vertex_handle()) {
+            coincident = true; // not a vertex of its own: joined below
+            continue;
+        }
+        around.clear();
+        Delaunay::Vertex_circulator c = triangulation.incident_vertices(v), done = c;
+        if (c != nullptr) {
+            do {
+                if (!triangulation.is_infinite(c) && c->info() > static_cast<int>(i) &&
+                    CGAL::squared_distance(v->point(), c->point()) <= limit) {
+                    around.push_back(c->info());
+                }
+            } while (++c != done);
+        }
+        std::sort(around.begin(), around.end());
+        for (int j : around) {
+            edges.emplace_back(static_cast<int>(i), j);
         }
     }
     // A point that coincides with another is not a vertex of its own: join it to that one.
-    if (triangulation.number_of_vertices() < x.size()) {
-        std::vector<bool> placed(x.size(), false);
-        for (auto v = triangulation.finite_vertices_begin();
-             v != triangulation.finite_vertices_end(); ++v) {
-            placed[static_cast<std::size_t>(v->info())] = true;
-        }
+    if (coincident) {
         for (std::size_t i = 0; i < x.size(); ++i) {
-            if (!placed[i]) {
+            if (vertex_of[i] == Delaunay::Vertex_handle()) {
                 auto v = triangulation.nearest_vertex(Kernel::Point_2(x[i], y[i]));
                 edges.push_back(ordered(static_cast<int>(i), v->info()));
             }
         }
+        std::sort(edges.begin(), edges.end());
     }
-    std::sort(edges.begin(), edges.end());
 }
 
 void unit_disk(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
