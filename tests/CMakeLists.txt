@@ -120,7 +120,13 @@ set_tests_properties(cli.sim_runs_an_experiment PROPERTIES
 add_test(NAME cli.sim_missing_experiment COMMAND devo sim ${CMAKE_CURRENT_BINARY_DIR}/none.experiment)
 add_test(NAME cli.sim_bad_set COMMAND devo sim ${PROJECT_SOURCE_DIR}/genomes/chain_9.experiment --set nope=1)
 add_test(NAME cli.test_missing_path COMMAND devo test ${CMAKE_CURRENT_BINARY_DIR}/none.experiment)
+add_test(NAME cli.build_bad_symbol COMMAND devo build --emit cpp --symbol 9abc ${PROJECT_SOURCE_DIR}/genomes/chain.genome)
+add_test(NAME cli.sim_unknown_engine COMMAND devo sim --engine foo ${PROJECT_SOURCE_DIR}/genomes/chain_9.experiment)
+add_test(NAME cli.test_zero_jobs COMMAND devo test -j 0 ${PROJECT_SOURCE_DIR}/genomes/chain_9.experiment)
 set_tests_properties(cli.sim_missing_experiment cli.sim_bad_set cli.test_missing_path PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(cli.build_bad_symbol PROPERTIES PASS_REGULAR_EXPRESSION "devo: --symbol: not a C identifier: 9abc")
+set_tests_properties(cli.sim_unknown_engine PROPERTIES PASS_REGULAR_EXPRESSION "devo: --engine: foo not in")
+set_tests_properties(cli.test_zero_jobs PROPERTIES PASS_REGULAR_EXPRESSION "devo: --jobs: Value 0 not in range 1 to 256")
 
 # The generated C++: warning-free under the strictest flags, for every shipped genome; and a
 # compiler that fails is a one-line reason naming its log.
