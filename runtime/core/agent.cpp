@@ -22,6 +22,9 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
     program_ = &program;
     code_ = &code;
     id_ = id;
+#if DEVO_PUBLISH_CACHE
+    published_valid_ = false;
+#endif
     random_state_ = (seed ^ (0x9E3779B9u * (static_cast<uint32_t>(id) + 1))) | 1u;
     phase_ = 0;
     entered_ = false;
@@ -445,6 +448,20 @@ void Agent::compute_motion() {
 
 void Agent::publish() {
     const Program& p = *program_;
+#if DEVO_PUBLISH_CACHE
+    // The record is a function of the broadcast slots alone: unchanged slots, unchanged record.
+    bool same = published_valid_;
+    for (uint16_t s = 0; same && s < p.slot_count; ++s) {
+        same = published_[s] == slots_[s];
+    }
+    if (same) {
+        return;
+    }
+    for (uint16_t s = 0; s < p.slot_count; ++s) {
+        published_[s] = slots_[s];
+    }
+    published_valid_ = true;
+#endif
     for (int i = 0; i < p.broadcast_bytes(); ++i) {
         record_[i] = 0;
     }

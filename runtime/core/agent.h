@@ -21,6 +21,17 @@
 #define DEVO_MAX_LINKS 8
 #endif
 
+// The host keeps the slot values of the last broadcast and skips rebuilding an unchanged
+// record (most agents of a grown structure change nothing from step to step). The robot has
+// no RAM for the copy; the record is the same either way.
+#ifndef DEVO_PUBLISH_CACHE
+#ifdef DEVO_TARGET_PSISWARM
+#define DEVO_PUBLISH_CACHE 0
+#else
+#define DEVO_PUBLISH_CACHE 1
+#endif
+#endif
+
 namespace devo::core {
 
 struct CoreLimits {
@@ -216,6 +227,10 @@ class Agent {
     AgentId asked_[ProgramLimits::ports];
     uint8_t asked_age_[ProgramLimits::ports];
     uint8_t record_[ProgramLimits::broadcast_bytes];
+#if DEVO_PUBLISH_CACHE
+    int32_t published_[ProgramLimits::slots]; // slots_ as of the last rebuilt record
+    bool published_valid_ = false;
+#endif
     MotionCommand motion_{isa::Motion::Springs, 0, 0};
 };
 
