@@ -38,12 +38,23 @@ void whole_step(benchmark::State& state, devo::testing::Engine engine) {
         world.step();
     }
     std::int64_t steps = 0;
+    world.set_profiling(true);
+    auto before = world.stage_nanoseconds();
     for (auto _ : state) {
         world.step();
         steps += robots;
     }
     state.counters["robot_steps_per_s"] =
         benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+    // Where the time goes: nanoseconds per robot-step in each stage of World::step.
+    const auto& after = world.stage_nanoseconds();
+    for (int s = 0; s < static_cast<int>(devo::sim::Stage::Count); ++s) {
+        state.counters[std::string("ns_") +
+                       devo::sim::stage_name(static_cast<devo::sim::Stage>(s))] =
+            static_cast<double>(after[static_cast<std::size_t>(s)] -
+                                before[static_cast<std::size_t>(s)]) /
+            static_cast<double>(std::max<std::int64_t>(steps, 1));
+    }
 }
 
 // Names: whole_step/ENGINE/robots:N/refresh:K.

@@ -97,7 +97,7 @@ else()
 endif()
 
 # The host simulator (issue 4).
-add_executable(sim_tests sim/world_test.cpp sim/overseer_test.cpp)
+add_executable(sim_tests sim/world_test.cpp sim/overseer_test.cpp sim/engines_test.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(sim_tests PRIVATE Threads::Threads devo_cpp_engine devo_sim_run devo_sim devo_front devo_core devo_neighbourhood GTest::gtest_main)
 target_compile_options(sim_tests PRIVATE ${DEVO_WARNINGS})
