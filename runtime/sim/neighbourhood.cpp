@@ -4,6 +4,7 @@
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/spatial_sort.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,23 +29,44 @@ void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y
                       std::vector<std::pair<int, int>>& edges) {
     edges.clear();
     // Kept between calls (one per thread): the simulator rebuilds the graph every step.
-    thread_local std::vector<std::pair<Kernel::Point_2, int>> points;
+    thread_local std::vector<Kernel::Point_2> points;
+    thread_local std::vector<std::size_t> order; // a spatial (Hilbert) order of the points
+    thread_local int order_age = 0;
     thread_local std::vector<Delaunay::Vertex_handle> vertex_of;
     thread_local std::vector<int> around;
     points.clear();
     for (std::size_t i = 0; i < x.size(); ++i) {
-        points.emplace_back(Kernel::Point_2(x[i], y[i]), static_cast<int>(i));
+        points.emplace_back(x[i], y[i]);
+    }
+    // Robots move little from one step to the next, so the order sorted a few steps ago is
+    // still nearly spatial: inserting in it, each point located from the last one's face,
+    // saves sorting every time. Re-sorted every 32 calls and whenever the count changes.
+    if (order.size() != points.size() || ++order_age >= 32) {
+        order.resize(points.size());
+        for (std::size_t i = 0; i < order.size(); ++i) {
+            order[i] = i;
+        }
+        using Traits = CGAL::Spatial_sort_traits_adapter_2<
+            Kernel, CGAL::Pointer_property_map<Kernel::Point_2>::const_type>;
+        const std::vector<Kernel::Point_2>& sorted_by = points;
+        CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(sorted_by)));
+        order_age = 0;
     }
     Delaunay triangulation;
-    triangulation.insert(points.begin(), points.end()); // spatially sorted insertion
+    vertex_of.assign(x.size(), Delaunay::Vertex_handle());
+    Delaunay::Face_handle hint;
+    for (std::size_t i : order) {
+        std::size_t before = triangulation.number_of_vertices();
+        Delaunay::Vertex_handle v = triangulation.insert(points[i], hint);
+        hint = v->face();
+        if (triangulation.number_of_vertices() > before) { // else it coincides with a vertex
+            v->info() = static_cast<int>(i);
+            vertex_of[i] = v;
+        }
+    }
     const double limit = cutoff * cutoff;
     // Edges in sorted order without sorting them all: vertex by vertex in index order, each
     // with its higher-numbered Delaunay neighbours within the cutoff, sorted.
-    vertex_of.assign(x.size(), Delaunay::Vertex_handle());
-    for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end();
-         ++v) {
-        vertex_of[static_cast<std::size_t>(v->info())] = v;
-    }
     bool coincident = false;
     for (std::size_t i = 0; i < x.size(); ++i) {
         Delaunay::Vertex_handle v = vertex_of[i];
