@@ -27,11 +27,16 @@ std::pair<int, int> ordered(int a, int b) {
 
 void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
                       std::vector<std::pair<int, int>>& edges) {
+    DelaunayOrder fresh;
+    trimmed_delaunay(x, y, cutoff, edges, fresh);
+}
+
+void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
+                      std::vector<std::pair<int, int>>& edges, DelaunayOrder& state) {
     edges.clear();
     // Kept between calls (one per thread): the simulator rebuilds the graph every step.
     thread_local std::vector<Kernel::Point_2> points;
-    thread_local std::vector<std::size_t> order; // a spatial (Hilbert) order of the points
-    thread_local int order_age = 0;
+    std::vector<std::size_t>& order = state.order;
     thread_local std::vector<Delaunay::Vertex_handle> vertex_of;
     thread_local std::vector<int> around;
     points.clear();
@@ -41,7 +46,8 @@ void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y
     // Robots move little from one step to the next, so the order sorted a few steps ago is
     // still nearly spatial: inserting in it, each point located from the last one's face,
     // saves sorting every time. Re-sorted every 32 calls and whenever the count changes.
-    if (order.size() != points.size() || ++order_age >= 32) {
+    // (The scratch buffers are per thread; they do not affect the result.)
+    if (order.size() != points.size() || ++state.age >= 32) {
         order.resize(points.size());
         for (std::size_t i = 0; i < order.size(); ++i) {
             order[i] = i;
@@ -50,7 +56,7 @@ void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y
             Kernel, CGAL::Pointer_property_map<Kernel::Point_2>::const_type>;
         const std::vector<Kernel::Point_2>& sorted_by = points;
         CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(sorted_by)));
-        order_age = 0;
+        state.age = 0;
     }
     Delaunay triangulation;
     vertex_of.assign(x.size(), Delaunay::Vertex_handle());

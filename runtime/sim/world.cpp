@@ -122,7 +122,7 @@ void World::set_phase(std::uint8_t phase) {
 
 void World::refresh_neighbourhood() {
     if (config_.neighbourhood == NeighbourhoodModel::TrimmedDelaunay) {
-        trimmed_delaunay(x_, y_, config_.cutoff, edges_);
+        trimmed_delaunay(x_, y_, config_.cutoff, edges_, delaunay_order_);
     } else {
         unit_disk(x_, y_, config_.cutoff, edges_);
     }

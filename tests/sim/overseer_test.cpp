@@ -249,29 +249,57 @@ seeds: [1]
 
 namespace {
 
-// devo test runs seeds on several threads: a run must not depend on what runs beside it.
+// devo test runs seeds on several threads: a run must not depend on what runs beside it, or
+// on what ran before it on the same thread. A grid start (cocircular robots, where Delaunay
+// depends on the insertion order) and a random one.
 TEST(Run, RunsOnThreadsMatchRunsOneAfterAnother) {
-    auto p = prepare(std::string(DEVO_SOURCE_DIR) + "/genomes/branched_13.experiment");
-    ASSERT_TRUE(p.experiment) << p.errors;
-    const std::vector<std::uint64_t> seeds = {1, 2, 3, 4, 5, 6};
-    auto run_one = [&](std::uint64_t seed) {
+    auto grid = prepare(write_experiment("grid-start", "branched.genome",
+                                         R"(params: { x_N: 5, y_N: 3 }
+robot: thesis
+arena: { width: 16, height: 16 }
+neighbourhood: { model: delaunay, cutoff: 1.78 }
+robots:
+  - { role: seed, count: 1, place: { at: [[0, 0]] } }
+  - { role: free, count: 24, place: { grid: { origin: [-2.1, 1.0], spacing: 0.7, columns: 6 } } }
+steps: 400
+seeds: [1, 2, 3]
+expect: { counts: { linked: [0, 25] } }
+)"));
+    ASSERT_TRUE(grid.experiment) << grid.errors;
+    auto random = prepare(std::string(DEVO_SOURCE_DIR) + "/genomes/branched_13.experiment");
+    ASSERT_TRUE(random.experiment) << random.errors;
+    struct Job {
+        const devo::sim::PreparedExperiment* experiment;
+        std::uint64_t seed;
+    };
+    std::vector<Job> jobs; // runs of one size in a row: each could inherit the last one's state
+    for (const auto* experiment : {&*grid.experiment, &*random.experiment}) {
+        for (std::uint64_t seed : {1, 2, 3}) {
+            jobs.push_back({experiment, seed});
+        }
+    }
+    auto run_one = [](const Job& job) {
         std::unique_ptr<devo::sim::World> world;
-        auto run = devo::sim::run_experiment(*p.experiment, seed, world);
+        auto run = devo::sim::run_experiment(*job.experiment, job.seed, world);
         return std::pair{world->hash(), run.settled_at};
     };
     std::vector<std::pair<std::uint64_t, std::optional<std::int64_t>>> sequential,
-        threaded(seeds.size());
-    for (std::uint64_t seed : seeds) {
-        sequential.push_back(run_one(seed));
+        threaded(jobs.size()), reversed(jobs.size());
+    for (const Job& job : jobs) {
+        sequential.push_back(run_one(job));
+    }
+    for (std::size_t i = jobs.size(); i-- > 0;) { // the other way round, on this thread
+        reversed[i] = run_one(jobs[i]);
     }
     std::vector<std::thread> threads;
-    for (std::size_t i = 0; i < seeds.size(); ++i) {
-        threads.emplace_back([&, i] { threaded[i] = run_one(seeds[i]); });
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+        threads.emplace_back([&, i] { threaded[i] = run_one(jobs[i]); });
     }
     for (auto& t : threads) {
         t.join();
     }
     EXPECT_EQ(sequential, threaded);
+    EXPECT_EQ(sequential, reversed);
 }
 
 } // namespace
