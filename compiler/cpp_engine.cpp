@@ -54,8 +54,16 @@ std::uint64_t hash64(const std::string& text) {
     return hash;
 }
 
-// Runs `argv` with stdout and stderr appended to `log`; true when it exits with status 0.
+// Runs `argv` with stdout and stderr written to `log`; true when it exits with status 0.
+// Everything the child needs is prepared before fork: after it, the child of a threaded
+// process may only make async-signal-safe calls.
 bool run(const std::vector<std::string>& argv, const std::string& log) {
+    std::vector<char*> args;
+    for (const std::string& a : argv) {
+        args.push_back(const_cast<char*>(a.c_str()));
+    }
+    args.push_back(nullptr);
+    static const char cannot_run[] = "devo: cannot run the C++ compiler\n";
     pid_t pid = fork();
     if (pid < 0) {
         return false;
@@ -67,13 +75,9 @@ bool run(const std::vector<std::string>& argv, const std::string& log) {
             dup2(fd, 2);
             close(fd);
         }
-        std::vector<char*> args;
-        for (const std::string& a : argv) {
-            args.push_back(const_cast<char*>(a.c_str()));
-        }
-        args.push_back(nullptr);
         execvp(args[0], args.data());
-        std::fprintf(stderr, "cannot run %s\n", args[0]);
+        ssize_t ignored = write(2, cannot_run, sizeof cannot_run - 1);
+        (void)ignored;
         _exit(127);
     }
     int status = 0;
@@ -85,15 +89,19 @@ bool run(const std::vector<std::string>& argv, const std::string& log) {
     return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
-std::string first_line_of(const std::string& path) {
+// The compiler's first error line in its log, else the log's first line.
+std::string reason_in(const std::string& path) {
     std::ifstream in(path);
-    std::string line;
+    std::string line, first;
     while (std::getline(in, line)) {
         if (line.find("error") != std::string::npos) {
             return line;
         }
+        if (first.empty()) {
+            first = line;
+        }
     }
-    return "";
+    return first;
 }
 
 } // namespace
@@ -169,7 +177,7 @@ std::unique_ptr<CppEngine> CppEngine::load(const core::Program& program,
         if (!compiled) {
             fs::rename(unique_log, log, ec);
             fs::remove(unique + ".so", ec);
-            std::string why = first_line_of(log);
+            std::string why = reason_in(log);
             error = fmt::format("cannot compile the generated C++ with {} (log: {}){}{}", compiler,
                                 log, why.empty() ? "" : ": ", why);
             return nullptr;
