@@ -334,12 +334,20 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
             std::sort(settled.begin(), settled.end());
             bool ok = good >= expectation.required_passes();
             (ok ? passed : failed) += 1;
-            std::string median =
-                settled.empty() ? "-" : std::to_string(settled[settled.size() / 2]);
+            // The settle steps of the seeds that settled: median, and min / quartiles / max.
+            auto at = [&](double q) {
+                return settled[static_cast<std::size_t>(q *
+                                                        static_cast<double>(settled.size() - 1))];
+            };
+            std::string distribution =
+                settled.empty() ? "-"
+                                : fmt::format("{} ({} settled; min {}, quartiles {} {}, max {})",
+                                              at(0.5), settled.size(), settled.front(), at(0.25),
+                                              at(0.75), settled.back());
             std::fputs(
                 fmt::format("{} {}: {} of {} seeds passed (need {}); settle step median {}\n",
                             ok ? "ok  " : "FAIL", experiment.name, good, block_seeds.size(),
-                            expectation.required_passes(), median)
+                            expectation.required_passes(), distribution)
                     .c_str(),
                 stdout);
             std::fflush(stdout);
