@@ -43,6 +43,13 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
     for (int i = 0; i < ProgramLimits::locals; ++i) {
         locals_[i] = 0;
     }
+    // Records are read 8 bytes at a time (record.h): no byte of them is ever indeterminate.
+    for (Neighbour& n : neighbours_) {
+        n = Neighbour{};
+    }
+    for (uint8_t& byte : record_) {
+        byte = 0;
+    }
     for (int i = 0; i < ProgramLimits::query_depth; ++i) {
         current_[i] = isa::nobody; // CURRENT outside its query reads nobody, never garbage
     }
