@@ -13,6 +13,35 @@ int32_t spring_value(const int32_t* params, const SpringOperand& o) {
     return o.is_param ? params[o.value] : o.value;
 }
 
+#if DEVO_CLASS_MEMO
+// Whether function `f`, a class condition, reads only what the class memo is keyed by.
+bool memoisable(const Program& p, uint16_t f) {
+    const FunctionInfo& info = p.functions[f];
+    for (uint32_t pc = info.code_offset; pc < uint32_t{info.code_offset} + info.code_bytes;) {
+        auto op = static_cast<isa::Opcode>(p.code[pc]);
+        switch (op) {
+        case isa::Opcode::NDIST:
+        case isa::Opcode::NANGLE:
+        case isa::Opcode::RANDOM:
+        case isa::Opcode::QUERY:
+        case isa::Opcode::IS_CLASS:
+        case isa::Opcode::SENDER:
+        case isa::Opcode::FIELD:
+            return false;
+        case isa::Opcode::CURRENT:
+            if (p.code[pc + 1] != 0) {
+                return false;
+            }
+            break;
+        default:
+            break;
+        }
+        pc += 1 + static_cast<uint32_t>(isa::operand_bytes(isa::info(op).format));
+    }
+    return true;
+}
+#endif
+
 } // namespace
 
 // ---------------------------------------------------------------- set-up and the world
@@ -24,6 +53,16 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
     id_ = id;
 #if DEVO_PUBLISH_CACHE
     published_valid_ = false;
+#endif
+#if DEVO_CLASS_MEMO
+    links_version_ = 0;
+    classes_memoisable_ = code.memoise_classes();
+    for (int c = 0; c < program.class_count; ++c) {
+        classes_memoisable_ =
+            classes_memoisable_ && memoisable(program, program.classes[c].condition);
+    }
+    memo_valid_ = false;
+    memo_count_ = 0;
 #endif
     random_state_ = (seed ^ (0x9E3779B9u * (static_cast<uint32_t>(id) + 1))) | 1u;
     phase_ = 0;
@@ -103,9 +142,57 @@ void Agent::step() {
 // ---------------------------------------------------------------- sense
 
 // Each neighbour is placed in the first class whose condition holds for it.
+#if DEVO_CLASS_MEMO
+
+// Neighbour n's class from the memo if it and this agent are as they were, else evaluated;
+// `cursor` walks last step's memo (both tables are sorted by id). True if it was remembered.
+bool Agent::classify_memoised(int n, bool self_same, int& cursor) {
+    const ClassMemo* last = memo_[memo_current_ ^ 1];
+    ClassMemo& next = memo_[memo_current_][n];
+    Neighbour& neighbour = neighbours_[n];
+    const int bytes = program_->broadcast_bytes();
+    while (cursor < memo_count_ && last[cursor].id < neighbour.id) {
+        ++cursor;
+    }
+    bool same = self_same && cursor < memo_count_ && last[cursor].id == neighbour.id;
+    for (int i = 0; same && i < bytes; ++i) {
+        same = last[cursor].record[i] == neighbour.record[i];
+    }
+    next.id = neighbour.id;
+    for (int i = 0; i < bytes; ++i) {
+        next.record[i] = neighbour.record[i];
+    }
+    if (same) {
+        neighbour.neighbour_class = next.neighbour_class = last[cursor].neighbour_class;
+    }
+    return same;
+}
+#endif
+
 void Agent::sense() {
     const Program& p = *program_;
+#if DEVO_CLASS_MEMO
+    bool self_same = false;
+    int cursor = 0;
+    if (classes_memoisable_) {
+        self_same = memo_valid_ && phase_ == memo_phase_ && links_version_ == memo_links_version_;
+        for (uint16_t s = 0; self_same && s < p.slot_count; ++s) {
+            self_same = memo_slots_[s] == slots_[s];
+        }
+        for (uint16_t s = 0; s < p.slot_count; ++s) {
+            memo_slots_[s] = slots_[s];
+        }
+        memo_phase_ = phase_;
+        memo_links_version_ = links_version_;
+        memo_current_ ^= 1; // this step's memo is written over the one before last
+    }
+#endif
     for (int n = 0; n < neighbour_count_; ++n) {
+#if DEVO_CLASS_MEMO
+        if (classes_memoisable_ && classify_memoised(n, self_same, cursor)) {
+            continue;
+        }
+#endif
         neighbours_[n].neighbour_class = no_class;
         current_[0] = n;
         for (uint8_t c = 0; c < p.class_count; ++c) {
@@ -114,7 +201,18 @@ void Agent::sense() {
                 break;
             }
         }
+#if DEVO_CLASS_MEMO
+        if (classes_memoisable_) {
+            memo_[memo_current_][n].neighbour_class = neighbours_[n].neighbour_class;
+        }
+#endif
     }
+#if DEVO_CLASS_MEMO
+    if (classes_memoisable_) {
+        memo_count_ = neighbour_count_;
+        memo_valid_ = true;
+    }
+#endif
 }
 
 // ---------------------------------------------------------------- fields
@@ -281,6 +379,9 @@ void Agent::add_link(AgentId peer, uint8_t port, uint8_t end, const int32_t* car
         return;
     }
     Link& link = links_[link_count_++];
+#if DEVO_CLASS_MEMO
+    ++links_version_;
+#endif
     link.peer = peer;
     link.port = port;
     link.end = end;
@@ -293,6 +394,9 @@ void Agent::add_link(AgentId peer, uint8_t port, uint8_t end, const int32_t* car
 void Agent::remove_link(int index) {
     uint8_t end = static_cast<uint8_t>(links_[index].port * 2 + links_[index].end);
     links_[index] = links_[--link_count_];
+#if DEVO_CLASS_MEMO
+    ++links_version_;
+#endif
     refresh_port_state(end);
 }
 

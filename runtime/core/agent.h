@@ -32,6 +32,18 @@
 #endif
 #endif
 
+// The host also remembers each neighbour's class while nothing a class condition may read has
+// changed: the neighbour's record, this agent's slots, phase and links. Only for genomes whose
+// class conditions read nothing else (no distance, bearing, randomness or query; checked at
+// start). The classes are the same either way; the robot has no RAM for the memo.
+#ifndef DEVO_CLASS_MEMO
+#ifdef DEVO_TARGET_PSISWARM
+#define DEVO_CLASS_MEMO 0
+#else
+#define DEVO_CLASS_MEMO 1
+#endif
+#endif
+
 namespace devo::core {
 
 struct CoreLimits {
@@ -103,6 +115,10 @@ class Agent;
 class GenomeCode {
   public:
     virtual int32_t call(Agent& agent, uint16_t function) const = 0;
+    // Whether remembering neighbours' classes (DEVO_CLASS_MEMO) pays for this engine: it does
+    // for the VM, whose calls are dear; not for compiled code, whose conditions cost less than
+    // the memo's bookkeeping. The classes are the same either way.
+    virtual bool memoise_classes() const { return true; }
 
   protected:
     ~GenomeCode() = default;
@@ -230,6 +246,23 @@ class Agent {
 #if DEVO_PUBLISH_CACHE
     int32_t published_[ProgramLimits::slots]; // slots_ as of the last rebuilt record
     bool published_valid_ = false;
+#endif
+#if DEVO_CLASS_MEMO
+    uint32_t links_version_ = 0; // counts link changes
+    struct ClassMemo {
+        AgentId id;
+        uint8_t neighbour_class;
+        uint8_t record[ProgramLimits::broadcast_bytes];
+    };
+    bool classes_memoisable_ = false; // every class condition reads only memo-keyed inputs
+    bool memo_valid_ = false;
+    ClassMemo memo_[2][CoreLimits::neighbours]; // last step's and this step's, sorted by id
+    int memo_count_ = 0;
+    int memo_current_ = 0;
+    int32_t memo_slots_[ProgramLimits::slots];
+    uint8_t memo_phase_ = 0;
+    uint32_t memo_links_version_ = 0;
+    bool classify_memoised(int n, bool self_same, int& cursor);
 #endif
     MotionCommand motion_{isa::Motion::Springs, 0, 0};
 };
