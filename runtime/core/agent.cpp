@@ -27,6 +27,8 @@ bool memoisable(const Program& p, uint16_t f) {
         case isa::Opcode::IS_CLASS:
         case isa::Opcode::SENDER:
         case isa::Opcode::FIELD:
+        case isa::Opcode::LOCAL_GET: // locals outlive a call: skipping one must change nothing
+        case isa::Opcode::LOCAL_SET:
             return false;
         case isa::Opcode::CURRENT:
             if (p.code[pc + 1] != 0) {
@@ -211,6 +213,9 @@ void Agent::sense() {
     if (classes_memoisable_) {
         memo_count_ = neighbour_count_;
         memo_valid_ = true;
+        if (neighbour_count_ > 0) {
+            current_[0] = neighbour_count_ - 1; // as if every condition had run
+        }
     }
 #endif
 }
