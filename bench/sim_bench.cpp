@@ -75,12 +75,9 @@ void register_all() {
     }
 }
 
+// Registered before main runs, so BENCHMARK_MAIN sees them.
+const bool registered = (register_all(), true);
+
 } // namespace
 
-int main(int argc, char** argv) {
-    benchmark::Initialize(&argc, argv);
-    register_all();
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-}
+BENCHMARK_MAIN();

@@ -17,14 +17,8 @@ namespace {
 
 using isa::Opcode;
 
-std::uint16_t u16(const std::uint8_t* p) {
-    return static_cast<std::uint16_t>(p[0] | p[1] << 8);
-}
-std::int32_t i32(const std::uint8_t* p) {
-    return static_cast<std::int32_t>(
-        static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
-        static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24);
-}
+using core::read_i32;
+using core::read_u16;
 
 // A constant as a C++ expression of type int32_t (INT32_MIN has no literal).
 std::string constant(std::int32_t value) {
@@ -89,7 +83,7 @@ class FunctionWriter {
             }
             if (reachable) {
                 std::uint32_t to =
-                    next + static_cast<std::uint32_t>(static_cast<std::int16_t>(u16(a)));
+                    next + static_cast<std::uint32_t>(static_cast<std::int16_t>(read_u16(a)));
                 switch (op) {
                 case Opcode::JUMP:
                     targets_[to] = depth;
@@ -137,7 +131,8 @@ class FunctionWriter {
     // Writes one instruction; false when the next one is reached only by a jump.
     bool instruction(Opcode op, const std::uint8_t* a, std::uint32_t next, int& depth) {
         const int top = depth - 1;
-        std::uint32_t to = next + static_cast<std::uint32_t>(static_cast<std::int16_t>(u16(a)));
+        std::uint32_t to =
+            next + static_cast<std::uint32_t>(static_cast<std::int16_t>(read_u16(a)));
         if (semantics::is_binary(op)) {
             line(fmt::format("{0} = S::binary(O::{1}, {0}, {2});", v(top - 1), isa::name(op),
                              v(top)));
@@ -150,22 +145,22 @@ class FunctionWriter {
         }
         switch (op) {
         case Opcode::PUSH:
-            line(fmt::format("{} = {};", v(depth), constant(i32(a))));
+            line(fmt::format("{} = {};", v(depth), constant(read_i32(a))));
             break;
         case Opcode::PUSH_SMALL:
             line(fmt::format("{} = {};", v(depth), static_cast<std::int8_t>(a[0])));
             break;
         case Opcode::LOAD:
-            line(fmt::format("{} = a.load({});", v(depth), u16(a)));
+            line(fmt::format("{} = a.load({});", v(depth), read_u16(a)));
             break;
         case Opcode::STORE: {
-            const core::SlotInfo& s = program_.slots[u16(a)];
-            line(fmt::format("a.store_in_range({}, S::clamp({}, {}, {}));", u16(a), v(top),
+            const core::SlotInfo& s = program_.slots[read_u16(a)];
+            line(fmt::format("a.store_in_range({}, S::clamp({}, {}, {}));", read_u16(a), v(top),
                              constant(s.low), constant(s.high)));
             break;
         }
         case Opcode::PARAM:
-            line(fmt::format("{} = a.param({});", v(depth), u16(a)));
+            line(fmt::format("{} = a.param({});", v(depth), read_u16(a)));
             break;
         case Opcode::LOCAL_GET:
             line(fmt::format("{} = a.local({});", v(depth), a[0]));
@@ -174,11 +169,11 @@ class FunctionWriter {
             line(fmt::format("a.local({}) = {};", a[0], v(top)));
             break;
         case Opcode::NFIELD: {
-            const core::SlotInfo& s = program_.slots[u16(a)];
+            const core::SlotInfo& s = program_.slots[read_u16(a)];
             bool gradient = s.kind == core::SlotKind::GradientValue;
             if (!s.broadcast) {
                 // The verifier admits only broadcast slots; keep the VM's path all the same.
-                line(fmt::format("{0} = a.neighbour_field({0}, {1});", v(top), u16(a)));
+                line(fmt::format("{0} = a.neighbour_field({0}, {1});", v(top), read_u16(a)));
                 break;
             }
             line(fmt::format("{0} = a.is_neighbour({0}) ? read_field(a.neighbour({0}).record, {1}, "
@@ -264,7 +259,7 @@ class FunctionWriter {
                     fmt::format("{{ {} a.send({}, {}, f); }}", array, a[0], v(depth - fields - 1)));
             } else {
                 line(fmt::format("{{ {} a.broadcast({}, {}u, f); }}", array, a[0],
-                                 static_cast<std::uint32_t>(i32(a + 1))));
+                                 static_cast<std::uint32_t>(read_i32(a + 1))));
             }
             break;
         }
@@ -289,9 +284,9 @@ class FunctionWriter {
     void query(const std::uint8_t* a, int depth) {
         auto kind = static_cast<isa::QueryKind>(a[0]);
         int level = a[1];
-        auto classes = static_cast<std::uint32_t>(i32(a + 2));
-        std::uint16_t filter = u16(a + 6);
-        std::uint16_t value = u16(a + 8);
+        auto classes = static_cast<std::uint32_t>(read_i32(a + 2));
+        std::uint16_t filter = read_u16(a + 6);
+        std::uint16_t value = read_u16(a + 8);
         bool lower = kind == isa::QueryKind::Min || kind == isa::QueryKind::ArgMin;
         line("{");
         line(fmt::format("    const int32_t saved = a.current({});", level));
@@ -343,7 +338,7 @@ class FunctionWriter {
 } // namespace
 
 std::uint32_t image_checksum(const core::Program& program) {
-    return static_cast<std::uint32_t>(i32(program.image + 16));
+    return static_cast<std::uint32_t>(read_i32(program.image + 16));
 }
 
 std::string emit_cpp(const core::Program& program, const std::string& symbol) {

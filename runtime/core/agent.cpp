@@ -106,9 +106,9 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
 }
 
 void Agent::set_neighbours(const Neighbour* neighbours, int count) {
-    neighbour_count_ = count < CoreLimits::neighbours ? count : CoreLimits::neighbours;
+    Neighbour* table = replace_neighbours(count);
     for (int i = 0; i < neighbour_count_; ++i) {
-        neighbours_[i] = neighbours[i];
+        table[i] = neighbours[i];
     }
 }
 

@@ -91,6 +91,18 @@ struct ProgramLimits {
     static constexpr int broadcast_bytes = DEVO_PROGRAM_BROADCAST_BYTES;
 };
 
+// Little-endian fields of an image, read wherever images are read.
+inline uint16_t read_u16(const uint8_t* p) {
+    return static_cast<uint16_t>(p[0] | p[1] << 8);
+}
+inline uint32_t read_u32(const uint8_t* p) {
+    return static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 |
+           static_cast<uint32_t>(p[2]) << 16 | static_cast<uint32_t>(p[3]) << 24;
+}
+inline int32_t read_i32(const uint8_t* p) {
+    return static_cast<int32_t>(read_u32(p));
+}
+
 inline constexpr uint8_t image_magic[4] = {'D', 'E', 'V', 'O'};
 inline constexpr uint16_t image_version = 1;
 inline constexpr int image_fixed_header = 20;
@@ -229,12 +241,7 @@ struct Program {
 
     uint16_t broadcast_bytes() const { return static_cast<uint16_t>((broadcast_bits + 7) / 8); }
     // The initial value of slot `s`, read from the image.
-    int32_t slot_init(int s) const {
-        const uint8_t* p = image + slot_table + 17 * s + 10;
-        return static_cast<int32_t>(static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 |
-                                    static_cast<uint32_t>(p[2]) << 16 |
-                                    static_cast<uint32_t>(p[3]) << 24);
-    }
+    int32_t slot_init(int s) const { return read_i32(image + slot_table + 17 * s + 10); }
     // The line of the instruction at `pc` in function `f`, 0 if unknown.
     uint32_t line_of(uint16_t f, uint32_t pc) const;
 };

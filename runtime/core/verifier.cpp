@@ -56,17 +56,8 @@ class Reader {
         return true;
     }
     uint8_t u8() { return take(1) ? bytes_[at_ - 1] : 0; }
-    uint16_t u16() {
-        return take(2) ? static_cast<uint16_t>(bytes_[at_ - 2] | bytes_[at_ - 1] << 8) : 0;
-    }
-    uint32_t u32() {
-        if (!take(4)) {
-            return 0;
-        }
-        const uint8_t* p = bytes_ + at_ - 4;
-        return static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 |
-               static_cast<uint32_t>(p[2]) << 16 | static_cast<uint32_t>(p[3]) << 24;
-    }
+    uint16_t u16() { return take(2) ? read_u16(bytes_ + at_ - 2) : 0; }
+    uint32_t u32() { return take(4) ? read_u32(bytes_ + at_ - 4) : 0; }
     int32_t i32() { return static_cast<int32_t>(u32()); }
     bool failed() const { return failed_; }
     uint32_t at() const { return at_; }

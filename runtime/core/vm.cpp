@@ -35,15 +35,6 @@ constexpr OperandSizes make_operand_sizes() {
 }
 constexpr OperandSizes operand_sizes = make_operand_sizes();
 
-inline uint16_t read_u16(const uint8_t* p) {
-    return static_cast<uint16_t>(p[0] | p[1] << 8);
-}
-inline int32_t read_i32(const uint8_t* p) {
-    return static_cast<int32_t>(static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 |
-                                static_cast<uint32_t>(p[2]) << 16 |
-                                static_cast<uint32_t>(p[3]) << 24);
-}
-
 } // namespace
 
 // QUERY operands: kind u8, depth u8, classes u32, filter u16, value u16.
