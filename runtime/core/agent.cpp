@@ -42,7 +42,19 @@ bool memoisable(const Program& p, uint16_t f) {
     }
     return true;
 }
+
 #endif
+
+// k * stretch / 1000, truncated toward zero (k in 0..100000 thousandths). On the robot in 32
+// bits, since 64-bit division is a library routine there; the host's 64-bit product gives the
+// same number (q*k*1000 + r*k over 1000 is q*k + r*k/1000 when r*k has the sign of q).
+int32_t spring_force(int32_t stretch, int32_t k) {
+#ifdef DEVO_TARGET_PSISWARM
+    return stretch / 1000 * k + (stretch % 1000) * k / 1000;
+#else
+    return static_cast<int32_t>(static_cast<int64_t>(stretch) * k / 1000);
+#endif
+}
 
 } // namespace
 
@@ -152,18 +164,27 @@ bool Agent::classify_memoised(int n, bool self_same, int& cursor) {
     const ClassMemo* last = memo_[memo_current_ ^ 1];
     ClassMemo& next = memo_[memo_current_][n];
     Neighbour& neighbour = neighbours_[n];
-    const int bytes = program_->broadcast_bytes();
     while (cursor < memo_count_ && last[cursor].id < neighbour.id) {
         ++cursor;
     }
     bool same = self_same && cursor < memo_count_ && last[cursor].id == neighbour.id;
-    for (int i = 0; same && i < bytes; ++i) {
-        same = last[cursor].record[i] == neighbour.record[i];
+    // The record is copied into this step's memo and compared with last step's, 8 bytes at a
+    // time (records are ProgramLimits::broadcast_bytes long, a multiple of 8; bytes past the
+    // program's broadcast_bytes are masked off).
+    static_assert(ProgramLimits::broadcast_bytes % 8 == 0, "records are whole 8-byte words");
+    const int bytes = program_->broadcast_bytes();
+    for (int i = 0; i < bytes; i += 8) {
+        uint64_t word = detail::load_le64(neighbour.record + i);
+        if (same) {
+            uint64_t diff = word ^ detail::load_le64(last[cursor].record + i);
+            if (bytes - i < 8) {
+                diff &= (uint64_t{1} << (8 * (bytes - i))) - 1;
+            }
+            same = diff == 0;
+        }
+        detail::store_le64(next.record + i, word);
     }
     next.id = neighbour.id;
-    for (int i = 0; i < bytes; ++i) {
-        next.record[i] = neighbour.record[i];
-    }
     if (same) {
         neighbour.neighbour_class = next.neighbour_class = last[cursor].neighbour_class;
     }
@@ -177,13 +198,10 @@ void Agent::sense() {
     bool self_same = false;
     int cursor = 0;
     if (classes_memoisable_) {
-        self_same = memo_valid_ && phase_ == memo_phase_ && links_version_ == memo_links_version_;
-        for (uint16_t s = 0; self_same && s < p.slot_count; ++s) {
-            self_same = memo_slots_[s] == slots_[s];
-        }
-        for (uint16_t s = 0; s < p.slot_count; ++s) {
-            memo_slots_[s] = slots_[s];
-        }
+        const auto slot_bytes = sizeof(int32_t) * p.slot_count;
+        self_same = memo_valid_ && phase_ == memo_phase_ && links_version_ == memo_links_version_ &&
+                    __builtin_memcmp(memo_slots_, slots_, slot_bytes) == 0;
+        __builtin_memcpy(memo_slots_, slots_, slot_bytes);
         memo_phase_ = phase_;
         memo_links_version_ = links_version_;
         memo_current_ ^= 1; // this step's memo is written over the one before last
@@ -272,6 +290,7 @@ void Agent::update_gradient(const GradientInfo& g) {
             }
         }
     } else {
+        const FieldReader reader = slot_reader(*program_, g.value_slot);
         for (int n = 0; n < neighbour_count_; ++n) {
             uint8_t c = neighbours_[n].neighbour_class;
             if (c == no_class || !(g.classes >> c & 1u)) {
@@ -283,7 +302,7 @@ void Agent::update_gradient(const GradientInfo& g) {
                     continue;
                 }
             }
-            offer(read_record(*program_, neighbours_[n].record, g.value_slot));
+            offer(reader.read(neighbours_[n].record));
         }
     }
     if (!any_offer || (value != isa::undefined_value && !supported)) {
@@ -531,21 +550,29 @@ void Agent::compute_motion() {
     int32_t fy = 0;
     int springs = 0;
     constexpr int32_t largest_force = 1 << 23;
+    // Each class's spring, read once per step (stiffness -1: the class has no spring).
+    int32_t stiffness[ProgramLimits::classes];
+    int32_t free_length[ProgramLimits::classes];
+    for (uint8_t c = 0; c < p.class_count; ++c) {
+        stiffness[c] =
+            p.classes[c].spring
+                ? semantics::clamp(spring_value(params_, p.classes[c].stiffness), 0, 100000)
+                : -1;
+        free_length[c] = spring_value(params_, p.classes[c].length);
+    }
     for (int n = 0; n < neighbour_count_; ++n) {
         uint8_t c = neighbours_[n].neighbour_class;
-        if (c == no_class || !p.classes[c].spring) {
+        if (c == no_class || stiffness[c] < 0) {
             continue;
         }
-        int32_t k = semantics::clamp(spring_value(params_, p.classes[c].stiffness), 0, 100000);
-        int32_t length = spring_value(params_, p.classes[c].length);
+        int32_t k = stiffness[c];
+        int32_t length = free_length[c];
         // In 64 bits: a verified image may still carry any 32-bit free length.
         int64_t raw_stretch = static_cast<int64_t>(neighbours_[n].distance) - length;
         int32_t stretch = static_cast<int32_t>(raw_stretch < -largest_force  ? -largest_force
                                                : raw_stretch > largest_force ? largest_force
                                                                              : raw_stretch);
-        // k * stretch / 1000 in 32 bits: k is clamped to 100.0 (100000 thousandths).
-        int32_t force = static_cast<int32_t>(semantics::clamp(
-            stretch / 1000 * k + (stretch % 1000) * k / 1000, -largest_force, largest_force));
+        int32_t force = semantics::clamp(spring_force(stretch, k), -largest_force, largest_force);
         fixed::Vector v = fixed::polar_fast(neighbours_[n].angle, force);
         fx += v.x;
         fy += v.y;
@@ -566,16 +593,11 @@ void Agent::publish() {
     const Program& p = *program_;
 #if DEVO_PUBLISH_CACHE
     // The record is a function of the broadcast slots alone: unchanged slots, unchanged record.
-    bool same = published_valid_;
-    for (uint16_t s = 0; same && s < p.slot_count; ++s) {
-        same = published_[s] == slots_[s];
-    }
-    if (same) {
+    const auto slot_bytes = sizeof(int32_t) * p.slot_count;
+    if (published_valid_ && __builtin_memcmp(published_, slots_, slot_bytes) == 0) {
         return;
     }
-    for (uint16_t s = 0; s < p.slot_count; ++s) {
-        published_[s] = slots_[s];
-    }
+    __builtin_memcpy(published_, slots_, slot_bytes);
     published_valid_ = true;
 #endif
     for (int i = 0; i < p.broadcast_bytes(); ++i) {

@@ -250,9 +250,9 @@ class Agent {
 #if DEVO_CLASS_MEMO
     uint32_t links_version_ = 0; // counts link changes
     struct ClassMemo {
+        alignas(8) uint8_t record[ProgramLimits::broadcast_bytes];
         AgentId id;
         uint8_t neighbour_class;
-        uint8_t record[ProgramLimits::broadcast_bytes];
     };
     bool classes_memoisable_ = false; // every class condition reads only memo-keyed inputs
     bool memo_valid_ = false;
@@ -267,10 +267,14 @@ class Agent {
     MotionCommand motion_{isa::Motion::Springs, 0, 0};
 };
 
+// How slot `slot` is read from broadcast records.
+inline FieldReader slot_reader(const Program& program, uint16_t slot) {
+    const SlotInfo& s = program.slots[slot];
+    return field_reader(s.bit_offset, s.bit_width, s.low, s.kind == SlotKind::GradientValue);
+}
 // Reads slot `slot` from a broadcast record (UNDEFINED for an undefined gradient value).
 inline int32_t read_record(const Program& program, const uint8_t* record, uint16_t slot) {
-    const SlotInfo& s = program.slots[slot];
-    return read_field(record, s.bit_offset, s.bit_width, s.low, s.kind == SlotKind::GradientValue);
+    return slot_reader(program, slot).read(record);
 }
 // Writes `value` into slot `slot` of a broadcast record.
 inline void write_record(const Program& program, uint8_t* record, uint16_t slot, int32_t value) {

@@ -75,9 +75,10 @@ constexpr Vector polar(int32_t angle, int32_t length) {
 
 namespace detail {
 // sin over a quarter turn in 256 steps, Q15, computed at compile time by the CORDIC above:
-// a table lookup per spring instead of 15 iterations, and the same numbers everywhere.
+// a table lookup per spring instead of 15 iterations, and the same numbers everywhere. Entry
+// 257 repeats entry 256, so that interpolating at the quarter turn itself needs no test.
 struct SineTable {
-    int16_t q15[257];
+    int16_t q15[258];
 };
 constexpr SineTable make_sine_table() {
     SineTable table{};
@@ -85,31 +86,45 @@ constexpr SineTable make_sine_table() {
         Vector v = polar(i * (full_turn / 4) / 256, 32767);
         table.q15[i] = static_cast<int16_t>(v.y);
     }
+    table.q15[257] = table.q15[256];
     return table;
 }
 inline constexpr SineTable sine_table = make_sine_table();
 
-// sin(angle) in Q15, linearly interpolated between table entries.
-constexpr int32_t sine_q15(int32_t angle) {
-    int32_t a = angle & (full_turn - 1);
-    int32_t quadrant = a >> 14;
-    int32_t within = a & 0x3FFF;
-    if (quadrant & 1) {
-        within = 0x4000 - within;
-    }
+// sin over the first quarter turn (`within` in 0..0x4000), Q15, linearly interpolated.
+constexpr int32_t quarter_sine_q15(int32_t within) {
     int32_t index = within >> 6;
     int32_t fraction = within & 63;
     int32_t low = sine_table.q15[index];
-    int32_t high = sine_table.q15[index < 256 ? index + 1 : 256];
-    int32_t value = low + ((high - low) * fraction + 32) / 64;
-    return quadrant >= 2 ? -value : value;
+    int32_t high = sine_table.q15[index + 1];
+    return low + ((high - low) * fraction + 32) / 64;
+}
+
+struct SineCosine {
+    int32_t sine;
+    int32_t cosine;
+};
+
+// sin(angle) and cos(angle) = sin(angle + quarter turn) in Q15. Both come from the quarter
+// turn: within a quadrant one reads the table at `within` and the other at its complement.
+constexpr SineCosine sine_cosine_q15(int32_t angle) {
+    int32_t a = angle & (full_turn - 1);
+    int32_t quadrant = a >> 14;
+    int32_t within = a & 0x3FFF;
+    int32_t up = quarter_sine_q15(within);            // rising through the quadrant
+    int32_t down = quarter_sine_q15(0x4000 - within); // falling
+    bool odd = quadrant & 1;
+    int32_t sine = odd ? down : up;
+    int32_t cosine = odd ? up : down;
+    return {quadrant >= 2 ? -sine : sine, quadrant == 1 || quadrant == 2 ? -cosine : cosine};
 }
 } // namespace detail
 
 // The vector of `length` at `angle` by table (|length| < 2^16 keeps it exact in 32 bits).
 constexpr Vector polar_fast(int32_t angle, int32_t length) {
-    int64_t x = static_cast<int64_t>(length) * detail::sine_q15(angle + full_turn / 4);
-    int64_t y = static_cast<int64_t>(length) * detail::sine_q15(angle);
+    detail::SineCosine sc = detail::sine_cosine_q15(angle);
+    int64_t x = static_cast<int64_t>(length) * sc.cosine;
+    int64_t y = static_cast<int64_t>(length) * sc.sine;
     return {static_cast<int32_t>((x + (1 << 14)) >> 15),
             static_cast<int32_t>((y + (1 << 14)) >> 15)};
 }
@@ -132,6 +147,10 @@ constexpr Polar to_polar(int32_t vx, int32_t vy) {
         y = -y;
         angle = half_turn;
     }
+    // Unrolled on the host (constant shifts and angles); the robot keeps the loop for flash.
+#ifndef DEVO_TARGET_PSISWARM
+#pragma GCC unroll 15
+#endif
     for (int i = 0; i < 15; ++i) {
         // Rotate toward y = 0: clockwise while y > 0. Branch-free (the direction is data,
         // and a mispredicted branch per round costs more than the round): with m = 0 the

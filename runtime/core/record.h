@@ -28,26 +28,51 @@ inline bool wide_access(uint16_t bit_offset) {
 }
 } // namespace detail
 
-// A field spans at most 5 bytes (a 32-bit field at a shift of up to 7).
+// A field's layout decoded once, so that a loop over many records (a gradient read from every
+// neighbour) does not decode it again per record. A field spans at most 5 bytes (a 32-bit field
+// at a shift of up to 7).
+struct FieldReader {
+    uint16_t byte; // first byte of the field
+    uint8_t shift; // bit within that byte
+    uint8_t bytes; // bytes the field touches
+    bool wide;     // read with one 8-byte access
+    bool gradient; // raw 0 is UNDEFINED, raw r is r - 1 + low
+    uint32_t mask; // of the field's width
+    int32_t low;
+
+    int32_t read(const uint8_t* record) const {
+        const uint8_t* at = record + byte;
+        uint64_t word = 0;
+        if (wide) {
+            word = detail::load_le64(at);
+        } else {
+            for (int i = 0; i < bytes; ++i) {
+                word |= static_cast<uint64_t>(at[i]) << (8 * i);
+            }
+        }
+        uint32_t raw = static_cast<uint32_t>(word >> shift) & mask;
+        if (gradient) {
+            return raw == 0 ? isa::undefined_value : static_cast<int32_t>(raw - 1) + low;
+        }
+        return static_cast<int32_t>(raw + static_cast<uint32_t>(low));
+    }
+};
+
+inline FieldReader field_reader(uint16_t bit_offset, uint8_t bit_width, int32_t low,
+                                bool gradient) {
+    int shift = bit_offset & 7;
+    return {static_cast<uint16_t>(bit_offset >> 3),
+            static_cast<uint8_t>(shift),
+            static_cast<uint8_t>((shift + bit_width + 7) >> 3),
+            detail::wide_access(bit_offset),
+            gradient,
+            bit_width == 32 ? 0xFFFFFFFFu : (1u << bit_width) - 1,
+            low};
+}
+
 inline int32_t read_field(const uint8_t* record, uint16_t bit_offset, uint8_t bit_width,
                           int32_t low, bool gradient) {
-    int shift = bit_offset & 7;
-    const uint8_t* at = record + (bit_offset >> 3);
-    uint64_t word = 0;
-    if (detail::wide_access(bit_offset)) {
-        word = detail::load_le64(at);
-    } else {
-        int bytes = (shift + bit_width + 7) >> 3;
-        for (int i = 0; i < bytes; ++i) {
-            word |= static_cast<uint64_t>(at[i]) << (8 * i);
-        }
-    }
-    uint64_t mask = bit_width == 32 ? 0xFFFFFFFFull : (1ull << bit_width) - 1;
-    uint32_t raw = static_cast<uint32_t>(word >> shift & mask);
-    if (gradient) {
-        return raw == 0 ? isa::undefined_value : static_cast<int32_t>(raw - 1) + low;
-    }
-    return static_cast<int32_t>(raw + static_cast<uint32_t>(low));
+    return field_reader(bit_offset, bit_width, low, gradient).read(record);
 }
 
 inline void write_field(uint8_t* record, uint16_t bit_offset, uint8_t bit_width, int32_t low,
