@@ -77,6 +77,7 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
     }
     memo_valid_ = false;
     memo_count_ = 0;
+    memo_words_ = (program.broadcast_bytes() + 7) / 8;
 #endif
     random_state_ = (seed ^ (0x9E3779B9u * (static_cast<uint32_t>(id) + 1))) | 1u;
     phase_ = 0;
@@ -124,6 +125,34 @@ void Agent::set_neighbours(const Neighbour* neighbours, int count) {
     }
 }
 
+void Agent::prefetch_step() const {
+    auto lines = [](const void* start, int bytes) {
+        const char* p = static_cast<const char*>(start);
+        for (int offset = 0; offset < bytes; offset += 64) {
+            __builtin_prefetch(p + offset);
+        }
+    };
+    const Program& p = *program_;
+    lines(this, 64);
+    lines(record_, p.broadcast_bytes());
+    lines(slots_, 4 * p.slot_count);
+    lines(params_, 4 * p.param_count);
+    lines(links_, static_cast<int>(sizeof(Link)) * link_count_);
+    lines(neighbours_, static_cast<int>(sizeof(Neighbour)) * neighbour_count_);
+#if DEVO_PUBLISH_CACHE
+    lines(published_, 4 * p.slot_count);
+#endif
+#if DEVO_CLASS_MEMO
+    if (classes_memoisable_) {
+        lines(memo_slots_, 4 * p.slot_count);
+        for (int m = 0; m < 2; ++m) {
+            lines(memo_[m], static_cast<int>(sizeof(ClassMemo)) * CoreLimits::neighbours);
+            lines(memo_records_[m], 8 * memo_words_ * neighbour_count_);
+        }
+    }
+#endif
+}
+
 bool Agent::deliver(const Message& message) {
     if (inbox_count_ == CoreLimits::inbox) {
         ++lost_messages_;
@@ -162,28 +191,29 @@ void Agent::step() {
 // `cursor` walks last step's memo (both tables are sorted by id). True if it was remembered.
 bool Agent::classify_memoised(int n, bool self_same, int& cursor) {
     const ClassMemo* last = memo_[memo_current_ ^ 1];
-    ClassMemo& next = memo_[memo_current_][n];
     Neighbour& neighbour = neighbours_[n];
     while (cursor < memo_count_ && last[cursor].id < neighbour.id) {
         ++cursor;
     }
     bool same = self_same && cursor < memo_count_ && last[cursor].id == neighbour.id;
     // The record is copied into this step's memo and compared with last step's, 8 bytes at a
-    // time (records are ProgramLimits::broadcast_bytes long, a multiple of 8; bytes past the
-    // program's broadcast_bytes are masked off).
+    // time; bytes past the program's broadcast_bytes are masked off.
     static_assert(ProgramLimits::broadcast_bytes % 8 == 0, "records are whole 8-byte words");
     const int bytes = program_->broadcast_bytes();
-    for (int i = 0; i < bytes; i += 8) {
-        uint64_t word = detail::load_le64(neighbour.record + i);
+    const uint64_t* old_words = memo_records_[memo_current_ ^ 1] + cursor * memo_words_;
+    uint64_t* new_words = memo_records_[memo_current_] + n * memo_words_;
+    for (int w = 0; w < memo_words_; ++w) {
+        uint64_t word = detail::load_le64(neighbour.record + 8 * w);
         if (same) {
-            uint64_t diff = word ^ detail::load_le64(last[cursor].record + i);
-            if (bytes - i < 8) {
-                diff &= (uint64_t{1} << (8 * (bytes - i))) - 1;
+            uint64_t diff = word ^ old_words[w];
+            if (bytes - 8 * w < 8) {
+                diff &= (uint64_t{1} << (8 * (bytes - 8 * w))) - 1;
             }
             same = diff == 0;
         }
-        detail::store_le64(next.record + i, word);
+        new_words[w] = word;
     }
+    ClassMemo& next = memo_[memo_current_][n];
     next.id = neighbour.id;
     if (same) {
         neighbour.neighbour_class = next.neighbour_class = last[cursor].neighbour_class;

@@ -148,6 +148,10 @@ class Agent {
     const Message& outbox(int i) const { return outbox_[i]; }
     const MotionCommand& motion() const { return motion_; }
 
+    // Asks the cache for what the next step will touch, for a world that steps thousands of
+    // agents one after another (a hint only: it changes nothing).
+    void prefetch_step() const;
+
     // ---- observation (simulator, tests, traces)
     AgentId id() const { return id_; }
     int32_t slot(int index) const { return slots_[index]; }
@@ -217,54 +221,61 @@ class Agent {
     void queue(const Message& m);
     bool runs_in_phase(uint8_t phase) const { return phase == 0xFF || phase == phase_; }
 
+    // Members in the order a step touches them, hot ones first: with thousands of agents a
+    // step is bound by memory, so what every step reads shares as few cache lines as it can.
     const Program* program_ = nullptr;
     const GenomeCode* code_ = nullptr;
+    int neighbour_count_ = 0;
+    int inbox_count_ = 0;
+    int outbox_count_ = 0;
+    int link_count_ = 0;
+    MotionCommand motion_{isa::Motion::Springs, 0, 0};
     AgentId id_ = no_agent;
-    uint32_t random_state_ = 1;
     uint8_t phase_ = 0;
     bool entered_ = false; // the current phase's `on enter` has run
-    int32_t slots_[ProgramLimits::slots];
-    int32_t params_[ProgramLimits::params];
-    int32_t locals_[ProgramLimits::locals];
-    int32_t current_[ProgramLimits::query_depth];
+    uint32_t random_state_ = 1;
     int32_t sender_ = isa::nobody;
     const Message* handled_ = nullptr;
-
-    Neighbour neighbours_[CoreLimits::neighbours];
-    int neighbour_count_ = 0;
-    Message inbox_[CoreLimits::inbox];
-    int inbox_count_ = 0;
-    Message outbox_[CoreLimits::outbox];
-    int outbox_count_ = 0;
-    uint32_t lost_messages_ = 0;
-    Link links_[CoreLimits::links];
-    int link_count_ = 0;
+    int32_t current_[ProgramLimits::query_depth];
     // Per port: the neighbour asked for a link on P.out, and for how many steps.
     AgentId asked_[ProgramLimits::ports];
     uint8_t asked_age_[ProgramLimits::ports];
-    uint8_t record_[ProgramLimits::broadcast_bytes];
+    uint32_t lost_messages_ = 0;
+#if DEVO_CLASS_MEMO
+    uint32_t links_version_ = 0;      // counts link changes
+    bool classes_memoisable_ = false; // every class condition reads only memo-keyed inputs
+    bool memo_valid_ = false;
+    uint8_t memo_phase_ = 0;
+    int memo_count_ = 0;
+    int memo_current_ = 0;
+    int memo_words_ = 0; // 8-byte words of a remembered record
+    uint32_t memo_links_version_ = 0;
+#endif
+    alignas(8) uint8_t record_[ProgramLimits::broadcast_bytes];
+    int32_t slots_[ProgramLimits::slots];
+    int32_t params_[ProgramLimits::params];
+    Link links_[CoreLimits::links];
 #if DEVO_PUBLISH_CACHE
-    int32_t published_[ProgramLimits::slots]; // slots_ as of the last rebuilt record
     bool published_valid_ = false;
+    int32_t published_[ProgramLimits::slots]; // slots_ as of the last rebuilt record
 #endif
 #if DEVO_CLASS_MEMO
-    uint32_t links_version_ = 0; // counts link changes
+    // Last step's and this step's memo, each sorted by id: neighbour n's id and class, and
+    // its record in words n * memo_words_ .. (n + 1) * memo_words_ - 1 (packed, so that a
+    // small record costs one word, not a whole ProgramLimits::broadcast_bytes).
     struct ClassMemo {
-        alignas(8) uint8_t record[ProgramLimits::broadcast_bytes];
         AgentId id;
         uint8_t neighbour_class;
     };
-    bool classes_memoisable_ = false; // every class condition reads only memo-keyed inputs
-    bool memo_valid_ = false;
-    ClassMemo memo_[2][CoreLimits::neighbours]; // last step's and this step's, sorted by id
-    int memo_count_ = 0;
-    int memo_current_ = 0;
+    ClassMemo memo_[2][CoreLimits::neighbours];
+    uint64_t memo_records_[2][CoreLimits::neighbours * ProgramLimits::broadcast_bytes / 8];
     int32_t memo_slots_[ProgramLimits::slots];
-    uint8_t memo_phase_ = 0;
-    uint32_t memo_links_version_ = 0;
     bool classify_memoised(int n, bool self_same, int& cursor);
 #endif
-    MotionCommand motion_{isa::Motion::Springs, 0, 0};
+    Neighbour neighbours_[CoreLimits::neighbours];
+    int32_t locals_[ProgramLimits::locals];
+    Message inbox_[CoreLimits::inbox];
+    Message outbox_[CoreLimits::outbox];
 };
 
 // How slot `slot` is read from broadcast records.

@@ -222,8 +222,14 @@ bool World::adjacent(int a, int b) const {
 }
 
 void World::run_genomes() {
-    for (auto& agent : agents_) {
-        agent.step();
+    // A few agents ahead, their memory is asked for while this one runs (thousands of agents
+    // do not fit in the cache; the order of the steps is unchanged).
+    constexpr std::size_t ahead = 3;
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+        if (i + ahead < agents_.size()) {
+            agents_[i + ahead].prefetch_step();
+        }
+        agents_[i].step();
     }
 }
 
