@@ -45,6 +45,22 @@ bool memoisable(const Program& p, uint16_t f) {
 
 #endif
 
+#if DEVO_CLASS_MEMO || DEVO_PUBLISH_CACHE
+// The host's caches of slot values (a few dozen bytes: inline loops, not library calls).
+bool same_slots(const int32_t* a, const int32_t* b, int count) {
+    int32_t diff = 0;
+    for (int s = 0; s < count; ++s) {
+        diff |= a[s] ^ b[s];
+    }
+    return diff == 0;
+}
+void copy_slots(int32_t* to, const int32_t* from, int count) {
+    for (int s = 0; s < count; ++s) {
+        to[s] = from[s];
+    }
+}
+#endif
+
 // k * stretch / 1000, truncated toward zero (k in 0..100000 thousandths). On the robot in 32
 // bits, since 64-bit division is a library routine there; the host's 64-bit product gives the
 // same number (q*k*1000 + r*k over 1000 is q*k + r*k/1000 when r*k has the sign of q).
@@ -228,10 +244,9 @@ void Agent::sense() {
     bool self_same = false;
     int cursor = 0;
     if (classes_memoisable_) {
-        const auto slot_bytes = sizeof(int32_t) * p.slot_count;
         self_same = memo_valid_ && phase_ == memo_phase_ && links_version_ == memo_links_version_ &&
-                    __builtin_memcmp(memo_slots_, slots_, slot_bytes) == 0;
-        __builtin_memcpy(memo_slots_, slots_, slot_bytes);
+                    same_slots(memo_slots_, slots_, p.slot_count);
+        copy_slots(memo_slots_, slots_, p.slot_count);
         memo_phase_ = phase_;
         memo_links_version_ = links_version_;
         memo_current_ ^= 1; // this step's memo is written over the one before last
@@ -623,11 +638,10 @@ void Agent::publish() {
     const Program& p = *program_;
 #if DEVO_PUBLISH_CACHE
     // The record is a function of the broadcast slots alone: unchanged slots, unchanged record.
-    const auto slot_bytes = sizeof(int32_t) * p.slot_count;
-    if (published_valid_ && __builtin_memcmp(published_, slots_, slot_bytes) == 0) {
+    if (published_valid_ && same_slots(published_, slots_, p.slot_count)) {
         return;
     }
-    __builtin_memcpy(published_, slots_, slot_bytes);
+    copy_slots(published_, slots_, p.slot_count);
     published_valid_ = true;
 #endif
     for (int i = 0; i < p.broadcast_bytes(); ++i) {

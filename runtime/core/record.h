@@ -28,6 +28,15 @@ inline bool wide_access(uint16_t bit_offset) {
 }
 } // namespace detail
 
+// Copies the first `bytes` bytes of a record, rounded up to whole 8-byte words (both records
+// are ProgramLimits::broadcast_bytes long, a multiple of 8).
+inline void copy_record(uint8_t* to, const uint8_t* from, int bytes) {
+    static_assert(ProgramLimits::broadcast_bytes % 8 == 0, "records are whole 8-byte words");
+    for (int i = 0; i < bytes; i += 8) {
+        detail::store_le64(to + i, detail::load_le64(from + i));
+    }
+}
+
 // A field's layout decoded once, so that a loop over many records (a gradient read from every
 // neighbour) does not decode it again per record. A field spans at most 5 bytes (a 32-bit field
 // at a shift of up to 7).

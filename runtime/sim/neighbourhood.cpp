@@ -38,7 +38,6 @@ void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y
     thread_local std::vector<Kernel::Point_2> points;
     std::vector<std::size_t>& order = state.order;
     thread_local std::vector<Delaunay::Vertex_handle> vertex_of;
-    thread_local std::vector<int> around;
     points.clear();
     for (std::size_t i = 0; i < x.size(); ++i) {
         points.emplace_back(x[i], y[i]);
@@ -71,29 +70,39 @@ void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y
         }
     }
     const double limit = cutoff * cutoff;
-    // Edges in sorted order without sorting them all: vertex by vertex in index order, each
-    // with its higher-numbered Delaunay neighbours within the cutoff, sorted.
+    // Each finite edge once, in the triangulation's own memory order (the spatial insertion
+    // order, so that neighbouring vertices are near in memory), then put in sorted order by
+    // a counting sort on the first end and a small sort of each vertex's run.
+    thread_local std::vector<std::pair<int, int>> found;
+    thread_local std::vector<int> start;
+    found.clear();
+    for (auto e = triangulation.finite_edges_begin(); e != triangulation.finite_edges_end(); ++e) {
+        Delaunay::Vertex_handle a = e->first->vertex(Delaunay::cw(e->second));
+        Delaunay::Vertex_handle b = e->first->vertex(Delaunay::ccw(e->second));
+        if (CGAL::squared_distance(a->point(), b->point()) <= limit) {
+            found.push_back(ordered(a->info(), b->info()));
+        }
+    }
+    start.assign(x.size() + 1, 0);
+    for (const auto& e : found) {
+        ++start[static_cast<std::size_t>(e.first) + 1];
+    }
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        start[i + 1] += start[i];
+    }
+    edges.resize(found.size());
+    for (const auto& e : found) {
+        edges[static_cast<std::size_t>(start[static_cast<std::size_t>(e.first)]++)] = e;
+    }
+    for (auto run = edges.begin(); run != edges.end();) {
+        auto end =
+            std::find_if(run, edges.end(), [&](const auto& e) { return e.first != run->first; });
+        std::sort(run, end);
+        run = end;
+    }
     bool coincident = false;
     for (std::size_t i = 0; i < x.size(); ++i) {
-        Delaunay::Vertex_handle v = vertex_of[i];
-        if (v == Delaunay::Vertex_handle()) {
-            coincident = true; // not a vertex of its own: joined below
-            continue;
-        }
-        around.clear();
-        Delaunay::Vertex_circulator c = triangulation.incident_vertices(v), done = c;
-        if (c != nullptr) {
-            do {
-                if (!triangulation.is_infinite(c) && c->info() > static_cast<int>(i) &&
-                    CGAL::squared_distance(v->point(), c->point()) <= limit) {
-                    around.push_back(c->info());
-                }
-            } while (++c != done);
-        }
-        std::sort(around.begin(), around.end());
-        for (int j : around) {
-            edges.emplace_back(static_cast<int>(i), j);
-        }
+        coincident = coincident || vertex_of[i] == Delaunay::Vertex_handle();
     }
     // A point that coincides with another is not a vertex of its own: join it to that one.
     if (coincident) {

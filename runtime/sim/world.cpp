@@ -110,6 +110,7 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
             ((config_.seed * 2654435761u) ^ (static_cast<std::uint32_t>(i) * 40503u)) | 1u);
         agents_[i].start(program, code, static_cast<core::AgentId>(i), agents[i].role, config_.seed,
                          config_.params.data());
+        commands_.push_back(agents_[i].motion());
     }
     refresh_neighbourhood();
 }
@@ -156,15 +157,7 @@ void World::refresh_neighbourhood() {
 // Each agent's neighbour table (nearest first when over capacity, then by id) with the
 // records published last step, and the messages sent last step to agents now in contact.
 void World::sense() {
-    mail_.clear();
-    for (const auto& agent : agents_) {
-        for (int m = 0; m < agent.outbox_size(); ++m) {
-            mail_.push_back(agent.outbox(m));
-        }
-    }
-    std::stable_sort(
-        mail_.begin(), mail_.end(),
-        [](const core::Message& a, const core::Message& b) { return a.from < b.from; });
+    // mail_ holds last step's outboxes, gathered in agent order as the agents ran.
     // The geometry of each edge once: its length, and its direction from the first end (the
     // second end sees the first half a turn the other way).
     for (std::size_t e = 0; e < edges_.size(); ++e) {
@@ -192,8 +185,8 @@ void World::sense() {
             n.angle = fixed::wrap_angle(edge_angle_[e] +
                                         (adjacent.reversed ? fixed::half_turn : 0) - heading);
             n.distance = edge_distance_[e];
-            std::copy_n(agents_[static_cast<std::size_t>(adjacent.agent)].record(), record_bytes,
-                        n.record);
+            core::copy_record(n.record, agents_[static_cast<std::size_t>(adjacent.agent)].record(),
+                              record_bytes);
         }
         if (over) {
             std::stable_sort(table_.begin(), table_.end(),
@@ -225,11 +218,19 @@ void World::run_genomes() {
     // A few agents ahead, their memory is asked for while this one runs (thousands of agents
     // do not fit in the cache; the order of the steps is unchanged).
     constexpr std::size_t ahead = 3;
+    mail_.clear();
     for (std::size_t i = 0; i < agents_.size(); ++i) {
         if (i + ahead < agents_.size()) {
             agents_[i + ahead].prefetch_step();
         }
-        agents_[i].step();
+        core::Agent& agent = agents_[i];
+        agent.step();
+        // What the world needs of the step, taken while the agent is in the cache: its motion
+        // command, and its outbox (in agent order, so the mail is sorted by sender).
+        commands_[i] = agent.motion();
+        for (int m = 0; m < agent.outbox_size(); ++m) {
+            mail_.push_back(agent.outbox(m));
+        }
     }
 }
 
@@ -257,7 +258,7 @@ bool World::obstacle_at(int i, double hx, double hy) const {
 // Turns toward the commanded direction, then drives, within the robot's limits for one step.
 void World::move(int i) {
     const auto idx = static_cast<std::size_t>(i);
-    const core::MotionCommand& command = agents_[idx].motion();
+    const core::MotionCommand& command = commands_[idx];
     const RobotModel& r = config_.robot;
     double max_turn = r.turn_rate * r.step_seconds;
     double max_drive = r.speed * r.step_seconds;

@@ -92,8 +92,9 @@ class World {
     // Per edge, this step: direction from its first end (bau, world frame) and length.
     std::vector<std::int32_t> edge_angle_;
     std::vector<std::int32_t> edge_distance_;
-    std::vector<core::Message> mail_;
-    std::vector<core::Neighbour> table_; // scratch
+    std::vector<core::Message> mail_;           // last step's outboxes, by sender
+    std::vector<core::MotionCommand> commands_; // last step's motion commands, by agent
+    std::vector<core::Neighbour> table_;        // scratch
     std::uint64_t steps_ = 0;
     bool profiling_ = false;
     std::array<std::uint64_t, static_cast<int>(Stage::Count)> stage_ns_{};
