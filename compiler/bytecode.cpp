@@ -253,9 +253,7 @@ std::vector<std::uint8_t> encode_image(const ir::Module& m) {
         }
     }
     w.put_u32(8, static_cast<std::uint32_t>(w.bytes.size()));
-    w.put_u32(16,
-              core::fnv1a(w.bytes.data() + core::image_fixed_header,
-                          static_cast<std::uint32_t>(w.bytes.size() - core::image_fixed_header)));
+    w.put_u32(16, core::image_checksum(w.bytes.data(), static_cast<std::uint32_t>(w.bytes.size())));
     return std::move(w.bytes);
 }
 

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <map>
+
 namespace devo::ir {
 
 namespace {
@@ -132,6 +134,104 @@ std::string dump(const Module& m) {
         }
     }
     return out;
+}
+
+namespace {
+
+using isa::Opcode;
+
+bool is_jump(Opcode op) {
+    return op == Opcode::JUMP || op == Opcode::JUMP_IF_FALSE || op == Opcode::JUMP_IF_TRUE ||
+           op == Opcode::KEEP_IF_FALSE || op == Opcode::KEEP_IF_TRUE;
+}
+
+// What a jump's arrival at `target` amounts to. `zero`: the value on top of the stack when it
+// arrives (known for KEEP_IF_*: it jumped on it); none for JUMP and JUMP_IF_*, which leave
+// nothing known.
+enum class Known { Nothing, Zero, NonZero };
+
+} // namespace
+
+void thread_jumps(Function& f) {
+    // NOT before a conditional jump (no label between) is the opposite jump.
+    for (std::size_t i = 0; i + 1 < f.code.size(); ++i) {
+        Instr& next = f.code[i + 1];
+        if (f.code[i].op == Opcode::NOT &&
+            (next.op == Opcode::JUMP_IF_FALSE || next.op == Opcode::JUMP_IF_TRUE)) {
+            next.op =
+                next.op == Opcode::JUMP_IF_FALSE ? Opcode::JUMP_IF_TRUE : Opcode::JUMP_IF_FALSE;
+            f.code[i].op = Opcode::Count; // marked, removed below
+            f.code[i].a = -1;
+        }
+    }
+    std::erase_if(f.code, [](const Instr& instr) { return instr.is_label() && instr.a < 0; });
+    // Every jump is forward and each rewrite moves one strictly further on (or removes it), so
+    // rounds end when chains are followed to their ends; the bound is only a guard.
+    for (int round = 0; round < 64; ++round) {
+        std::vector<std::size_t> at(static_cast<std::size_t>(f.labels), 0);
+        for (std::size_t i = 0; i < f.code.size(); ++i) {
+            if (f.code[i].is_label()) {
+                at[static_cast<std::size_t>(f.code[i].a)] = i;
+            }
+        }
+        auto landing = [&](int label) {
+            std::size_t i = at[static_cast<std::size_t>(label)];
+            while (i < f.code.size() && f.code[i].is_label()) {
+                ++i;
+            }
+            return i;
+        };
+        std::map<std::size_t, int> after; // a jump's index -> the label to add just after it
+        bool changed = false;
+        for (std::size_t i = 0; i < f.code.size(); ++i) {
+            Instr& jump = f.code[i];
+            if (jump.is_label() || !is_jump(jump.op)) {
+                continue;
+            }
+            std::size_t t = landing(jump.a);
+            if (t >= f.code.size()) {
+                continue;
+            }
+            const Instr& target = f.code[t];
+            Known known = jump.op == Opcode::KEEP_IF_FALSE  ? Known::Zero
+                          : jump.op == Opcode::KEEP_IF_TRUE ? Known::NonZero
+                                                            : Known::Nothing;
+            if (jump.op == Opcode::JUMP &&
+                (target.op == Opcode::RETURN || target.op == Opcode::RETURN_VALUE)) {
+                jump.op = target.op; // a jump to a return is that return
+                jump.a = 0;
+                changed = true;
+            } else if (target.op == Opcode::JUMP) {
+                jump.a = target.a; // the stack is as it arrived: on to where that one goes
+                changed = true;
+            } else if (known != Known::Nothing && is_jump(target.op)) {
+                bool keeps =
+                    target.op == Opcode::KEEP_IF_FALSE || target.op == Opcode::KEEP_IF_TRUE;
+                bool on_zero =
+                    target.op == Opcode::KEEP_IF_FALSE || target.op == Opcode::JUMP_IF_FALSE;
+                // The first jump kept its value; where the second pops it, the first pops it.
+                Opcode pops = known == Known::Zero ? Opcode::JUMP_IF_FALSE : Opcode::JUMP_IF_TRUE;
+                if ((known == Known::Zero) == on_zero) { // the second jump is taken
+                    jump.op = keeps ? jump.op : pops;
+                    jump.a = target.a;
+                } else { // it falls through, popping: jump, popping, to just after it
+                    auto [label, added] = after.try_emplace(t, f.labels);
+                    f.labels += added ? 1 : 0;
+                    jump.op = pops;
+                    jump.a = label->second;
+                }
+                changed = true;
+            }
+        }
+        for (auto it = after.rbegin(); it != after.rend(); ++it) {
+            Instr label{Opcode::Count, it->second};
+            label.line = f.code[it->first].line;
+            f.code.insert(f.code.begin() + static_cast<std::ptrdiff_t>(it->first + 1), label);
+        }
+        if (!changed) {
+            return;
+        }
+    }
 }
 
 } // namespace devo::ir

@@ -150,4 +150,11 @@ struct Module {
 // The IR as text, for `devo build --emit=ir`.
 std::string dump(const Module& module);
 
+// Jump threading, in place: a jump whose target is another jump (or, for JUMP, a return) goes
+// straight to where that one leads, when the value on the stack decides the second jump the
+// same way every time it arrives from the first (KEEP_IF_FALSE keeps a zero, so a
+// JUMP_IF_FALSE there always jumps); and NOT before a conditional jump becomes the opposite
+// jump. The stack depth at every label is unchanged.
+void thread_jumps(Function& function);
+
 } // namespace devo::ir

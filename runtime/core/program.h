@@ -1,8 +1,8 @@
 // A genome image, loaded and verified: the tables the agent core reads, in fixed-capacity
 // arrays, and the code, which stays in the image's bytes. Freestanding.
 //
-// Image format (little-endian; version 1):
-//   header   "DEVO" u16 version u16 0 u32 image_bytes u32 source_hash u32 body_checksum
+// Image format (little-endian; version 2):
+//   header   "DEVO" u16 version u16 0 u32 image_bytes u32 source_hash u32 checksum
 //            u8 name_length, name bytes
 //   params   u8 n   { u8 kind, i32 value, i32 low, i32 high }
 //   slots    u8 n   { u8 kind, u8 broadcast, i32 low, i32 high, i32 init, u16 bit_offset,
@@ -21,7 +21,7 @@
 //   functions u16 n { u32 code_offset, u32 code_bytes, u8 kind (0 body, 1 value) }
 //   u32 code_bytes, code
 //   u32 line_bytes, per function: u16 entries { u16 pc, u16 line }
-// body_checksum is FNV-1a over every byte after the header's fixed 20 bytes.
+// checksum is FNV-1a over every byte of the image but its own four (image_checksum).
 #pragma once
 
 #include "runtime/core/isa.h"
@@ -31,7 +31,6 @@
 
 namespace devo::core {
 
-// Capacities of one loaded program; an image that needs more is refused by the verifier.
 // Capacities of one loaded program; an image that needs more is refused by the verifier.
 // A target sets its own with -D (the robot's are far smaller than the host's).
 #ifndef DEVO_PROGRAM_PARAMS
@@ -104,7 +103,7 @@ inline int32_t read_i32(const uint8_t* p) {
 }
 
 inline constexpr uint8_t image_magic[4] = {'D', 'E', 'V', 'O'};
-inline constexpr uint16_t image_version = 1;
+inline constexpr uint16_t image_version = 2; // 2: the checksum covers the header too
 inline constexpr int image_fixed_header = 20;
 
 enum class SlotKind : uint8_t { State, Relay, GradientValue, SourceFlag, PortEnd };
@@ -253,5 +252,9 @@ VerifyError load_program(const uint8_t* bytes, uint32_t size, Program& program);
 
 // FNV-1a, the image's checksum and the genome's source hash.
 uint32_t fnv1a(const uint8_t* bytes, uint32_t size, uint32_t hash = 2166136261u);
+// The checksum an image's header carries (offset 16): FNV-1a of every byte of the image but
+// the checksum itself, so that a flipped bit in the version, size or source hash is caught
+// as surely as one in the body. `size` is at least image_fixed_header.
+uint32_t image_checksum(const uint8_t* image, uint32_t size);
 
 } // namespace devo::core

@@ -23,6 +23,11 @@ uint32_t fnv1a(const uint8_t* bytes, uint32_t size, uint32_t hash) {
     return hash;
 }
 
+uint32_t image_checksum(const uint8_t* image, uint32_t size) {
+    uint32_t hash = fnv1a(image, 16);
+    return fnv1a(image + image_fixed_header, size - image_fixed_header, hash);
+}
+
 uint32_t Program::line_of(uint16_t f, uint32_t pc) const {
     if (f >= function_count) {
         return 0;
@@ -107,7 +112,7 @@ bool Verifier::header() {
         }
     }
     uint16_t version = r.u16();
-    r.u16();
+    uint16_t reserved = r.u16();
     uint32_t declared = r.u32();
     p.source_hash = r.u32();
     uint32_t checksum = r.u32();
@@ -120,8 +125,11 @@ bool Verifier::header() {
     if (declared != size) {
         return DEVO_FAIL("image size does not match its header");
     }
-    if (fnv1a(bytes + image_fixed_header, size - image_fixed_header) != checksum) {
+    if (image_checksum(bytes, size) != checksum) {
         return DEVO_FAIL("image checksum mismatch (corrupted in transit?)");
+    }
+    if (reserved != 0) {
+        return DEVO_FAIL("reserved header bytes are not zero");
     }
     p.name_length = r.u8();
     p.name = r.here();

@@ -60,9 +60,7 @@ void fix_up(std::vector<std::uint8_t>& v) {
     }
     auto size = static_cast<std::uint32_t>(v.size());
     put_u32(v, 8, size);
-    put_u32(v, 16,
-            core::fnv1a(v.data() + core::image_fixed_header,
-                        size - static_cast<std::uint32_t>(core::image_fixed_header)));
+    put_u32(v, 16, core::image_checksum(v.data(), size));
 }
 
 VerifyError load(const std::vector<std::uint8_t>& v, Program& program) {
@@ -560,19 +558,11 @@ struct Tally {
     int disassembled = 0;
 };
 
-// Whether `v` is a shipped image but for the bytes nothing checks (the reserved u16 at 6 and
-// the source hash at 12): such a variant may be accepted without any fix-up.
-bool same_but_unchecked(const std::vector<std::uint8_t>& v) {
+// Whether `v` is byte for byte a shipped image: the checksum covers every other byte, so only
+// such a variant may be accepted without a fix-up.
+bool is_shipped_image(const std::vector<std::uint8_t>& v) {
     for (const Shipped& s : shipped()) {
-        if (s.image.size() != v.size()) {
-            continue;
-        }
-        bool same = true;
-        for (std::size_t i = 0; i < v.size() && same; ++i) {
-            bool unchecked = i == 6 || i == 7 || (i >= 12 && i < 16);
-            same = unchecked || v[i] == s.image[i];
-        }
-        if (same) {
+        if (s.image == v) {
             return true;
         }
     }
@@ -586,7 +576,7 @@ void try_variant(std::vector<std::uint8_t> v, const std::string& what, Tally& ta
     auto program = std::make_unique<Program>();
     VerifyError raw = load(v, *program);
     if (raw.ok()) {
-        if (!same_but_unchecked(v)) {
+        if (!is_shipped_image(v)) {
             findings.add("accepted without a size/checksum fix-up", what);
         }
     } else {
@@ -1315,8 +1305,15 @@ TEST(ImageVerifier, RefusesBadHeaders) {
     v[0] = 'X';
     EXPECT_EQ(refusal(v, false).reason, "not a devo image (bad magic)");
     v = g.image;
-    put_u16(v, 4, 2);
+    put_u16(v, 4, 1);
     EXPECT_EQ(refusal(v, false).reason, "unsupported image format version");
+    v = g.image;
+    put_u16(v, 6, 1);
+    fix_up(v);
+    EXPECT_EQ(refusal(v, false).reason, "reserved header bytes are not zero");
+    v = g.image;
+    v[12] ^= 1; // the source hash is under the checksum too
+    EXPECT_EQ(refusal(v, false).reason, "image checksum mismatch (corrupted in transit?)");
     v = g.image;
     put_u32(v, 8, static_cast<std::uint32_t>(v.size() + 1));
     EXPECT_EQ(refusal(v, false).reason, "image size does not match its header");

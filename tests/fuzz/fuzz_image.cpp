@@ -12,7 +12,7 @@
 // (the fuzz preset's UBSan only reports and goes on unless halt_on_error is set).
 //
 // The checksum fix-up: an image carries its size (header offset 8) and an FNV-1a checksum of
-// every byte after the 20-byte fixed header (offset 16). Almost every mutation libFuzzer makes
+// every byte but the checksum itself (offset 16). Almost every mutation libFuzzer makes
 // would be refused at that check, and the fuzzer would never get past it to the tables and the
 // code. So, for inputs of at least 20 bytes, the target rewrites both fields to match the input
 // before loading: the mutations then reach every other check. The size and checksum checks
@@ -213,8 +213,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     auto bytes = static_cast<std::uint32_t>(size);
     if (size >= static_cast<std::size_t>(image_fixed_header)) {
         put_u32(image.data() + 8, bytes);
-        put_u32(image.data() + 16, fnv1a(image.data() + image_fixed_header,
-                                         bytes - static_cast<std::uint32_t>(image_fixed_header)));
+        put_u32(image.data() + 16, image_checksum(image.data(), bytes));
     }
     auto program = std::make_unique<Program>();
     VerifyError error = load_program(image.data(), bytes, *program);

@@ -1,105 +1,105 @@
-; image of genome body_limbs: 4855 bytes, source hash 1da1a942
-; 11 params, 34 slots (149 broadcast bits), 0 ports, 6 classes, 12 gradients, 4 relays, 1 messages, 65 functions, 2400 code bytes
+; image of genome body_limbs: 4840 bytes, source hash 1da1a942
+; 11 params, 34 slots (149 broadcast bits), 0 ports, 6 classes, 12 gradients, 4 relays, 1 messages, 65 functions, 2385 code bytes
 
 f0: ; value function, stack 2, queries nested 0
   0000  LOAD 2                                          ; body_limbs:64
   0003  PUSH_SMALL 0                                    ; body_limbs:64
   0005  NE                                              ; body_limbs:64
-  0006  KEEP_IF_FALSE +9 -> 0018                        ; body_limbs:64
+  0006  KEEP_IF_FALSE +249 -> 0258                      ; body_limbs:64
   0009  LOAD 2                                          ; body_limbs:64
   0012  CURRENT 0                                       ; body_limbs:64
   0014  NFIELD 2                                        ; body_limbs:64
   0017  EQ                                              ; body_limbs:64
-  0018  KEEP_IF_FALSE +11 -> 0032                       ; body_limbs:64
+  0018  KEEP_IF_FALSE +237 -> 0258                      ; body_limbs:64
   0021  LOAD 3                                          ; body_limbs:64
-  0024  KEEP_IF_TRUE +5 -> 0032                         ; body_limbs:64
+  0024  JUMP_IF_TRUE +8 -> 0035                         ; body_limbs:64
   0027  CURRENT 0                                       ; body_limbs:64
   0029  NFIELD 3                                        ; body_limbs:64
-  0032  KEEP_IF_FALSE +96 -> 0131                       ; body_limbs:64
+  0032  KEEP_IF_FALSE +223 -> 0258                      ; body_limbs:64
   0035  LOAD 3                                          ; body_limbs:64
-  0038  KEEP_IF_TRUE +66 -> 0107                        ; body_limbs:64
+  0038  JUMP_IF_TRUE +93 -> 0134                        ; body_limbs:64
   0041  LOAD 0                                          ; body_limbs:64
   0044  PUSH_SMALL 0                                    ; body_limbs:64
   0046  EQ                                              ; body_limbs:64
-  0047  KEEP_IF_FALSE +57 -> 0107                       ; body_limbs:64
+  0047  JUMP_IF_FALSE +60 -> 0110                       ; body_limbs:64
   0050  LOAD 2                                          ; body_limbs:64
   0053  PUSH_SMALL 1                                    ; body_limbs:64
   0055  EQ                                              ; body_limbs:64
-  0056  KEEP_IF_FALSE +3 -> 0062                        ; body_limbs:64
+  0056  JUMP_IF_FALSE +6 -> 0065                        ; body_limbs:64
   0059  LOAD 11                                         ; body_limbs:64
-  0062  KEEP_IF_TRUE +12 -> 0077                        ; body_limbs:64
+  0062  JUMP_IF_TRUE +69 -> 0134                        ; body_limbs:64
   0065  LOAD 2                                          ; body_limbs:64
   0068  PUSH_SMALL 2                                    ; body_limbs:64
   0070  EQ                                              ; body_limbs:64
-  0071  KEEP_IF_FALSE +3 -> 0077                        ; body_limbs:64
+  0071  JUMP_IF_FALSE +6 -> 0080                        ; body_limbs:64
   0074  LOAD 13                                         ; body_limbs:64
-  0077  KEEP_IF_TRUE +12 -> 0092                        ; body_limbs:64
+  0077  JUMP_IF_TRUE +54 -> 0134                        ; body_limbs:64
   0080  LOAD 2                                          ; body_limbs:64
   0083  PUSH_SMALL 3                                    ; body_limbs:64
   0085  EQ                                              ; body_limbs:64
-  0086  KEEP_IF_FALSE +3 -> 0092                        ; body_limbs:64
+  0086  JUMP_IF_FALSE +6 -> 0095                        ; body_limbs:64
   0089  LOAD 15                                         ; body_limbs:64
-  0092  KEEP_IF_TRUE +12 -> 0107                        ; body_limbs:64
+  0092  JUMP_IF_TRUE +39 -> 0134                        ; body_limbs:64
   0095  LOAD 2                                          ; body_limbs:64
   0098  PUSH_SMALL 4                                    ; body_limbs:64
   0100  EQ                                              ; body_limbs:64
-  0101  KEEP_IF_FALSE +3 -> 0107                        ; body_limbs:64
+  0101  JUMP_IF_FALSE +6 -> 0110                        ; body_limbs:64
   0104  LOAD 17                                         ; body_limbs:64
-  0107  KEEP_IF_TRUE +21 -> 0131                        ; body_limbs:64
+  0107  JUMP_IF_TRUE +24 -> 0134                        ; body_limbs:64
   0110  LOAD 19                                         ; body_limbs:64
-  0113  KEEP_IF_TRUE +3 -> 0119                         ; body_limbs:64
+  0113  JUMP_IF_TRUE +18 -> 0134                        ; body_limbs:64
   0116  LOAD 23                                         ; body_limbs:64
-  0119  KEEP_IF_TRUE +3 -> 0125                         ; body_limbs:64
+  0119  JUMP_IF_TRUE +12 -> 0134                        ; body_limbs:64
   0122  LOAD 27                                         ; body_limbs:64
-  0125  KEEP_IF_TRUE +3 -> 0131                         ; body_limbs:64
+  0125  JUMP_IF_TRUE +6 -> 0134                         ; body_limbs:64
   0128  LOAD 31                                         ; body_limbs:64
   0131  KEEP_IF_FALSE +124 -> 0258                      ; body_limbs:64
   0134  CURRENT 0                                       ; body_limbs:64
   0136  NFIELD 3                                        ; body_limbs:64
-  0139  KEEP_IF_TRUE +84 -> 0226                        ; body_limbs:64
+  0139  KEEP_IF_TRUE +116 -> 0258                       ; body_limbs:64
   0142  CURRENT 0                                       ; body_limbs:64
   0144  NFIELD 0                                        ; body_limbs:64
   0147  PUSH_SMALL 0                                    ; body_limbs:64
   0149  EQ                                              ; body_limbs:64
-  0150  KEEP_IF_FALSE +73 -> 0226                       ; body_limbs:64
+  0150  JUMP_IF_FALSE +76 -> 0229                       ; body_limbs:64
   0153  CURRENT 0                                       ; body_limbs:64
   0155  NFIELD 2                                        ; body_limbs:64
   0158  PUSH_SMALL 1                                    ; body_limbs:64
   0160  EQ                                              ; body_limbs:64
-  0161  KEEP_IF_FALSE +5 -> 0169                        ; body_limbs:64
+  0161  JUMP_IF_FALSE +8 -> 0172                        ; body_limbs:64
   0164  CURRENT 0                                       ; body_limbs:64
   0166  NFIELD 11                                       ; body_limbs:64
-  0169  KEEP_IF_TRUE +16 -> 0188                        ; body_limbs:64
+  0169  KEEP_IF_TRUE +86 -> 0258                        ; body_limbs:64
   0172  CURRENT 0                                       ; body_limbs:64
   0174  NFIELD 2                                        ; body_limbs:64
   0177  PUSH_SMALL 2                                    ; body_limbs:64
   0179  EQ                                              ; body_limbs:64
-  0180  KEEP_IF_FALSE +5 -> 0188                        ; body_limbs:64
+  0180  JUMP_IF_FALSE +8 -> 0191                        ; body_limbs:64
   0183  CURRENT 0                                       ; body_limbs:64
   0185  NFIELD 13                                       ; body_limbs:64
-  0188  KEEP_IF_TRUE +16 -> 0207                        ; body_limbs:64
+  0188  KEEP_IF_TRUE +67 -> 0258                        ; body_limbs:64
   0191  CURRENT 0                                       ; body_limbs:64
   0193  NFIELD 2                                        ; body_limbs:64
   0196  PUSH_SMALL 3                                    ; body_limbs:64
   0198  EQ                                              ; body_limbs:64
-  0199  KEEP_IF_FALSE +5 -> 0207                        ; body_limbs:64
+  0199  JUMP_IF_FALSE +8 -> 0210                        ; body_limbs:64
   0202  CURRENT 0                                       ; body_limbs:64
   0204  NFIELD 15                                       ; body_limbs:64
-  0207  KEEP_IF_TRUE +16 -> 0226                        ; body_limbs:64
+  0207  KEEP_IF_TRUE +48 -> 0258                        ; body_limbs:64
   0210  CURRENT 0                                       ; body_limbs:64
   0212  NFIELD 2                                        ; body_limbs:64
   0215  PUSH_SMALL 4                                    ; body_limbs:64
   0217  EQ                                              ; body_limbs:64
-  0218  KEEP_IF_FALSE +5 -> 0226                        ; body_limbs:64
+  0218  JUMP_IF_FALSE +8 -> 0229                        ; body_limbs:64
   0221  CURRENT 0                                       ; body_limbs:64
   0223  NFIELD 17                                       ; body_limbs:64
   0226  KEEP_IF_TRUE +29 -> 0258                        ; body_limbs:64
   0229  CURRENT 0                                       ; body_limbs:64
   0231  NFIELD 19                                       ; body_limbs:64
-  0234  KEEP_IF_TRUE +5 -> 0242                         ; body_limbs:64
+  0234  KEEP_IF_TRUE +21 -> 0258                        ; body_limbs:64
   0237  CURRENT 0                                       ; body_limbs:64
   0239  NFIELD 23                                       ; body_limbs:64
-  0242  KEEP_IF_TRUE +5 -> 0250                         ; body_limbs:64
+  0242  KEEP_IF_TRUE +13 -> 0258                        ; body_limbs:64
   0245  CURRENT 0                                       ; body_limbs:64
   0247  NFIELD 27                                       ; body_limbs:64
   0250  KEEP_IF_TRUE +5 -> 0258                         ; body_limbs:64
@@ -109,34 +109,34 @@ f0: ; value function, stack 2, queries nested 0
 
 f1: ; value function, stack 2, queries nested 0
   0000  LOAD 19                                         ; body_limbs:69
-  0003  KEEP_IF_TRUE +3 -> 0009                         ; body_limbs:69
+  0003  JUMP_IF_TRUE +18 -> 0024                        ; body_limbs:69
   0006  LOAD 23                                         ; body_limbs:69
-  0009  KEEP_IF_TRUE +3 -> 0015                         ; body_limbs:69
+  0009  JUMP_IF_TRUE +12 -> 0024                        ; body_limbs:69
   0012  LOAD 27                                         ; body_limbs:69
-  0015  KEEP_IF_TRUE +3 -> 0021                         ; body_limbs:69
+  0015  JUMP_IF_TRUE +6 -> 0024                         ; body_limbs:69
   0018  LOAD 31                                         ; body_limbs:69
-  0021  KEEP_IF_FALSE +8 -> 0032                        ; body_limbs:69
+  0021  JUMP_IF_FALSE +20 -> 0044                       ; body_limbs:69
   0024  CURRENT 0                                       ; body_limbs:69
   0026  NFIELD 0                                        ; body_limbs:69
   0029  PUSH_SMALL 1                                    ; body_limbs:69
   0031  EQ                                              ; body_limbs:69
-  0032  KEEP_IF_FALSE +6 -> 0041                        ; body_limbs:69
+  0032  JUMP_IF_FALSE +9 -> 0044                        ; body_limbs:69
   0035  CURRENT 0                                       ; body_limbs:69
   0037  NFIELD 3                                        ; body_limbs:69
   0040  NOT                                             ; body_limbs:69
   0041  KEEP_IF_TRUE +45 -> 0089                        ; body_limbs:69
   0044  CURRENT 0                                       ; body_limbs:69
   0046  NFIELD 19                                       ; body_limbs:69
-  0049  KEEP_IF_TRUE +5 -> 0057                         ; body_limbs:69
+  0049  JUMP_IF_TRUE +24 -> 0076                        ; body_limbs:69
   0052  CURRENT 0                                       ; body_limbs:69
   0054  NFIELD 23                                       ; body_limbs:69
-  0057  KEEP_IF_TRUE +5 -> 0065                         ; body_limbs:69
+  0057  JUMP_IF_TRUE +16 -> 0076                        ; body_limbs:69
   0060  CURRENT 0                                       ; body_limbs:69
   0062  NFIELD 27                                       ; body_limbs:69
-  0065  KEEP_IF_TRUE +5 -> 0073                         ; body_limbs:69
+  0065  JUMP_IF_TRUE +8 -> 0076                         ; body_limbs:69
   0068  CURRENT 0                                       ; body_limbs:69
   0070  NFIELD 31                                       ; body_limbs:69
-  0073  KEEP_IF_FALSE +6 -> 0082                        ; body_limbs:69
+  0073  KEEP_IF_FALSE +13 -> 0089                       ; body_limbs:69
   0076  LOAD 0                                          ; body_limbs:69
   0079  PUSH_SMALL 1                                    ; body_limbs:69
   0081  EQ                                              ; body_limbs:69
@@ -149,7 +149,7 @@ f2: ; value function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:73
   0003  PUSH_SMALL 1                                    ; body_limbs:73
   0005  EQ                                              ; body_limbs:73
-  0006  KEEP_IF_FALSE +5 -> 0014                        ; body_limbs:73
+  0006  JUMP_IF_FALSE +8 -> 0017                        ; body_limbs:73
   0009  CURRENT 0                                       ; body_limbs:73
   0011  NFIELD 4                                        ; body_limbs:73
   0014  KEEP_IF_TRUE +14 -> 0031                        ; body_limbs:73
@@ -338,7 +338,7 @@ f24: ; value function, stack 2, queries nested 0
   0002  NFIELD 12                                       ; body_limbs:128
   0005  LOAD 12                                         ; body_limbs:128
   0008  HGT                                             ; body_limbs:128
-  0009  KEEP_IF_FALSE +16 -> 0028                       ; body_limbs:128
+  0009  KEEP_IF_FALSE +49 -> 0061                       ; body_limbs:128
   0012  CURRENT 0                                       ; body_limbs:128
   0014  NFIELD 14                                       ; body_limbs:128
   0017  CURRENT 0                                       ; body_limbs:128
@@ -350,10 +350,10 @@ f24: ; value function, stack 2, queries nested 0
   0028  KEEP_IF_FALSE +30 -> 0061                       ; body_limbs:128
   0031  CURRENT 0                                       ; body_limbs:128
   0033  NFIELD 11                                       ; body_limbs:128
-  0036  KEEP_IF_TRUE +5 -> 0044                         ; body_limbs:128
+  0036  KEEP_IF_TRUE +21 -> 0060                        ; body_limbs:128
   0039  CURRENT 0                                       ; body_limbs:128
   0041  NFIELD 13                                       ; body_limbs:128
-  0044  KEEP_IF_TRUE +5 -> 0052                         ; body_limbs:128
+  0044  KEEP_IF_TRUE +13 -> 0060                        ; body_limbs:128
   0047  CURRENT 0                                       ; body_limbs:128
   0049  NFIELD 15                                       ; body_limbs:128
   0052  KEEP_IF_TRUE +5 -> 0060                         ; body_limbs:128
@@ -385,7 +385,7 @@ f27: ; value function, stack 2, queries nested 0
   0002  NFIELD 10                                       ; body_limbs:135
   0005  LOAD 10                                         ; body_limbs:135
   0008  HGT                                             ; body_limbs:135
-  0009  KEEP_IF_FALSE +16 -> 0028                       ; body_limbs:135
+  0009  KEEP_IF_FALSE +49 -> 0061                       ; body_limbs:135
   0012  CURRENT 0                                       ; body_limbs:135
   0014  NFIELD 14                                       ; body_limbs:135
   0017  CURRENT 0                                       ; body_limbs:135
@@ -397,10 +397,10 @@ f27: ; value function, stack 2, queries nested 0
   0028  KEEP_IF_FALSE +30 -> 0061                       ; body_limbs:135
   0031  CURRENT 0                                       ; body_limbs:135
   0033  NFIELD 11                                       ; body_limbs:135
-  0036  KEEP_IF_TRUE +5 -> 0044                         ; body_limbs:135
+  0036  KEEP_IF_TRUE +21 -> 0060                        ; body_limbs:135
   0039  CURRENT 0                                       ; body_limbs:135
   0041  NFIELD 13                                       ; body_limbs:135
-  0044  KEEP_IF_TRUE +5 -> 0052                         ; body_limbs:135
+  0044  KEEP_IF_TRUE +13 -> 0060                        ; body_limbs:135
   0047  CURRENT 0                                       ; body_limbs:135
   0049  NFIELD 15                                       ; body_limbs:135
   0052  KEEP_IF_TRUE +5 -> 0060                         ; body_limbs:135
@@ -432,7 +432,7 @@ f30: ; value function, stack 2, queries nested 0
   0002  NFIELD 16                                       ; body_limbs:142
   0005  LOAD 16                                         ; body_limbs:142
   0008  HGT                                             ; body_limbs:142
-  0009  KEEP_IF_FALSE +16 -> 0028                       ; body_limbs:142
+  0009  KEEP_IF_FALSE +49 -> 0061                       ; body_limbs:142
   0012  CURRENT 0                                       ; body_limbs:142
   0014  NFIELD 10                                       ; body_limbs:142
   0017  CURRENT 0                                       ; body_limbs:142
@@ -444,10 +444,10 @@ f30: ; value function, stack 2, queries nested 0
   0028  KEEP_IF_FALSE +30 -> 0061                       ; body_limbs:142
   0031  CURRENT 0                                       ; body_limbs:142
   0033  NFIELD 11                                       ; body_limbs:142
-  0036  KEEP_IF_TRUE +5 -> 0044                         ; body_limbs:142
+  0036  KEEP_IF_TRUE +21 -> 0060                        ; body_limbs:142
   0039  CURRENT 0                                       ; body_limbs:142
   0041  NFIELD 13                                       ; body_limbs:142
-  0044  KEEP_IF_TRUE +5 -> 0052                         ; body_limbs:142
+  0044  KEEP_IF_TRUE +13 -> 0060                        ; body_limbs:142
   0047  CURRENT 0                                       ; body_limbs:142
   0049  NFIELD 15                                       ; body_limbs:142
   0052  KEEP_IF_TRUE +5 -> 0060                         ; body_limbs:142
@@ -479,7 +479,7 @@ f33: ; value function, stack 2, queries nested 0
   0002  NFIELD 14                                       ; body_limbs:149
   0005  LOAD 14                                         ; body_limbs:149
   0008  HGT                                             ; body_limbs:149
-  0009  KEEP_IF_FALSE +16 -> 0028                       ; body_limbs:149
+  0009  KEEP_IF_FALSE +49 -> 0061                       ; body_limbs:149
   0012  CURRENT 0                                       ; body_limbs:149
   0014  NFIELD 10                                       ; body_limbs:149
   0017  CURRENT 0                                       ; body_limbs:149
@@ -491,10 +491,10 @@ f33: ; value function, stack 2, queries nested 0
   0028  KEEP_IF_FALSE +30 -> 0061                       ; body_limbs:149
   0031  CURRENT 0                                       ; body_limbs:149
   0033  NFIELD 11                                       ; body_limbs:149
-  0036  KEEP_IF_TRUE +5 -> 0044                         ; body_limbs:149
+  0036  KEEP_IF_TRUE +21 -> 0060                        ; body_limbs:149
   0039  CURRENT 0                                       ; body_limbs:149
   0041  NFIELD 13                                       ; body_limbs:149
-  0044  KEEP_IF_TRUE +5 -> 0052                         ; body_limbs:149
+  0044  KEEP_IF_TRUE +13 -> 0060                        ; body_limbs:149
   0047  CURRENT 0                                       ; body_limbs:149
   0049  NFIELD 15                                       ; body_limbs:149
   0052  KEEP_IF_TRUE +5 -> 0060                         ; body_limbs:149
@@ -524,56 +524,55 @@ f35: ; body function, stack 2, queries nested 1
 f36: ; body function, stack 2, queries nested 0
   0000  LOAD 10                                         ; body_limbs:158
   0003  DEFINED                                         ; body_limbs:158
-  0004  KEEP_IF_FALSE +4 -> 0011                        ; body_limbs:158
+  0004  JUMP_IF_FALSE +21 -> 0028                       ; body_limbs:158
   0007  LOAD 12                                         ; body_limbs:158
   0010  DEFINED                                         ; body_limbs:158
-  0011  KEEP_IF_FALSE +4 -> 0018                        ; body_limbs:158
+  0011  JUMP_IF_FALSE +14 -> 0028                       ; body_limbs:158
   0014  LOAD 14                                         ; body_limbs:158
   0017  DEFINED                                         ; body_limbs:158
-  0018  KEEP_IF_FALSE +4 -> 0025                        ; body_limbs:158
+  0018  JUMP_IF_FALSE +7 -> 0028                        ; body_limbs:158
   0021  LOAD 16                                         ; body_limbs:158
   0024  DEFINED                                         ; body_limbs:158
-  0025  NOT                                             ; body_limbs:158
-  0026  JUMP_IF_FALSE +8 -> 0037                        ; body_limbs:158
-  0029  PUSH_SMALL 0                                    ; body_limbs:159
-  0031  STORE 1                                         ; body_limbs:159
-  0034  JUMP +89 -> 0126                                ; body_limbs:159
-  0037  LOAD 10                                         ; body_limbs:160
-  0040  LOAD 12                                         ; body_limbs:160
-  0043  HLE                                             ; body_limbs:160
-  0044  KEEP_IF_FALSE +7 -> 0054                        ; body_limbs:160
-  0047  LOAD 10                                         ; body_limbs:160
-  0050  LOAD 14                                         ; body_limbs:160
-  0053  HLE                                             ; body_limbs:160
-  0054  KEEP_IF_FALSE +7 -> 0064                        ; body_limbs:160
-  0057  LOAD 10                                         ; body_limbs:160
-  0060  LOAD 16                                         ; body_limbs:160
-  0063  HLE                                             ; body_limbs:160
-  0064  JUMP_IF_FALSE +8 -> 0075                        ; body_limbs:160
-  0067  PUSH_SMALL 1                                    ; body_limbs:161
-  0069  STORE 1                                         ; body_limbs:161
-  0072  JUMP +51 -> 0126                                ; body_limbs:161
-  0075  LOAD 12                                         ; body_limbs:162
-  0078  LOAD 14                                         ; body_limbs:162
-  0081  HLE                                             ; body_limbs:162
-  0082  KEEP_IF_FALSE +7 -> 0092                        ; body_limbs:162
-  0085  LOAD 12                                         ; body_limbs:162
-  0088  LOAD 16                                         ; body_limbs:162
-  0091  HLE                                             ; body_limbs:162
-  0092  JUMP_IF_FALSE +8 -> 0103                        ; body_limbs:162
-  0095  PUSH_SMALL 2                                    ; body_limbs:163
-  0097  STORE 1                                         ; body_limbs:163
-  0100  JUMP +23 -> 0126                                ; body_limbs:163
-  0103  LOAD 14                                         ; body_limbs:164
-  0106  LOAD 16                                         ; body_limbs:164
-  0109  HLE                                             ; body_limbs:164
-  0110  JUMP_IF_FALSE +8 -> 0121                        ; body_limbs:164
-  0113  PUSH_SMALL 3                                    ; body_limbs:165
-  0115  STORE 1                                         ; body_limbs:165
-  0118  JUMP +5 -> 0126                                 ; body_limbs:165
-  0121  PUSH_SMALL 4                                    ; body_limbs:167
-  0123  STORE 1                                         ; body_limbs:167
-  0126  RETURN                                          ; body_limbs:167
+  0025  JUMP_IF_TRUE +6 -> 0034                         ; body_limbs:158
+  0028  PUSH_SMALL 0                                    ; body_limbs:159
+  0030  STORE 1                                         ; body_limbs:159
+  0033  RETURN                                          ; body_limbs:159
+  0034  LOAD 10                                         ; body_limbs:160
+  0037  LOAD 12                                         ; body_limbs:160
+  0040  HLE                                             ; body_limbs:160
+  0041  JUMP_IF_FALSE +26 -> 0070                       ; body_limbs:160
+  0044  LOAD 10                                         ; body_limbs:160
+  0047  LOAD 14                                         ; body_limbs:160
+  0050  HLE                                             ; body_limbs:160
+  0051  JUMP_IF_FALSE +16 -> 0070                       ; body_limbs:160
+  0054  LOAD 10                                         ; body_limbs:160
+  0057  LOAD 16                                         ; body_limbs:160
+  0060  HLE                                             ; body_limbs:160
+  0061  JUMP_IF_FALSE +6 -> 0070                        ; body_limbs:160
+  0064  PUSH_SMALL 1                                    ; body_limbs:161
+  0066  STORE 1                                         ; body_limbs:161
+  0069  RETURN                                          ; body_limbs:161
+  0070  LOAD 12                                         ; body_limbs:162
+  0073  LOAD 14                                         ; body_limbs:162
+  0076  HLE                                             ; body_limbs:162
+  0077  JUMP_IF_FALSE +16 -> 0096                       ; body_limbs:162
+  0080  LOAD 12                                         ; body_limbs:162
+  0083  LOAD 16                                         ; body_limbs:162
+  0086  HLE                                             ; body_limbs:162
+  0087  JUMP_IF_FALSE +6 -> 0096                        ; body_limbs:162
+  0090  PUSH_SMALL 2                                    ; body_limbs:163
+  0092  STORE 1                                         ; body_limbs:163
+  0095  RETURN                                          ; body_limbs:163
+  0096  LOAD 14                                         ; body_limbs:164
+  0099  LOAD 16                                         ; body_limbs:164
+  0102  HLE                                             ; body_limbs:164
+  0103  JUMP_IF_FALSE +6 -> 0112                        ; body_limbs:164
+  0106  PUSH_SMALL 3                                    ; body_limbs:165
+  0108  STORE 1                                         ; body_limbs:165
+  0111  RETURN                                          ; body_limbs:165
+  0112  PUSH_SMALL 4                                    ; body_limbs:167
+  0114  STORE 1                                         ; body_limbs:167
+  0117  RETURN                                          ; body_limbs:167
 
 f37: ; value function, stack 2, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:215
@@ -585,23 +584,23 @@ f37: ; value function, stack 2, queries nested 0
   0013  NFIELD 2                                        ; body_limbs:215
   0016  PUSH_SMALL 1                                    ; body_limbs:215
   0018  EQ                                              ; body_limbs:215
-  0019  KEEP_IF_FALSE +5 -> 0027                        ; body_limbs:215
+  0019  JUMP_IF_FALSE +8 -> 0030                        ; body_limbs:215
   0022  CURRENT 0                                       ; body_limbs:215
   0024  NFIELD 11                                       ; body_limbs:215
-  0027  KEEP_IF_TRUE +16 -> 0046                        ; body_limbs:215
+  0027  KEEP_IF_TRUE +54 -> 0084                        ; body_limbs:215
   0030  CURRENT 0                                       ; body_limbs:215
   0032  NFIELD 2                                        ; body_limbs:215
   0035  PUSH_SMALL 2                                    ; body_limbs:215
   0037  EQ                                              ; body_limbs:215
-  0038  KEEP_IF_FALSE +5 -> 0046                        ; body_limbs:215
+  0038  JUMP_IF_FALSE +8 -> 0049                        ; body_limbs:215
   0041  CURRENT 0                                       ; body_limbs:215
   0043  NFIELD 13                                       ; body_limbs:215
-  0046  KEEP_IF_TRUE +16 -> 0065                        ; body_limbs:215
+  0046  KEEP_IF_TRUE +35 -> 0084                        ; body_limbs:215
   0049  CURRENT 0                                       ; body_limbs:215
   0051  NFIELD 2                                        ; body_limbs:215
   0054  PUSH_SMALL 3                                    ; body_limbs:215
   0056  EQ                                              ; body_limbs:215
-  0057  KEEP_IF_FALSE +5 -> 0065                        ; body_limbs:215
+  0057  JUMP_IF_FALSE +8 -> 0068                        ; body_limbs:215
   0060  CURRENT 0                                       ; body_limbs:215
   0062  NFIELD 15                                       ; body_limbs:215
   0065  KEEP_IF_TRUE +16 -> 0084                        ; body_limbs:215
@@ -618,7 +617,7 @@ f38: ; body function, stack 2, queries nested 1
   0000  LOAD 0                                          ; body_limbs:215
   0003  PUSH_SMALL 0                                    ; body_limbs:215
   0005  EQ                                              ; body_limbs:215
-  0006  KEEP_IF_FALSE +67 -> 0076                       ; body_limbs:215
+  0006  KEEP_IF_FALSE +81 -> 0090                       ; body_limbs:215
   0009  LOAD 0                                          ; body_limbs:215
   0012  PUSH_SMALL 0                                    ; body_limbs:215
   0014  EQ                                              ; body_limbs:215
@@ -626,19 +625,19 @@ f38: ; body function, stack 2, queries nested 1
   0018  LOAD 2                                          ; body_limbs:215
   0021  PUSH_SMALL 1                                    ; body_limbs:215
   0023  EQ                                              ; body_limbs:215
-  0024  KEEP_IF_FALSE +3 -> 0030                        ; body_limbs:215
+  0024  JUMP_IF_FALSE +6 -> 0033                        ; body_limbs:215
   0027  LOAD 11                                         ; body_limbs:215
-  0030  KEEP_IF_TRUE +12 -> 0045                        ; body_limbs:215
+  0030  KEEP_IF_TRUE +42 -> 0075                        ; body_limbs:215
   0033  LOAD 2                                          ; body_limbs:215
   0036  PUSH_SMALL 2                                    ; body_limbs:215
   0038  EQ                                              ; body_limbs:215
-  0039  KEEP_IF_FALSE +3 -> 0045                        ; body_limbs:215
+  0039  JUMP_IF_FALSE +6 -> 0048                        ; body_limbs:215
   0042  LOAD 13                                         ; body_limbs:215
-  0045  KEEP_IF_TRUE +12 -> 0060                        ; body_limbs:215
+  0045  KEEP_IF_TRUE +27 -> 0075                        ; body_limbs:215
   0048  LOAD 2                                          ; body_limbs:215
   0051  PUSH_SMALL 3                                    ; body_limbs:215
   0053  EQ                                              ; body_limbs:215
-  0054  KEEP_IF_FALSE +3 -> 0060                        ; body_limbs:215
+  0054  JUMP_IF_FALSE +6 -> 0063                        ; body_limbs:215
   0057  LOAD 15                                         ; body_limbs:215
   0060  KEEP_IF_TRUE +12 -> 0075                        ; body_limbs:215
   0063  LOAD 2                                          ; body_limbs:215
@@ -770,11 +769,11 @@ f52: ; value function, stack 1, queries nested 0
 
 f53: ; body function, stack 3, queries nested 1
   0000  LOAD 19                                         ; body_limbs:255
-  0003  KEEP_IF_FALSE +7 -> 0013                        ; body_limbs:255
+  0003  JUMP_IF_FALSE +55 -> 0061                       ; body_limbs:255
   0006  LOAD 6                                          ; body_limbs:255
   0009  PARAM 0                                         ; body_limbs:255
   0012  LT                                              ; body_limbs:255
-  0013  KEEP_IF_FALSE +6 -> 0022                        ; body_limbs:255
+  0013  JUMP_IF_FALSE +45 -> 0061                       ; body_limbs:255
   0016  LOAD 5                                          ; body_limbs:255
   0019  PUSH_SMALL 0                                    ; body_limbs:255
   0021  EQ                                              ; body_limbs:255
@@ -800,11 +799,11 @@ f54: ; value function, stack 1, queries nested 0
 
 f55: ; body function, stack 3, queries nested 1
   0000  LOAD 23                                         ; body_limbs:264
-  0003  KEEP_IF_FALSE +7 -> 0013                        ; body_limbs:264
+  0003  JUMP_IF_FALSE +55 -> 0061                       ; body_limbs:264
   0006  LOAD 7                                          ; body_limbs:264
   0009  PARAM 0                                         ; body_limbs:264
   0012  LT                                              ; body_limbs:264
-  0013  KEEP_IF_FALSE +6 -> 0022                        ; body_limbs:264
+  0013  JUMP_IF_FALSE +45 -> 0061                       ; body_limbs:264
   0016  LOAD 5                                          ; body_limbs:264
   0019  PUSH_SMALL 0                                    ; body_limbs:264
   0021  EQ                                              ; body_limbs:264
@@ -830,11 +829,11 @@ f56: ; value function, stack 1, queries nested 0
 
 f57: ; body function, stack 3, queries nested 1
   0000  LOAD 27                                         ; body_limbs:273
-  0003  KEEP_IF_FALSE +7 -> 0013                        ; body_limbs:273
+  0003  JUMP_IF_FALSE +55 -> 0061                       ; body_limbs:273
   0006  LOAD 8                                          ; body_limbs:273
   0009  PARAM 0                                         ; body_limbs:273
   0012  LT                                              ; body_limbs:273
-  0013  KEEP_IF_FALSE +6 -> 0022                        ; body_limbs:273
+  0013  JUMP_IF_FALSE +45 -> 0061                       ; body_limbs:273
   0016  LOAD 5                                          ; body_limbs:273
   0019  PUSH_SMALL 0                                    ; body_limbs:273
   0021  EQ                                              ; body_limbs:273
@@ -860,11 +859,11 @@ f58: ; value function, stack 1, queries nested 0
 
 f59: ; body function, stack 3, queries nested 1
   0000  LOAD 31                                         ; body_limbs:282
-  0003  KEEP_IF_FALSE +7 -> 0013                        ; body_limbs:282
+  0003  JUMP_IF_FALSE +55 -> 0061                       ; body_limbs:282
   0006  LOAD 9                                          ; body_limbs:282
   0009  PARAM 0                                         ; body_limbs:282
   0012  LT                                              ; body_limbs:282
-  0013  KEEP_IF_FALSE +6 -> 0022                        ; body_limbs:282
+  0013  JUMP_IF_FALSE +45 -> 0061                       ; body_limbs:282
   0016  LOAD 5                                          ; body_limbs:282
   0019  PUSH_SMALL 0                                    ; body_limbs:282
   0021  EQ                                              ; body_limbs:282
@@ -887,49 +886,49 @@ f60: ; body function, stack 2, queries nested 0
   0000  QUERY count depth=0 classes=0xffffffff where=- value=-; body_limbs:315
   0011  PUSH_SMALL 0                                    ; body_limbs:315
   0013  EQ                                              ; body_limbs:315
-  0014  JUMP_IF_FALSE +5 -> 0022                        ; body_limbs:315
+  0014  JUMP_IF_FALSE +3 -> 0020                        ; body_limbs:315
   0017  MOVE 1                                          ; body_limbs:316
-  0019  JUMP +45 -> 0067                                ; body_limbs:316
-  0022  LOAD 0                                          ; body_limbs:318
-  0025  PUSH_SMALL 0                                    ; body_limbs:318
-  0027  EQ                                              ; body_limbs:318
-  0028  KEEP_IF_FALSE +26 -> 0057                       ; body_limbs:318
-  0031  LOAD 10                                         ; body_limbs:318
-  0034  DEFINED                                         ; body_limbs:318
-  0035  KEEP_IF_FALSE +4 -> 0042                        ; body_limbs:318
-  0038  LOAD 12                                         ; body_limbs:318
-  0041  DEFINED                                         ; body_limbs:318
-  0042  KEEP_IF_FALSE +4 -> 0049                        ; body_limbs:318
-  0045  LOAD 14                                         ; body_limbs:318
-  0048  DEFINED                                         ; body_limbs:318
-  0049  KEEP_IF_FALSE +4 -> 0056                        ; body_limbs:318
-  0052  LOAD 16                                         ; body_limbs:318
-  0055  DEFINED                                         ; body_limbs:318
-  0056  NOT                                             ; body_limbs:318
-  0057  JUMP_IF_FALSE +5 -> 0065                        ; body_limbs:318
-  0060  MOVE 1                                          ; body_limbs:319
-  0062  JUMP +2 -> 0067                                 ; body_limbs:319
-  0065  MOVE 0                                          ; body_limbs:321
-  0067  RETURN                                          ; body_limbs:321
+  0019  RETURN                                          ; body_limbs:316
+  0020  LOAD 0                                          ; body_limbs:318
+  0023  PUSH_SMALL 0                                    ; body_limbs:318
+  0025  EQ                                              ; body_limbs:318
+  0026  JUMP_IF_FALSE +32 -> 0061                       ; body_limbs:318
+  0029  LOAD 10                                         ; body_limbs:318
+  0032  DEFINED                                         ; body_limbs:318
+  0033  KEEP_IF_FALSE +18 -> 0054                       ; body_limbs:318
+  0036  LOAD 12                                         ; body_limbs:318
+  0039  DEFINED                                         ; body_limbs:318
+  0040  KEEP_IF_FALSE +11 -> 0054                       ; body_limbs:318
+  0043  LOAD 14                                         ; body_limbs:318
+  0046  DEFINED                                         ; body_limbs:318
+  0047  KEEP_IF_FALSE +4 -> 0054                        ; body_limbs:318
+  0050  LOAD 16                                         ; body_limbs:318
+  0053  DEFINED                                         ; body_limbs:318
+  0054  NOT                                             ; body_limbs:318
+  0055  JUMP_IF_FALSE +3 -> 0061                        ; body_limbs:318
+  0058  MOVE 1                                          ; body_limbs:319
+  0060  RETURN                                          ; body_limbs:319
+  0061  MOVE 0                                          ; body_limbs:321
+  0063  RETURN                                          ; body_limbs:321
 
 f61: ; body function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:326
   0003  PUSH_SMALL 1                                    ; body_limbs:326
   0005  EQ                                              ; body_limbs:326
-  0006  KEEP_IF_FALSE +4 -> 0013                        ; body_limbs:326
+  0006  JUMP_IF_FALSE +10 -> 0019                       ; body_limbs:326
   0009  LOAD 3                                          ; body_limbs:326
   0012  NOT                                             ; body_limbs:326
-  0013  JUMP_IF_FALSE +5 -> 0021                        ; body_limbs:326
+  0013  JUMP_IF_FALSE +3 -> 0019                        ; body_limbs:326
   0016  MOVE 2                                          ; body_limbs:327
-  0018  JUMP +2 -> 0023                                 ; body_limbs:327
-  0021  MOVE 0                                          ; body_limbs:329
-  0023  RETURN                                          ; body_limbs:329
+  0018  RETURN                                          ; body_limbs:327
+  0019  MOVE 0                                          ; body_limbs:329
+  0021  RETURN                                          ; body_limbs:329
 
 f62: ; body function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:294
   0003  PUSH_SMALL 1                                    ; body_limbs:294
   0005  EQ                                              ; body_limbs:294
-  0006  KEEP_IF_FALSE +4 -> 0013                        ; body_limbs:294
+  0006  JUMP_IF_FALSE +90 -> 0099                       ; body_limbs:294
   0009  LOAD 3                                          ; body_limbs:294
   0012  NOT                                             ; body_limbs:294
   0013  JUMP_IF_FALSE +83 -> 0099                       ; body_limbs:294
@@ -979,7 +978,7 @@ f63: ; value function, stack 2, queries nested 0
   0002  NFIELD 0                                        ; body_limbs:187
   0005  PUSH_SMALL 0                                    ; body_limbs:187
   0007  EQ                                              ; body_limbs:187
-  0008  KEEP_IF_FALSE +8 -> 0019                        ; body_limbs:187
+  0008  KEEP_IF_FALSE +20 -> 0031                       ; body_limbs:187
   0011  CURRENT 0                                       ; body_limbs:187
   0013  NFIELD 1                                        ; body_limbs:187
   0016  PUSH_SMALL 0                                    ; body_limbs:187
@@ -994,13 +993,13 @@ f63: ; value function, stack 2, queries nested 0
 f64: ; body function, stack 2, queries nested 1
   0000  LOAD 10                                         ; body_limbs:173
   0003  DEFINED                                         ; body_limbs:173
-  0004  KEEP_IF_FALSE +4 -> 0011                        ; body_limbs:173
+  0004  KEEP_IF_FALSE +35 -> 0042                       ; body_limbs:173
   0007  LOAD 12                                         ; body_limbs:173
   0010  DEFINED                                         ; body_limbs:173
-  0011  KEEP_IF_FALSE +4 -> 0018                        ; body_limbs:173
+  0011  KEEP_IF_FALSE +28 -> 0042                       ; body_limbs:173
   0014  LOAD 14                                         ; body_limbs:173
   0017  DEFINED                                         ; body_limbs:173
-  0018  KEEP_IF_FALSE +4 -> 0025                        ; body_limbs:173
+  0018  KEEP_IF_FALSE +21 -> 0042                       ; body_limbs:173
   0021  LOAD 16                                         ; body_limbs:173
   0024  DEFINED                                         ; body_limbs:173
   0025  KEEP_IF_FALSE +14 -> 0042                       ; body_limbs:173
@@ -1015,7 +1014,7 @@ f64: ; body function, stack 2, queries nested 1
   0054  LOAD 1                                          ; body_limbs:177
   0057  PUSH_SMALL 1                                    ; body_limbs:177
   0059  EQ                                              ; body_limbs:177
-  0060  KEEP_IF_FALSE +3 -> 0066                        ; body_limbs:177
+  0060  JUMP_IF_FALSE +14 -> 0077                       ; body_limbs:177
   0063  PARAM 1                                         ; body_limbs:177
   0066  JUMP_IF_FALSE +8 -> 0077                        ; body_limbs:177
   0069  PUSH_SMALL 1                                    ; body_limbs:178
@@ -1024,7 +1023,7 @@ f64: ; body function, stack 2, queries nested 1
   0077  LOAD 1                                          ; body_limbs:179
   0080  PUSH_SMALL 2                                    ; body_limbs:179
   0082  EQ                                              ; body_limbs:179
-  0083  KEEP_IF_FALSE +3 -> 0089                        ; body_limbs:179
+  0083  JUMP_IF_FALSE +14 -> 0100                       ; body_limbs:179
   0086  PARAM 2                                         ; body_limbs:179
   0089  JUMP_IF_FALSE +8 -> 0100                        ; body_limbs:179
   0092  PUSH_SMALL 2                                    ; body_limbs:180
@@ -1033,7 +1032,7 @@ f64: ; body function, stack 2, queries nested 1
   0100  LOAD 1                                          ; body_limbs:181
   0103  PUSH_SMALL 3                                    ; body_limbs:181
   0105  EQ                                              ; body_limbs:181
-  0106  KEEP_IF_FALSE +3 -> 0112                        ; body_limbs:181
+  0106  JUMP_IF_FALSE +14 -> 0123                       ; body_limbs:181
   0109  PARAM 3                                         ; body_limbs:181
   0112  JUMP_IF_FALSE +8 -> 0123                        ; body_limbs:181
   0115  PUSH_SMALL 3                                    ; body_limbs:182
@@ -1042,7 +1041,7 @@ f64: ; body function, stack 2, queries nested 1
   0123  LOAD 1                                          ; body_limbs:183
   0126  PUSH_SMALL 4                                    ; body_limbs:183
   0128  EQ                                              ; body_limbs:183
-  0129  KEEP_IF_FALSE +3 -> 0135                        ; body_limbs:183
+  0129  JUMP_IF_FALSE +11 -> 0143                       ; body_limbs:183
   0132  PARAM 4                                         ; body_limbs:183
   0135  JUMP_IF_FALSE +5 -> 0143                        ; body_limbs:183
   0138  PUSH_SMALL 4                                    ; body_limbs:184
@@ -1052,58 +1051,58 @@ f64: ; body function, stack 2, queries nested 1
   0156  LOAD 2                                          ; body_limbs:188
   0159  PUSH_SMALL 1                                    ; body_limbs:188
   0161  EQ                                              ; body_limbs:188
-  0162  KEEP_IF_FALSE +2 -> 0167                        ; body_limbs:188
+  0162  JUMP_IF_FALSE +7 -> 0172                        ; body_limbs:188
   0165  LOCAL_GET 1                                     ; body_limbs:188
   0167  JUMP_IF_FALSE +2 -> 0172                        ; body_limbs:188
   0170  SOURCE_BECOME 5                                 ; body_limbs:188
   0172  LOAD 2                                          ; body_limbs:189
   0175  PUSH_SMALL 2                                    ; body_limbs:189
   0177  EQ                                              ; body_limbs:189
-  0178  KEEP_IF_FALSE +2 -> 0183                        ; body_limbs:189
+  0178  JUMP_IF_FALSE +7 -> 0188                        ; body_limbs:189
   0181  LOCAL_GET 1                                     ; body_limbs:189
   0183  JUMP_IF_FALSE +2 -> 0188                        ; body_limbs:189
   0186  SOURCE_BECOME 7                                 ; body_limbs:189
   0188  LOAD 2                                          ; body_limbs:190
   0191  PUSH_SMALL 3                                    ; body_limbs:190
   0193  EQ                                              ; body_limbs:190
-  0194  KEEP_IF_FALSE +2 -> 0199                        ; body_limbs:190
+  0194  JUMP_IF_FALSE +7 -> 0204                        ; body_limbs:190
   0197  LOCAL_GET 1                                     ; body_limbs:190
   0199  JUMP_IF_FALSE +2 -> 0204                        ; body_limbs:190
   0202  SOURCE_BECOME 9                                 ; body_limbs:190
   0204  LOAD 2                                          ; body_limbs:191
   0207  PUSH_SMALL 4                                    ; body_limbs:191
   0209  EQ                                              ; body_limbs:191
-  0210  KEEP_IF_FALSE +2 -> 0215                        ; body_limbs:191
+  0210  JUMP_IF_FALSE +7 -> 0220                        ; body_limbs:191
   0213  LOCAL_GET 1                                     ; body_limbs:191
   0215  JUMP_IF_FALSE +2 -> 0220                        ; body_limbs:191
   0218  SOURCE_BECOME 11                                ; body_limbs:191
   0220  LOAD 2                                          ; body_limbs:193
   0223  PUSH_SMALL 1                                    ; body_limbs:193
   0225  EQ                                              ; body_limbs:193
-  0226  KEEP_IF_FALSE +3 -> 0232                        ; body_limbs:193
+  0226  JUMP_IF_FALSE +8 -> 0237                        ; body_limbs:193
   0229  LOAD 11                                         ; body_limbs:193
   0232  JUMP_IF_FALSE +2 -> 0237                        ; body_limbs:193
   0235  SOURCE_BECOME 4                                 ; body_limbs:193
   0237  LOAD 2                                          ; body_limbs:194
   0240  PUSH_SMALL 2                                    ; body_limbs:194
   0242  EQ                                              ; body_limbs:194
-  0243  KEEP_IF_FALSE +3 -> 0249                        ; body_limbs:194
+  0243  JUMP_IF_FALSE +8 -> 0254                        ; body_limbs:194
   0246  LOAD 13                                         ; body_limbs:194
   0249  JUMP_IF_FALSE +2 -> 0254                        ; body_limbs:194
   0252  SOURCE_BECOME 6                                 ; body_limbs:194
   0254  LOAD 2                                          ; body_limbs:195
   0257  PUSH_SMALL 3                                    ; body_limbs:195
   0259  EQ                                              ; body_limbs:195
-  0260  KEEP_IF_FALSE +3 -> 0266                        ; body_limbs:195
+  0260  JUMP_IF_FALSE +8 -> 0271                        ; body_limbs:195
   0263  LOAD 15                                         ; body_limbs:195
   0266  JUMP_IF_FALSE +2 -> 0271                        ; body_limbs:195
   0269  SOURCE_BECOME 8                                 ; body_limbs:195
   0271  LOAD 2                                          ; body_limbs:196
   0274  PUSH_SMALL 4                                    ; body_limbs:196
   0276  EQ                                              ; body_limbs:196
-  0277  KEEP_IF_FALSE +3 -> 0283                        ; body_limbs:196
+  0277  JUMP_IF_FALSE +53 -> 0333                       ; body_limbs:196
   0280  LOAD 17                                         ; body_limbs:196
-  0283  JUMP_IF_FALSE +2 -> 0288                        ; body_limbs:196
+  0283  JUMP_IF_FALSE +47 -> 0333                       ; body_limbs:196
   0286  SOURCE_BECOME 10                                ; body_limbs:196
   0288  JUMP +42 -> 0333                                ; body_limbs:196
   0291  PUSH_SMALL 1                                    ; body_limbs:199

@@ -1,5 +1,5 @@
-; image of genome t_shape: 1167 bytes, source hash 0b9af3d7
-; 7 params, 14 slots (48 broadcast bits), 3 ports, 4 classes, 4 gradients, 0 relays, 0 messages, 12 functions, 345 code bytes
+; image of genome t_shape: 1151 bytes, source hash 0b9af3d7
+; 7 params, 14 slots (48 broadcast bits), 3 ports, 4 classes, 4 gradients, 0 relays, 0 messages, 12 functions, 329 code bytes
 
 f0: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; t_shape:42
@@ -9,17 +9,17 @@ f0: ; value function, stack 1, queries nested 0
 f1: ; value function, stack 1, queries nested 0
   0000  LOAD 0                                          ; t_shape:46
   0003  DEFINED                                         ; t_shape:46
-  0004  KEEP_IF_TRUE +4 -> 0011                         ; t_shape:46
+  0004  JUMP_IF_TRUE +14 -> 0021                        ; t_shape:46
   0007  LOAD 2                                          ; t_shape:46
   0010  DEFINED                                         ; t_shape:46
-  0011  KEEP_IF_TRUE +4 -> 0018                         ; t_shape:46
+  0011  JUMP_IF_TRUE +7 -> 0021                         ; t_shape:46
   0014  LOAD 4                                          ; t_shape:46
   0017  DEFINED                                         ; t_shape:46
   0018  KEEP_IF_FALSE +24 -> 0045                       ; t_shape:46
   0021  CURRENT 0                                       ; t_shape:46
   0023  NFIELD 0                                        ; t_shape:46
   0026  DEFINED                                         ; t_shape:46
-  0027  KEEP_IF_TRUE +6 -> 0036                         ; t_shape:46
+  0027  KEEP_IF_TRUE +15 -> 0045                        ; t_shape:46
   0030  CURRENT 0                                       ; t_shape:46
   0032  NFIELD 2                                        ; t_shape:46
   0035  DEFINED                                         ; t_shape:46
@@ -63,19 +63,19 @@ f6: ; body function, stack 3, queries nested 0
   0006  PUSH_SMALL 1                                    ; t_shape:77
   0008  SUB                                             ; t_shape:77
   0009  EQ                                              ; t_shape:77
-  0010  JUMP_IF_FALSE +5 -> 0018                        ; t_shape:77
+  0010  JUMP_IF_FALSE +3 -> 0016                        ; t_shape:77
   0013  PORT_CLOSE 1                                    ; t_shape:78
-  0015  JUMP +20 -> 0038                                ; t_shape:78
-  0018  LOAD 0                                          ; t_shape:79
-  0021  PUSH_SMALL 0                                    ; t_shape:79
-  0023  HGE                                             ; t_shape:79
-  0024  KEEP_IF_FALSE +6 -> 0033                        ; t_shape:79
-  0027  LOAD 9                                          ; t_shape:79
-  0030  PUSH_SMALL 0                                    ; t_shape:79
-  0032  EQ                                              ; t_shape:79
-  0033  JUMP_IF_FALSE +2 -> 0038                        ; t_shape:79
-  0036  PORT_OPEN 1                                     ; t_shape:80
-  0038  RETURN                                          ; t_shape:80
+  0015  RETURN                                          ; t_shape:78
+  0016  LOAD 0                                          ; t_shape:79
+  0019  PUSH_SMALL 0                                    ; t_shape:79
+  0021  HGE                                             ; t_shape:79
+  0022  JUMP_IF_FALSE +11 -> 0036                       ; t_shape:79
+  0025  LOAD 9                                          ; t_shape:79
+  0028  PUSH_SMALL 0                                    ; t_shape:79
+  0030  EQ                                              ; t_shape:79
+  0031  JUMP_IF_FALSE +2 -> 0036                        ; t_shape:79
+  0034  PORT_OPEN 1                                     ; t_shape:80
+  0036  RETURN                                          ; t_shape:80
 
 f7: ; body function, stack 3, queries nested 0
   0000  LOAD 0                                          ; t_shape:88
@@ -94,19 +94,19 @@ f8: ; body function, stack 3, queries nested 0
   0006  PUSH_SMALL 1                                    ; t_shape:95
   0008  SUB                                             ; t_shape:95
   0009  EQ                                              ; t_shape:95
-  0010  JUMP_IF_FALSE +5 -> 0018                        ; t_shape:95
+  0010  JUMP_IF_FALSE +3 -> 0016                        ; t_shape:95
   0013  PORT_CLOSE 3                                    ; t_shape:96
-  0015  JUMP +20 -> 0038                                ; t_shape:96
-  0018  LOAD 2                                          ; t_shape:97
-  0021  PUSH_SMALL 0                                    ; t_shape:97
-  0023  HGE                                             ; t_shape:97
-  0024  KEEP_IF_FALSE +6 -> 0033                        ; t_shape:97
-  0027  LOAD 11                                         ; t_shape:97
-  0030  PUSH_SMALL 0                                    ; t_shape:97
-  0032  EQ                                              ; t_shape:97
-  0033  JUMP_IF_FALSE +2 -> 0038                        ; t_shape:97
-  0036  PORT_OPEN 3                                     ; t_shape:98
-  0038  RETURN                                          ; t_shape:98
+  0015  RETURN                                          ; t_shape:96
+  0016  LOAD 2                                          ; t_shape:97
+  0019  PUSH_SMALL 0                                    ; t_shape:97
+  0021  HGE                                             ; t_shape:97
+  0022  JUMP_IF_FALSE +11 -> 0036                       ; t_shape:97
+  0025  LOAD 11                                         ; t_shape:97
+  0028  PUSH_SMALL 0                                    ; t_shape:97
+  0030  EQ                                              ; t_shape:97
+  0031  JUMP_IF_FALSE +2 -> 0036                        ; t_shape:97
+  0034  PORT_OPEN 3                                     ; t_shape:98
+  0036  RETURN                                          ; t_shape:98
 
 f9: ; body function, stack 3, queries nested 0
   0000  LOAD 4                                          ; t_shape:103
@@ -114,70 +114,70 @@ f9: ; body function, stack 3, queries nested 0
   0006  PUSH_SMALL 1                                    ; t_shape:103
   0008  SUB                                             ; t_shape:103
   0009  EQ                                              ; t_shape:103
-  0010  JUMP_IF_FALSE +5 -> 0018                        ; t_shape:103
+  0010  JUMP_IF_FALSE +3 -> 0016                        ; t_shape:103
   0013  PORT_CLOSE 5                                    ; t_shape:104
-  0015  JUMP +20 -> 0038                                ; t_shape:104
-  0018  LOAD 4                                          ; t_shape:105
-  0021  PUSH_SMALL 0                                    ; t_shape:105
-  0023  HGE                                             ; t_shape:105
-  0024  KEEP_IF_FALSE +6 -> 0033                        ; t_shape:105
-  0027  LOAD 13                                         ; t_shape:105
-  0030  PUSH_SMALL 0                                    ; t_shape:105
-  0032  EQ                                              ; t_shape:105
-  0033  JUMP_IF_FALSE +2 -> 0038                        ; t_shape:105
-  0036  PORT_OPEN 5                                     ; t_shape:106
-  0038  RETURN                                          ; t_shape:106
+  0015  RETURN                                          ; t_shape:104
+  0016  LOAD 4                                          ; t_shape:105
+  0019  PUSH_SMALL 0                                    ; t_shape:105
+  0021  HGE                                             ; t_shape:105
+  0022  JUMP_IF_FALSE +11 -> 0036                       ; t_shape:105
+  0025  LOAD 13                                         ; t_shape:105
+  0028  PUSH_SMALL 0                                    ; t_shape:105
+  0030  EQ                                              ; t_shape:105
+  0031  JUMP_IF_FALSE +2 -> 0036                        ; t_shape:105
+  0034  PORT_OPEN 5                                     ; t_shape:106
+  0036  RETURN                                          ; t_shape:106
 
 f10: ; body function, stack 2, queries nested 0
   0000  LOAD 8                                          ; t_shape:113
   0003  PUSH_SMALL 2                                    ; t_shape:113
   0005  EQ                                              ; t_shape:113
-  0006  JUMP_IF_FALSE +7 -> 0016                        ; t_shape:113
+  0006  JUMP_IF_FALSE +5 -> 0014                        ; t_shape:113
   0009  PORT_CLOSE 2                                    ; t_shape:114
   0011  PORT_CLOSE 4                                    ; t_shape:115
-  0013  JUMP +29 -> 0045                                ; t_shape:115
-  0016  LOAD 10                                         ; t_shape:116
-  0019  PUSH_SMALL 2                                    ; t_shape:116
-  0021  EQ                                              ; t_shape:116
-  0022  JUMP_IF_FALSE +7 -> 0032                        ; t_shape:116
-  0025  PORT_CLOSE 0                                    ; t_shape:117
-  0027  PORT_CLOSE 4                                    ; t_shape:118
-  0029  JUMP +13 -> 0045                                ; t_shape:118
-  0032  LOAD 12                                         ; t_shape:119
-  0035  PUSH_SMALL 2                                    ; t_shape:119
-  0037  EQ                                              ; t_shape:119
-  0038  JUMP_IF_FALSE +4 -> 0045                        ; t_shape:119
-  0041  PORT_CLOSE 0                                    ; t_shape:120
-  0043  PORT_CLOSE 2                                    ; t_shape:121
-  0045  RETURN                                          ; t_shape:121
+  0013  RETURN                                          ; t_shape:115
+  0014  LOAD 10                                         ; t_shape:116
+  0017  PUSH_SMALL 2                                    ; t_shape:116
+  0019  EQ                                              ; t_shape:116
+  0020  JUMP_IF_FALSE +5 -> 0028                        ; t_shape:116
+  0023  PORT_CLOSE 0                                    ; t_shape:117
+  0025  PORT_CLOSE 4                                    ; t_shape:118
+  0027  RETURN                                          ; t_shape:118
+  0028  LOAD 12                                         ; t_shape:119
+  0031  PUSH_SMALL 2                                    ; t_shape:119
+  0033  EQ                                              ; t_shape:119
+  0034  JUMP_IF_FALSE +4 -> 0041                        ; t_shape:119
+  0037  PORT_CLOSE 0                                    ; t_shape:120
+  0039  PORT_CLOSE 2                                    ; t_shape:121
+  0041  RETURN                                          ; t_shape:121
 
 f11: ; body function, stack 2, queries nested 0
   0000  LOAD 0                                          ; t_shape:127
   0003  DEFINED                                         ; t_shape:127
-  0004  KEEP_IF_TRUE +4 -> 0011                         ; t_shape:127
+  0004  JUMP_IF_TRUE +14 -> 0021                        ; t_shape:127
   0007  LOAD 2                                          ; t_shape:127
   0010  DEFINED                                         ; t_shape:127
-  0011  KEEP_IF_TRUE +4 -> 0018                         ; t_shape:127
+  0011  JUMP_IF_TRUE +7 -> 0021                         ; t_shape:127
   0014  LOAD 4                                          ; t_shape:127
   0017  DEFINED                                         ; t_shape:127
-  0018  JUMP_IF_FALSE +5 -> 0026                        ; t_shape:127
+  0018  JUMP_IF_FALSE +3 -> 0024                        ; t_shape:127
   0021  MOVE 0                                          ; t_shape:128
-  0023  JUMP +49 -> 0075                                ; t_shape:128
-  0026  QUERY count depth=0 classes=0xffffffff where=- value=-; t_shape:129
-  0037  PUSH_SMALL 0                                    ; t_shape:129
-  0039  EQ                                              ; t_shape:129
-  0040  KEEP_IF_TRUE +11 -> 0054                        ; t_shape:129
-  0043  PARAM 6                                         ; t_shape:129
-  0046  KEEP_IF_FALSE +5 -> 0054                        ; t_shape:129
-  0049  LOAD 6                                          ; t_shape:129
-  0052  DEFINED                                         ; t_shape:129
-  0053  NOT                                             ; t_shape:129
-  0054  JUMP_IF_FALSE +5 -> 0062                        ; t_shape:129
-  0057  MOVE 1                                          ; t_shape:130
-  0059  JUMP +13 -> 0075                                ; t_shape:130
-  0062  PARAM 6                                         ; t_shape:131
-  0065  JUMP_IF_FALSE +5 -> 0073                        ; t_shape:131
-  0068  MOVE 0                                          ; t_shape:132
-  0070  JUMP +2 -> 0075                                 ; t_shape:132
-  0073  MOVE 3                                          ; t_shape:134
-  0075  RETURN                                          ; t_shape:134
+  0023  RETURN                                          ; t_shape:128
+  0024  QUERY count depth=0 classes=0xffffffff where=- value=-; t_shape:129
+  0035  PUSH_SMALL 0                                    ; t_shape:129
+  0037  EQ                                              ; t_shape:129
+  0038  JUMP_IF_TRUE +14 -> 0055                        ; t_shape:129
+  0041  PARAM 6                                         ; t_shape:129
+  0044  JUMP_IF_FALSE +11 -> 0058                       ; t_shape:129
+  0047  LOAD 6                                          ; t_shape:129
+  0050  DEFINED                                         ; t_shape:129
+  0051  NOT                                             ; t_shape:129
+  0052  JUMP_IF_FALSE +3 -> 0058                        ; t_shape:129
+  0055  MOVE 1                                          ; t_shape:130
+  0057  RETURN                                          ; t_shape:130
+  0058  PARAM 6                                         ; t_shape:131
+  0061  JUMP_IF_FALSE +3 -> 0067                        ; t_shape:131
+  0064  MOVE 0                                          ; t_shape:132
+  0066  RETURN                                          ; t_shape:132
+  0067  MOVE 3                                          ; t_shape:134
+  0069  RETURN                                          ; t_shape:134
