@@ -595,23 +595,13 @@ void Agent::compute_motion() {
     int32_t fy = 0;
     int springs = 0;
     constexpr int32_t largest_force = 1 << 23;
-    // Each class's spring, read once per step (stiffness -1: the class has no spring).
-    int32_t stiffness[ProgramLimits::classes];
-    int32_t free_length[ProgramLimits::classes];
-    for (uint8_t c = 0; c < p.class_count; ++c) {
-        stiffness[c] =
-            p.classes[c].spring
-                ? semantics::clamp(spring_value(params_, p.classes[c].stiffness), 0, 100000)
-                : -1;
-        free_length[c] = spring_value(params_, p.classes[c].length);
-    }
     for (int n = 0; n < neighbour_count_; ++n) {
         uint8_t c = neighbours_[n].neighbour_class;
-        if (c == no_class || stiffness[c] < 0) {
+        if (c == no_class || !p.classes[c].spring) {
             continue;
         }
-        int32_t k = stiffness[c];
-        int32_t length = free_length[c];
+        int32_t k = semantics::clamp(spring_value(params_, p.classes[c].stiffness), 0, 100000);
+        int32_t length = spring_value(params_, p.classes[c].length);
         // In 64 bits: a verified image may still carry any 32-bit free length.
         int64_t raw_stretch = static_cast<int64_t>(neighbours_[n].distance) - length;
         int32_t stretch = static_cast<int32_t>(raw_stretch < -largest_force  ? -largest_force

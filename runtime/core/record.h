@@ -49,7 +49,9 @@ struct FieldReader {
     uint32_t mask; // of the field's width
     int32_t low;
 
-    int32_t read(const uint8_t* record) const {
+    // Always inlined: the generated C++ calls read_field with constant layouts, which fold
+    // to a load, a shift and a mask only when the whole of it is inlined.
+    [[gnu::always_inline]] int32_t read(const uint8_t* record) const {
         const uint8_t* at = record + byte;
         uint64_t word = 0;
         if (wide) {
@@ -67,8 +69,8 @@ struct FieldReader {
     }
 };
 
-inline FieldReader field_reader(uint16_t bit_offset, uint8_t bit_width, int32_t low,
-                                bool gradient) {
+[[gnu::always_inline]] inline FieldReader field_reader(uint16_t bit_offset, uint8_t bit_width,
+                                                       int32_t low, bool gradient) {
     int shift = bit_offset & 7;
     return {static_cast<uint16_t>(bit_offset >> 3),
             static_cast<uint8_t>(shift),
@@ -79,8 +81,8 @@ inline FieldReader field_reader(uint16_t bit_offset, uint8_t bit_width, int32_t 
             low};
 }
 
-inline int32_t read_field(const uint8_t* record, uint16_t bit_offset, uint8_t bit_width,
-                          int32_t low, bool gradient) {
+[[gnu::always_inline]] inline int32_t read_field(const uint8_t* record, uint16_t bit_offset,
+                                                 uint8_t bit_width, int32_t low, bool gradient) {
     return field_reader(bit_offset, bit_width, low, gradient).read(record);
 }
 
