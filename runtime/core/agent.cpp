@@ -359,15 +359,15 @@ void Agent::update_gradient(const GradientInfo& g) {
 
 void Agent::update_relay(const RelayInfo& r) {
     int32_t& value = slots_[r.slot];
+    const SlotInfo& s = program_->slots[r.slot];
+    const FieldReader reader = slot_reader(*program_, r.slot);
     for (int n = 0; n < neighbour_count_; ++n) {
         uint8_t c = neighbours_[n].neighbour_class;
         if (c == no_class || !(r.classes >> c & 1u)) {
             continue;
         }
         // Clamped: a record that came over the radio may hold anything its bits can.
-        const SlotInfo& s = program_->slots[r.slot];
-        int32_t other =
-            semantics::clamp(read_record(*program_, neighbours_[n].record, r.slot), s.low, s.high);
+        int32_t other = semantics::clamp(reader.read(neighbours_[n].record), s.low, s.high);
         value = r.by_max ? semantics::max(value, other) : semantics::min(value, other);
     }
 }
