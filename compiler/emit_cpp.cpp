@@ -128,6 +128,21 @@ class FunctionWriter {
         out_ += '\n';
     }
 
+    // Replaces the neighbour in local `at` by its broadcast slot `slot`, the layout folded in.
+    void neighbour_field(int at, std::uint16_t slot) {
+        const core::SlotInfo& s = program_.slots[slot];
+        bool gradient = s.kind == core::SlotKind::GradientValue;
+        if (!s.broadcast) {
+            // The verifier admits only broadcast slots; keep the VM's path all the same.
+            line(fmt::format("{0} = a.neighbour_field({0}, {1});", v(at), slot));
+            return;
+        }
+        line(fmt::format("{0} = a.is_neighbour({0}) ? read_field(a.neighbour({0}).record, {1}, "
+                         "{2}, {3}, {4}) : {5};",
+                         v(at), s.bit_offset, s.bit_width, constant(s.low),
+                         gradient ? "true" : "false", gradient ? constant(INT32_MIN) : "0"));
+    }
+
     // Writes one instruction; false when the next one is reached only by a jump.
     bool instruction(Opcode op, const std::uint8_t* a, std::uint32_t next, int& depth) {
         const int top = depth - 1;
@@ -168,20 +183,20 @@ class FunctionWriter {
         case Opcode::LOCAL_SET:
             line(fmt::format("a.local({}) = {};", a[0], v(top)));
             break;
-        case Opcode::NFIELD: {
-            const core::SlotInfo& s = program_.slots[read_u16(a)];
-            bool gradient = s.kind == core::SlotKind::GradientValue;
-            if (!s.broadcast) {
-                // The verifier admits only broadcast slots; keep the VM's path all the same.
-                line(fmt::format("{0} = a.neighbour_field({0}, {1});", v(top), read_u16(a)));
-                break;
-            }
-            line(fmt::format("{0} = a.is_neighbour({0}) ? read_field(a.neighbour({0}).record, {1}, "
-                             "{2}, {3}, {4}) : {5};",
-                             v(top), s.bit_offset, s.bit_width, constant(s.low),
-                             gradient ? "true" : "false", gradient ? constant(INT32_MIN) : "0"));
+        case Opcode::NFIELD:
+            neighbour_field(top, read_u16(a));
             break;
-        }
+        case Opcode::NFIELD_CURRENT:
+            line(fmt::format("{} = a.current(0);", v(depth)));
+            neighbour_field(depth, read_u16(a));
+            break;
+        case Opcode::LOAD_DEFINED:
+            line(fmt::format("{} = S::unary(O::DEFINED, a.load({}));", v(depth), read_u16(a)));
+            break;
+        case Opcode::EQ_SMALL:
+            line(fmt::format("{0} = S::binary(O::EQ, {0}, {1});", v(top),
+                             static_cast<std::int8_t>(a[0])));
+            break;
         case Opcode::NDIST:
             line(fmt::format("{0} = a.neighbour_distance({0});", v(top)));
             break;

@@ -152,6 +152,35 @@ enum class Known { Nothing, Zero, NonZero };
 
 } // namespace
 
+void fuse_instructions(Function& f) {
+    std::vector<Instr> fused;
+    fused.reserve(f.code.size());
+    for (std::size_t i = 0; i < f.code.size(); ++i) {
+        const Instr& first = f.code[i];
+        const Instr* second = i + 1 < f.code.size() ? &f.code[i + 1] : nullptr;
+        Opcode op = Opcode::Count;
+        if (second != nullptr && first.op == Opcode::LOAD && second->op == Opcode::DEFINED) {
+            op = Opcode::LOAD_DEFINED;
+        } else if (second != nullptr && first.op == Opcode::PUSH_SMALL &&
+                   second->op == Opcode::EQ) {
+            op = Opcode::EQ_SMALL;
+        } else if (second != nullptr && first.op == Opcode::CURRENT && first.a == 0 &&
+                   second->op == Opcode::NFIELD) {
+            op = Opcode::NFIELD_CURRENT;
+        }
+        if (op == Opcode::Count) {
+            fused.push_back(first);
+            continue;
+        }
+        Instr one = op == Opcode::NFIELD_CURRENT ? *second : first; // the operand to keep
+        one.op = op;
+        one.line = first.line;
+        fused.push_back(one);
+        ++i;
+    }
+    f.code = std::move(fused);
+}
+
 void thread_jumps(Function& f) {
     // NOT before a conditional jump (no label between) is the opposite jump.
     for (std::size_t i = 0; i + 1 < f.code.size(); ++i) {

@@ -150,6 +150,11 @@ struct Module {
 // The IR as text, for `devo build --emit=ir`.
 std::string dump(const Module& module);
 
+// Superinstructions, in place: the commonest pairs of the shipped genomes become one
+// instruction each (LOAD a; DEFINED -> LOAD_DEFINED a; PUSH_SMALL a; EQ -> EQ_SMALL a;
+// CURRENT 0; NFIELD a -> NFIELD_CURRENT a), when no label falls between them.
+void fuse_instructions(Function& function);
+
 // Jump threading, in place: a jump whose target is another jump (or, for JUMP, a return) goes
 // straight to where that one leads, when the value on the stack decides the second jump the
 // same way every time it arrives from the first (KEEP_IF_FALSE keeps a zero, so a

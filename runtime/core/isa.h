@@ -119,7 +119,11 @@ constexpr int operand_bytes(Format format) {
     X(BROADCAST, U8U32, -1, 0, "pop the fields of message a; queue it to neighbours of classes b") \
     X(MOVE, U8, 0, 0, "set this step's motion to a (see Motion)")                                  \
     X(RETURN, None, 0, 0, "end a body function")                                                   \
-    X(RETURN_VALUE, None, 1, 0, "end a value function with the top value")
+    X(RETURN_VALUE, None, 1, 0, "end a value function with the top value")                         \
+    X(LOAD_DEFINED, U16, 0, 1, "push 1 if this agent's slot a is not UNDEFINED (LOAD a; DEFINED)") \
+    X(EQ_SMALL, I8, 1, 1, "pop v, push v == a (PUSH_SMALL a; EQ)")                                 \
+    X(NFIELD_CURRENT, U16, 0, 1,                                                                   \
+      "push slot a of the neighbour of the query at depth 0 (CURRENT 0; NFIELD a)")
 
 enum class Opcode : uint8_t {
 #define DEVO_OPCODE_ENUM(name, format, pops, pushes, meaning) name,

@@ -480,10 +480,12 @@ bool Verifier::code(uint16_t f) {
         case Opcode::LOAD:
         case Opcode::STORE:
         case Opcode::NFIELD:
+        case Opcode::LOAD_DEFINED:
+        case Opcode::NFIELD_CURRENT:
             if (u16 >= p.slot_count) {
                 return DEVO_FAIL("slot index out of range", f, pc);
             }
-            if (op == Opcode::NFIELD && !p.slots[u16].broadcast) {
+            if ((op == Opcode::NFIELD || op == Opcode::NFIELD_CURRENT) && !p.slots[u16].broadcast) {
                 return DEVO_FAIL("reads a private slot of a neighbour", f, pc);
             }
             if (op == Opcode::STORE && p.slots[u16].kind != SlotKind::State &&

@@ -154,6 +154,15 @@ int32_t Interpreter::call(Agent& agent, uint16_t function) const {
                 PUSH(agent.neighbour_field(n, read_u16(operand)));
                 DISPATCH();
             }
+            TARGET(NFIELD_CURRENT)
+            PUSH(agent.neighbour_field(agent.current(0), read_u16(operand)));
+            DISPATCH();
+            TARGET(LOAD_DEFINED)
+            PUSH(s::unary(Opcode::DEFINED, agent.load(read_u16(operand))));
+            DISPATCH();
+            TARGET(EQ_SMALL)
+            stack[sp - 1] = s::binary(Opcode::EQ, stack[sp - 1], static_cast<int8_t>(operand[0]));
+            DISPATCH();
             TARGET(NDIST) {
                 int32_t n = POP();
                 PUSH(agent.neighbour_distance(n));

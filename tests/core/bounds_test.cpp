@@ -38,8 +38,9 @@ rule r {
     devo::StaticBounds bounds = devo::compute_bounds(*genome.program, psiswarm);
     EXPECT_EQ(bounds.query_nesting, 2);
     // rule: QUERY STORE RETURN; outer filter: QUERY QUERY GT RETURN_VALUE; inner filters:
-    // CURRENT NFIELD CURRENT NFIELD GT/LT RETURN_VALUE; the class: PUSH_SMALL RETURN_VALUE.
-    EXPECT_EQ(bounds.instructions_per_step, 3u + 12u * (4u + 12u * 6u + 12u * 6u) + 12u * 2u);
+    // CURRENT 1 NFIELD NFIELD_CURRENT GT/LT RETURN_VALUE (a is the query at depth 0); the
+    // class: PUSH_SMALL RETURN_VALUE.
+    EXPECT_EQ(bounds.instructions_per_step, 3u + 12u * (4u + 12u * 5u + 12u * 5u) + 12u * 2u);
 }
 
 TEST(Bounds, ShippedGenomesFitThePsiswarm) {

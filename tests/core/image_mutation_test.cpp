@@ -126,11 +126,14 @@ struct Shipped {
 
 const std::vector<Shipped>& shipped() {
     static const std::vector<Shipped> genomes = [] {
+        // The shipped genomes, and tests/core/genomes for instructions they do not use.
         std::vector<std::filesystem::path> paths;
-        for (const auto& entry :
-             std::filesystem::directory_iterator(std::string(DEVO_SOURCE_DIR) + "/genomes")) {
-            if (entry.path().extension() == ".genome") {
-                paths.push_back(entry.path());
+        for (const char* folder : {"/genomes", "/tests/core/genomes"}) {
+            for (const auto& entry :
+                 std::filesystem::directory_iterator(std::string(DEVO_SOURCE_DIR) + folder)) {
+                if (entry.path().extension() == ".genome") {
+                    paths.push_back(entry.path());
+                }
             }
         }
         std::sort(paths.begin(), paths.end());
@@ -651,7 +654,7 @@ class Random {
 // ---------------------------------------------------------------- the mutation tests
 
 TEST(ImageMutation, ShippedImagesRunWithinBounds) {
-    ASSERT_EQ(shipped().size(), 4u);
+    ASSERT_EQ(shipped().size(), 5u); // the four of genomes/ and nested_queries
     for (const Shipped& s : shipped()) {
         EXPECT_EQ(run_world(*s.program, 40), nullptr) << s.name;
         EXPECT_EQ(s.layout.code, static_cast<std::size_t>(s.program->code - s.image.data()))
@@ -1095,7 +1098,8 @@ TEST(ImageVerifier, RefusesUnknownOpcode) {
 }
 
 TEST(ImageVerifier, RefusesSlotIndexOutOfRange) {
-    for (Opcode op : {Opcode::LOAD, Opcode::STORE, Opcode::NFIELD}) {
+    for (Opcode op : {Opcode::LOAD, Opcode::STORE, Opcode::NFIELD, Opcode::LOAD_DEFINED,
+                      Opcode::NFIELD_CURRENT}) {
         auto at = find_op(op);
         ASSERT_TRUE(at) << isa::name(op);
         std::uint32_t slots = at->genome->program->slot_count;
@@ -1109,20 +1113,24 @@ TEST(ImageVerifier, RefusesSlotIndexOutOfRange) {
 }
 
 TEST(ImageVerifier, RefusesNeighbourFieldOfAPrivateSlot) {
-    const Shipped& g = genome("body_limbs");
-    int private_slot = -1;
-    for (int s = 0; s < g.program->slot_count && private_slot < 0; ++s) {
-        private_slot = g.program->slots[s].broadcast ? -1 : s;
+    for (Opcode op : {Opcode::NFIELD, Opcode::NFIELD_CURRENT}) {
+        auto private_slot = [](const Shipped& s) {
+            int slot = -1;
+            for (int i = 0; i < s.program->slot_count && slot < 0; ++i) {
+                slot = s.program->slots[i].broadcast ? -1 : i;
+            }
+            return slot;
+        };
+        auto at = find([&](const Shipped& s, const Instruction& i, const auto&) {
+            return i.op == op && private_slot(s) >= 0;
+        });
+        ASSERT_TRUE(at) << isa::name(op);
+        auto slot = static_cast<std::uint32_t>(private_slot(*at->genome));
+        auto v =
+            patch_code(*at->genome, at->instr.function, at->instr.pc + 1, {lo(slot), hi(slot)});
+        EXPECT_REFUSED_AT(refusal(v), "reads a private slot of a neighbour", at->instr.function,
+                          at->instr.pc, << isa::name(op));
     }
-    ASSERT_GE(private_slot, 0);
-    auto at = find([](const Shipped& s, const Instruction& i, const auto&) {
-        return s.name == "body_limbs" && i.op == Opcode::NFIELD;
-    });
-    ASSERT_TRUE(at);
-    auto slot = static_cast<std::uint32_t>(private_slot);
-    auto v = patch_code(g, at->instr.function, at->instr.pc + 1, {lo(slot), hi(slot)});
-    EXPECT_REFUSED_AT(refusal(v), "reads a private slot of a neighbour", at->instr.function,
-                      at->instr.pc);
 }
 
 TEST(ImageVerifier, RefusesStoreIntoACoreSlot) {

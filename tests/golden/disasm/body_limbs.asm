@@ -1,113 +1,87 @@
-; image of genome body_limbs: 4840 bytes, source hash 1da1a942
-; 11 params, 34 slots (149 broadcast bits), 0 ports, 6 classes, 12 gradients, 4 relays, 1 messages, 65 functions, 2385 code bytes
+; image of genome body_limbs: 4582 bytes, source hash 1da1a942
+; 11 params, 34 slots (149 broadcast bits), 0 ports, 6 classes, 12 gradients, 4 relays, 1 messages, 65 functions, 2127 code bytes
 
 f0: ; value function, stack 2, queries nested 0
   0000  LOAD 2                                          ; body_limbs:64
   0003  PUSH_SMALL 0                                    ; body_limbs:64
   0005  NE                                              ; body_limbs:64
-  0006  KEEP_IF_FALSE +249 -> 0258                      ; body_limbs:64
+  0006  KEEP_IF_FALSE +207 -> 0216                      ; body_limbs:64
   0009  LOAD 2                                          ; body_limbs:64
-  0012  CURRENT 0                                       ; body_limbs:64
-  0014  NFIELD 2                                        ; body_limbs:64
-  0017  EQ                                              ; body_limbs:64
-  0018  KEEP_IF_FALSE +237 -> 0258                      ; body_limbs:64
-  0021  LOAD 3                                          ; body_limbs:64
-  0024  JUMP_IF_TRUE +8 -> 0035                         ; body_limbs:64
-  0027  CURRENT 0                                       ; body_limbs:64
-  0029  NFIELD 3                                        ; body_limbs:64
-  0032  KEEP_IF_FALSE +223 -> 0258                      ; body_limbs:64
-  0035  LOAD 3                                          ; body_limbs:64
-  0038  JUMP_IF_TRUE +93 -> 0134                        ; body_limbs:64
-  0041  LOAD 0                                          ; body_limbs:64
-  0044  PUSH_SMALL 0                                    ; body_limbs:64
-  0046  EQ                                              ; body_limbs:64
-  0047  JUMP_IF_FALSE +60 -> 0110                       ; body_limbs:64
-  0050  LOAD 2                                          ; body_limbs:64
-  0053  PUSH_SMALL 1                                    ; body_limbs:64
-  0055  EQ                                              ; body_limbs:64
-  0056  JUMP_IF_FALSE +6 -> 0065                        ; body_limbs:64
-  0059  LOAD 11                                         ; body_limbs:64
-  0062  JUMP_IF_TRUE +69 -> 0134                        ; body_limbs:64
-  0065  LOAD 2                                          ; body_limbs:64
-  0068  PUSH_SMALL 2                                    ; body_limbs:64
-  0070  EQ                                              ; body_limbs:64
-  0071  JUMP_IF_FALSE +6 -> 0080                        ; body_limbs:64
-  0074  LOAD 13                                         ; body_limbs:64
-  0077  JUMP_IF_TRUE +54 -> 0134                        ; body_limbs:64
-  0080  LOAD 2                                          ; body_limbs:64
-  0083  PUSH_SMALL 3                                    ; body_limbs:64
-  0085  EQ                                              ; body_limbs:64
-  0086  JUMP_IF_FALSE +6 -> 0095                        ; body_limbs:64
-  0089  LOAD 15                                         ; body_limbs:64
-  0092  JUMP_IF_TRUE +39 -> 0134                        ; body_limbs:64
-  0095  LOAD 2                                          ; body_limbs:64
-  0098  PUSH_SMALL 4                                    ; body_limbs:64
-  0100  EQ                                              ; body_limbs:64
-  0101  JUMP_IF_FALSE +6 -> 0110                        ; body_limbs:64
-  0104  LOAD 17                                         ; body_limbs:64
-  0107  JUMP_IF_TRUE +24 -> 0134                        ; body_limbs:64
-  0110  LOAD 19                                         ; body_limbs:64
-  0113  JUMP_IF_TRUE +18 -> 0134                        ; body_limbs:64
-  0116  LOAD 23                                         ; body_limbs:64
-  0119  JUMP_IF_TRUE +12 -> 0134                        ; body_limbs:64
-  0122  LOAD 27                                         ; body_limbs:64
-  0125  JUMP_IF_TRUE +6 -> 0134                         ; body_limbs:64
-  0128  LOAD 31                                         ; body_limbs:64
-  0131  KEEP_IF_FALSE +124 -> 0258                      ; body_limbs:64
-  0134  CURRENT 0                                       ; body_limbs:64
-  0136  NFIELD 3                                        ; body_limbs:64
-  0139  KEEP_IF_TRUE +116 -> 0258                       ; body_limbs:64
-  0142  CURRENT 0                                       ; body_limbs:64
-  0144  NFIELD 0                                        ; body_limbs:64
-  0147  PUSH_SMALL 0                                    ; body_limbs:64
-  0149  EQ                                              ; body_limbs:64
-  0150  JUMP_IF_FALSE +76 -> 0229                       ; body_limbs:64
-  0153  CURRENT 0                                       ; body_limbs:64
-  0155  NFIELD 2                                        ; body_limbs:64
-  0158  PUSH_SMALL 1                                    ; body_limbs:64
-  0160  EQ                                              ; body_limbs:64
-  0161  JUMP_IF_FALSE +8 -> 0172                        ; body_limbs:64
-  0164  CURRENT 0                                       ; body_limbs:64
-  0166  NFIELD 11                                       ; body_limbs:64
-  0169  KEEP_IF_TRUE +86 -> 0258                        ; body_limbs:64
-  0172  CURRENT 0                                       ; body_limbs:64
-  0174  NFIELD 2                                        ; body_limbs:64
-  0177  PUSH_SMALL 2                                    ; body_limbs:64
-  0179  EQ                                              ; body_limbs:64
-  0180  JUMP_IF_FALSE +8 -> 0191                        ; body_limbs:64
-  0183  CURRENT 0                                       ; body_limbs:64
-  0185  NFIELD 13                                       ; body_limbs:64
-  0188  KEEP_IF_TRUE +67 -> 0258                        ; body_limbs:64
-  0191  CURRENT 0                                       ; body_limbs:64
-  0193  NFIELD 2                                        ; body_limbs:64
-  0196  PUSH_SMALL 3                                    ; body_limbs:64
-  0198  EQ                                              ; body_limbs:64
-  0199  JUMP_IF_FALSE +8 -> 0210                        ; body_limbs:64
-  0202  CURRENT 0                                       ; body_limbs:64
-  0204  NFIELD 15                                       ; body_limbs:64
-  0207  KEEP_IF_TRUE +48 -> 0258                        ; body_limbs:64
-  0210  CURRENT 0                                       ; body_limbs:64
-  0212  NFIELD 2                                        ; body_limbs:64
-  0215  PUSH_SMALL 4                                    ; body_limbs:64
-  0217  EQ                                              ; body_limbs:64
-  0218  JUMP_IF_FALSE +8 -> 0229                        ; body_limbs:64
-  0221  CURRENT 0                                       ; body_limbs:64
-  0223  NFIELD 17                                       ; body_limbs:64
-  0226  KEEP_IF_TRUE +29 -> 0258                        ; body_limbs:64
-  0229  CURRENT 0                                       ; body_limbs:64
-  0231  NFIELD 19                                       ; body_limbs:64
-  0234  KEEP_IF_TRUE +21 -> 0258                        ; body_limbs:64
-  0237  CURRENT 0                                       ; body_limbs:64
-  0239  NFIELD 23                                       ; body_limbs:64
-  0242  KEEP_IF_TRUE +13 -> 0258                        ; body_limbs:64
-  0245  CURRENT 0                                       ; body_limbs:64
-  0247  NFIELD 27                                       ; body_limbs:64
-  0250  KEEP_IF_TRUE +5 -> 0258                         ; body_limbs:64
-  0253  CURRENT 0                                       ; body_limbs:64
-  0255  NFIELD 31                                       ; body_limbs:64
-  0258  RETURN_VALUE                                    ; body_limbs:64
+  0012  NFIELD_CURRENT 2                                ; body_limbs:64
+  0015  EQ                                              ; body_limbs:64
+  0016  KEEP_IF_FALSE +197 -> 0216                      ; body_limbs:64
+  0019  LOAD 3                                          ; body_limbs:64
+  0022  JUMP_IF_TRUE +6 -> 0031                         ; body_limbs:64
+  0025  NFIELD_CURRENT 3                                ; body_limbs:64
+  0028  KEEP_IF_FALSE +185 -> 0216                      ; body_limbs:64
+  0031  LOAD 3                                          ; body_limbs:64
+  0034  JUMP_IF_TRUE +88 -> 0125                        ; body_limbs:64
+  0037  LOAD 0                                          ; body_limbs:64
+  0040  EQ_SMALL 0                                      ; body_limbs:64
+  0042  JUMP_IF_FALSE +56 -> 0101                       ; body_limbs:64
+  0045  LOAD 2                                          ; body_limbs:64
+  0048  EQ_SMALL 1                                      ; body_limbs:64
+  0050  JUMP_IF_FALSE +6 -> 0059                        ; body_limbs:64
+  0053  LOAD 11                                         ; body_limbs:64
+  0056  JUMP_IF_TRUE +66 -> 0125                        ; body_limbs:64
+  0059  LOAD 2                                          ; body_limbs:64
+  0062  EQ_SMALL 2                                      ; body_limbs:64
+  0064  JUMP_IF_FALSE +6 -> 0073                        ; body_limbs:64
+  0067  LOAD 13                                         ; body_limbs:64
+  0070  JUMP_IF_TRUE +52 -> 0125                        ; body_limbs:64
+  0073  LOAD 2                                          ; body_limbs:64
+  0076  EQ_SMALL 3                                      ; body_limbs:64
+  0078  JUMP_IF_FALSE +6 -> 0087                        ; body_limbs:64
+  0081  LOAD 15                                         ; body_limbs:64
+  0084  JUMP_IF_TRUE +38 -> 0125                        ; body_limbs:64
+  0087  LOAD 2                                          ; body_limbs:64
+  0090  EQ_SMALL 4                                      ; body_limbs:64
+  0092  JUMP_IF_FALSE +6 -> 0101                        ; body_limbs:64
+  0095  LOAD 17                                         ; body_limbs:64
+  0098  JUMP_IF_TRUE +24 -> 0125                        ; body_limbs:64
+  0101  LOAD 19                                         ; body_limbs:64
+  0104  JUMP_IF_TRUE +18 -> 0125                        ; body_limbs:64
+  0107  LOAD 23                                         ; body_limbs:64
+  0110  JUMP_IF_TRUE +12 -> 0125                        ; body_limbs:64
+  0113  LOAD 27                                         ; body_limbs:64
+  0116  JUMP_IF_TRUE +6 -> 0125                         ; body_limbs:64
+  0119  LOAD 31                                         ; body_limbs:64
+  0122  KEEP_IF_FALSE +91 -> 0216                       ; body_limbs:64
+  0125  NFIELD_CURRENT 3                                ; body_limbs:64
+  0128  KEEP_IF_TRUE +85 -> 0216                        ; body_limbs:64
+  0131  NFIELD_CURRENT 0                                ; body_limbs:64
+  0134  EQ_SMALL 0                                      ; body_limbs:64
+  0136  JUMP_IF_FALSE +56 -> 0195                       ; body_limbs:64
+  0139  NFIELD_CURRENT 2                                ; body_limbs:64
+  0142  EQ_SMALL 1                                      ; body_limbs:64
+  0144  JUMP_IF_FALSE +6 -> 0153                        ; body_limbs:64
+  0147  NFIELD_CURRENT 11                               ; body_limbs:64
+  0150  KEEP_IF_TRUE +63 -> 0216                        ; body_limbs:64
+  0153  NFIELD_CURRENT 2                                ; body_limbs:64
+  0156  EQ_SMALL 2                                      ; body_limbs:64
+  0158  JUMP_IF_FALSE +6 -> 0167                        ; body_limbs:64
+  0161  NFIELD_CURRENT 13                               ; body_limbs:64
+  0164  KEEP_IF_TRUE +49 -> 0216                        ; body_limbs:64
+  0167  NFIELD_CURRENT 2                                ; body_limbs:64
+  0170  EQ_SMALL 3                                      ; body_limbs:64
+  0172  JUMP_IF_FALSE +6 -> 0181                        ; body_limbs:64
+  0175  NFIELD_CURRENT 15                               ; body_limbs:64
+  0178  KEEP_IF_TRUE +35 -> 0216                        ; body_limbs:64
+  0181  NFIELD_CURRENT 2                                ; body_limbs:64
+  0184  EQ_SMALL 4                                      ; body_limbs:64
+  0186  JUMP_IF_FALSE +6 -> 0195                        ; body_limbs:64
+  0189  NFIELD_CURRENT 17                               ; body_limbs:64
+  0192  KEEP_IF_TRUE +21 -> 0216                        ; body_limbs:64
+  0195  NFIELD_CURRENT 19                               ; body_limbs:64
+  0198  KEEP_IF_TRUE +15 -> 0216                        ; body_limbs:64
+  0201  NFIELD_CURRENT 23                               ; body_limbs:64
+  0204  KEEP_IF_TRUE +9 -> 0216                         ; body_limbs:64
+  0207  NFIELD_CURRENT 27                               ; body_limbs:64
+  0210  KEEP_IF_TRUE +3 -> 0216                         ; body_limbs:64
+  0213  NFIELD_CURRENT 31                               ; body_limbs:64
+  0216  RETURN_VALUE                                    ; body_limbs:64
 
-f1: ; value function, stack 2, queries nested 0
+f1: ; value function, stack 1, queries nested 0
   0000  LOAD 19                                         ; body_limbs:69
   0003  JUMP_IF_TRUE +18 -> 0024                        ; body_limbs:69
   0006  LOAD 23                                         ; body_limbs:69
@@ -115,189 +89,145 @@ f1: ; value function, stack 2, queries nested 0
   0012  LOAD 27                                         ; body_limbs:69
   0015  JUMP_IF_TRUE +6 -> 0024                         ; body_limbs:69
   0018  LOAD 31                                         ; body_limbs:69
-  0021  JUMP_IF_FALSE +20 -> 0044                       ; body_limbs:69
-  0024  CURRENT 0                                       ; body_limbs:69
-  0026  NFIELD 0                                        ; body_limbs:69
-  0029  PUSH_SMALL 1                                    ; body_limbs:69
-  0031  EQ                                              ; body_limbs:69
-  0032  JUMP_IF_FALSE +9 -> 0044                        ; body_limbs:69
-  0035  CURRENT 0                                       ; body_limbs:69
-  0037  NFIELD 3                                        ; body_limbs:69
-  0040  NOT                                             ; body_limbs:69
-  0041  KEEP_IF_TRUE +45 -> 0089                        ; body_limbs:69
-  0044  CURRENT 0                                       ; body_limbs:69
-  0046  NFIELD 19                                       ; body_limbs:69
-  0049  JUMP_IF_TRUE +24 -> 0076                        ; body_limbs:69
-  0052  CURRENT 0                                       ; body_limbs:69
-  0054  NFIELD 23                                       ; body_limbs:69
-  0057  JUMP_IF_TRUE +16 -> 0076                        ; body_limbs:69
-  0060  CURRENT 0                                       ; body_limbs:69
-  0062  NFIELD 27                                       ; body_limbs:69
-  0065  JUMP_IF_TRUE +8 -> 0076                         ; body_limbs:69
-  0068  CURRENT 0                                       ; body_limbs:69
-  0070  NFIELD 31                                       ; body_limbs:69
-  0073  KEEP_IF_FALSE +13 -> 0089                       ; body_limbs:69
-  0076  LOAD 0                                          ; body_limbs:69
-  0079  PUSH_SMALL 1                                    ; body_limbs:69
-  0081  EQ                                              ; body_limbs:69
-  0082  KEEP_IF_FALSE +4 -> 0089                        ; body_limbs:69
-  0085  LOAD 3                                          ; body_limbs:69
-  0088  NOT                                             ; body_limbs:69
-  0089  RETURN_VALUE                                    ; body_limbs:69
+  0021  JUMP_IF_FALSE +15 -> 0039                       ; body_limbs:69
+  0024  NFIELD_CURRENT 0                                ; body_limbs:69
+  0027  EQ_SMALL 1                                      ; body_limbs:69
+  0029  JUMP_IF_FALSE +7 -> 0039                        ; body_limbs:69
+  0032  NFIELD_CURRENT 3                                ; body_limbs:69
+  0035  NOT                                             ; body_limbs:69
+  0036  KEEP_IF_TRUE +36 -> 0075                        ; body_limbs:69
+  0039  NFIELD_CURRENT 19                               ; body_limbs:69
+  0042  JUMP_IF_TRUE +18 -> 0063                        ; body_limbs:69
+  0045  NFIELD_CURRENT 23                               ; body_limbs:69
+  0048  JUMP_IF_TRUE +12 -> 0063                        ; body_limbs:69
+  0051  NFIELD_CURRENT 27                               ; body_limbs:69
+  0054  JUMP_IF_TRUE +6 -> 0063                         ; body_limbs:69
+  0057  NFIELD_CURRENT 31                               ; body_limbs:69
+  0060  KEEP_IF_FALSE +12 -> 0075                       ; body_limbs:69
+  0063  LOAD 0                                          ; body_limbs:69
+  0066  EQ_SMALL 1                                      ; body_limbs:69
+  0068  KEEP_IF_FALSE +4 -> 0075                        ; body_limbs:69
+  0071  LOAD 3                                          ; body_limbs:69
+  0074  NOT                                             ; body_limbs:69
+  0075  RETURN_VALUE                                    ; body_limbs:69
 
-f2: ; value function, stack 2, queries nested 0
+f2: ; value function, stack 1, queries nested 0
   0000  LOAD 0                                          ; body_limbs:73
-  0003  PUSH_SMALL 1                                    ; body_limbs:73
-  0005  EQ                                              ; body_limbs:73
-  0006  JUMP_IF_FALSE +8 -> 0017                        ; body_limbs:73
-  0009  CURRENT 0                                       ; body_limbs:73
-  0011  NFIELD 4                                        ; body_limbs:73
-  0014  KEEP_IF_TRUE +14 -> 0031                        ; body_limbs:73
-  0017  LOAD 4                                          ; body_limbs:73
-  0020  KEEP_IF_FALSE +8 -> 0031                        ; body_limbs:73
-  0023  CURRENT 0                                       ; body_limbs:73
-  0025  NFIELD 0                                        ; body_limbs:73
-  0028  PUSH_SMALL 1                                    ; body_limbs:73
-  0030  EQ                                              ; body_limbs:73
-  0031  RETURN_VALUE                                    ; body_limbs:73
+  0003  EQ_SMALL 1                                      ; body_limbs:73
+  0005  JUMP_IF_FALSE +6 -> 0014                        ; body_limbs:73
+  0008  NFIELD_CURRENT 4                                ; body_limbs:73
+  0011  KEEP_IF_TRUE +11 -> 0025                        ; body_limbs:73
+  0014  LOAD 4                                          ; body_limbs:73
+  0017  KEEP_IF_FALSE +5 -> 0025                        ; body_limbs:73
+  0020  NFIELD_CURRENT 0                                ; body_limbs:73
+  0023  EQ_SMALL 1                                      ; body_limbs:73
+  0025  RETURN_VALUE                                    ; body_limbs:73
 
 f3: ; value function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:76
-  0003  CURRENT 0                                       ; body_limbs:76
-  0005  NFIELD 0                                        ; body_limbs:76
-  0008  EQ                                              ; body_limbs:76
-  0009  KEEP_IF_FALSE +11 -> 0023                       ; body_limbs:76
-  0012  LOAD 3                                          ; body_limbs:76
-  0015  KEEP_IF_TRUE +5 -> 0023                         ; body_limbs:76
-  0018  CURRENT 0                                       ; body_limbs:76
-  0020  NFIELD 3                                        ; body_limbs:76
-  0023  RETURN_VALUE                                    ; body_limbs:76
+  0003  NFIELD_CURRENT 0                                ; body_limbs:76
+  0006  EQ                                              ; body_limbs:76
+  0007  KEEP_IF_FALSE +9 -> 0019                        ; body_limbs:76
+  0010  LOAD 3                                          ; body_limbs:76
+  0013  KEEP_IF_TRUE +3 -> 0019                         ; body_limbs:76
+  0016  NFIELD_CURRENT 3                                ; body_limbs:76
+  0019  RETURN_VALUE                                    ; body_limbs:76
 
 f4: ; value function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:79
-  0003  CURRENT 0                                       ; body_limbs:79
-  0005  NFIELD 0                                        ; body_limbs:79
-  0008  EQ                                              ; body_limbs:79
-  0009  RETURN_VALUE                                    ; body_limbs:79
+  0003  NFIELD_CURRENT 0                                ; body_limbs:79
+  0006  EQ                                              ; body_limbs:79
+  0007  RETURN_VALUE                                    ; body_limbs:79
 
 f5: ; value function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:83
-  0003  CURRENT 0                                       ; body_limbs:83
-  0005  NFIELD 0                                        ; body_limbs:83
-  0008  NE                                              ; body_limbs:83
-  0009  RETURN_VALUE                                    ; body_limbs:83
+  0003  NFIELD_CURRENT 0                                ; body_limbs:83
+  0006  NE                                              ; body_limbs:83
+  0007  RETURN_VALUE                                    ; body_limbs:83
 
-f6: ; value function, stack 2, queries nested 0
+f6: ; value function, stack 1, queries nested 0
   0000  LOAD 0                                          ; body_limbs:88
-  0003  PUSH_SMALL 0                                    ; body_limbs:88
-  0005  EQ                                              ; body_limbs:88
-  0006  RETURN_VALUE                                    ; body_limbs:88
+  0003  EQ_SMALL 0                                      ; body_limbs:88
+  0005  RETURN_VALUE                                    ; body_limbs:88
 
-f7: ; value function, stack 2, queries nested 0
+f7: ; value function, stack 1, queries nested 0
   0000  LOAD 0                                          ; body_limbs:89
-  0003  PUSH_SMALL 0                                    ; body_limbs:89
-  0005  EQ                                              ; body_limbs:89
-  0006  RETURN_VALUE                                    ; body_limbs:89
+  0003  EQ_SMALL 0                                      ; body_limbs:89
+  0005  RETURN_VALUE                                    ; body_limbs:89
 
-f8: ; value function, stack 2, queries nested 0
+f8: ; value function, stack 1, queries nested 0
   0000  LOAD 0                                          ; body_limbs:90
-  0003  PUSH_SMALL 0                                    ; body_limbs:90
-  0005  EQ                                              ; body_limbs:90
-  0006  RETURN_VALUE                                    ; body_limbs:90
+  0003  EQ_SMALL 0                                      ; body_limbs:90
+  0005  RETURN_VALUE                                    ; body_limbs:90
 
-f9: ; value function, stack 2, queries nested 0
+f9: ; value function, stack 1, queries nested 0
   0000  LOAD 0                                          ; body_limbs:91
-  0003  PUSH_SMALL 0                                    ; body_limbs:91
-  0005  EQ                                              ; body_limbs:91
-  0006  RETURN_VALUE                                    ; body_limbs:91
+  0003  EQ_SMALL 0                                      ; body_limbs:91
+  0005  RETURN_VALUE                                    ; body_limbs:91
 
-f10: ; value function, stack 2, queries nested 0
+f10: ; value function, stack 1, queries nested 0
   0000  LOAD 2                                          ; body_limbs:95
-  0003  PUSH_SMALL 1                                    ; body_limbs:95
-  0005  EQ                                              ; body_limbs:95
-  0006  KEEP_IF_FALSE +8 -> 0017                        ; body_limbs:95
-  0009  CURRENT 0                                       ; body_limbs:95
-  0011  NFIELD 2                                        ; body_limbs:95
-  0014  PUSH_SMALL 1                                    ; body_limbs:95
-  0016  EQ                                              ; body_limbs:95
-  0017  RETURN_VALUE                                    ; body_limbs:95
+  0003  EQ_SMALL 1                                      ; body_limbs:95
+  0005  KEEP_IF_FALSE +5 -> 0013                        ; body_limbs:95
+  0008  NFIELD_CURRENT 2                                ; body_limbs:95
+  0011  EQ_SMALL 1                                      ; body_limbs:95
+  0013  RETURN_VALUE                                    ; body_limbs:95
 
-f11: ; value function, stack 2, queries nested 0
+f11: ; value function, stack 1, queries nested 0
   0000  LOAD 2                                          ; body_limbs:96
-  0003  PUSH_SMALL 1                                    ; body_limbs:96
-  0005  EQ                                              ; body_limbs:96
-  0006  KEEP_IF_FALSE +8 -> 0017                        ; body_limbs:96
-  0009  CURRENT 0                                       ; body_limbs:96
-  0011  NFIELD 2                                        ; body_limbs:96
-  0014  PUSH_SMALL 1                                    ; body_limbs:96
-  0016  EQ                                              ; body_limbs:96
-  0017  RETURN_VALUE                                    ; body_limbs:96
+  0003  EQ_SMALL 1                                      ; body_limbs:96
+  0005  KEEP_IF_FALSE +5 -> 0013                        ; body_limbs:96
+  0008  NFIELD_CURRENT 2                                ; body_limbs:96
+  0011  EQ_SMALL 1                                      ; body_limbs:96
+  0013  RETURN_VALUE                                    ; body_limbs:96
 
-f12: ; value function, stack 2, queries nested 0
+f12: ; value function, stack 1, queries nested 0
   0000  LOAD 2                                          ; body_limbs:97
-  0003  PUSH_SMALL 2                                    ; body_limbs:97
-  0005  EQ                                              ; body_limbs:97
-  0006  KEEP_IF_FALSE +8 -> 0017                        ; body_limbs:97
-  0009  CURRENT 0                                       ; body_limbs:97
-  0011  NFIELD 2                                        ; body_limbs:97
-  0014  PUSH_SMALL 2                                    ; body_limbs:97
-  0016  EQ                                              ; body_limbs:97
-  0017  RETURN_VALUE                                    ; body_limbs:97
+  0003  EQ_SMALL 2                                      ; body_limbs:97
+  0005  KEEP_IF_FALSE +5 -> 0013                        ; body_limbs:97
+  0008  NFIELD_CURRENT 2                                ; body_limbs:97
+  0011  EQ_SMALL 2                                      ; body_limbs:97
+  0013  RETURN_VALUE                                    ; body_limbs:97
 
-f13: ; value function, stack 2, queries nested 0
+f13: ; value function, stack 1, queries nested 0
   0000  LOAD 2                                          ; body_limbs:98
-  0003  PUSH_SMALL 2                                    ; body_limbs:98
-  0005  EQ                                              ; body_limbs:98
-  0006  KEEP_IF_FALSE +8 -> 0017                        ; body_limbs:98
-  0009  CURRENT 0                                       ; body_limbs:98
-  0011  NFIELD 2                                        ; body_limbs:98
-  0014  PUSH_SMALL 2                                    ; body_limbs:98
-  0016  EQ                                              ; body_limbs:98
-  0017  RETURN_VALUE                                    ; body_limbs:98
+  0003  EQ_SMALL 2                                      ; body_limbs:98
+  0005  KEEP_IF_FALSE +5 -> 0013                        ; body_limbs:98
+  0008  NFIELD_CURRENT 2                                ; body_limbs:98
+  0011  EQ_SMALL 2                                      ; body_limbs:98
+  0013  RETURN_VALUE                                    ; body_limbs:98
 
-f14: ; value function, stack 2, queries nested 0
+f14: ; value function, stack 1, queries nested 0
   0000  LOAD 2                                          ; body_limbs:99
-  0003  PUSH_SMALL 3                                    ; body_limbs:99
-  0005  EQ                                              ; body_limbs:99
-  0006  KEEP_IF_FALSE +8 -> 0017                        ; body_limbs:99
-  0009  CURRENT 0                                       ; body_limbs:99
-  0011  NFIELD 2                                        ; body_limbs:99
-  0014  PUSH_SMALL 3                                    ; body_limbs:99
-  0016  EQ                                              ; body_limbs:99
-  0017  RETURN_VALUE                                    ; body_limbs:99
+  0003  EQ_SMALL 3                                      ; body_limbs:99
+  0005  KEEP_IF_FALSE +5 -> 0013                        ; body_limbs:99
+  0008  NFIELD_CURRENT 2                                ; body_limbs:99
+  0011  EQ_SMALL 3                                      ; body_limbs:99
+  0013  RETURN_VALUE                                    ; body_limbs:99
 
-f15: ; value function, stack 2, queries nested 0
+f15: ; value function, stack 1, queries nested 0
   0000  LOAD 2                                          ; body_limbs:100
-  0003  PUSH_SMALL 3                                    ; body_limbs:100
-  0005  EQ                                              ; body_limbs:100
-  0006  KEEP_IF_FALSE +8 -> 0017                        ; body_limbs:100
-  0009  CURRENT 0                                       ; body_limbs:100
-  0011  NFIELD 2                                        ; body_limbs:100
-  0014  PUSH_SMALL 3                                    ; body_limbs:100
-  0016  EQ                                              ; body_limbs:100
-  0017  RETURN_VALUE                                    ; body_limbs:100
+  0003  EQ_SMALL 3                                      ; body_limbs:100
+  0005  KEEP_IF_FALSE +5 -> 0013                        ; body_limbs:100
+  0008  NFIELD_CURRENT 2                                ; body_limbs:100
+  0011  EQ_SMALL 3                                      ; body_limbs:100
+  0013  RETURN_VALUE                                    ; body_limbs:100
 
-f16: ; value function, stack 2, queries nested 0
+f16: ; value function, stack 1, queries nested 0
   0000  LOAD 2                                          ; body_limbs:101
-  0003  PUSH_SMALL 4                                    ; body_limbs:101
-  0005  EQ                                              ; body_limbs:101
-  0006  KEEP_IF_FALSE +8 -> 0017                        ; body_limbs:101
-  0009  CURRENT 0                                       ; body_limbs:101
-  0011  NFIELD 2                                        ; body_limbs:101
-  0014  PUSH_SMALL 4                                    ; body_limbs:101
-  0016  EQ                                              ; body_limbs:101
-  0017  RETURN_VALUE                                    ; body_limbs:101
+  0003  EQ_SMALL 4                                      ; body_limbs:101
+  0005  KEEP_IF_FALSE +5 -> 0013                        ; body_limbs:101
+  0008  NFIELD_CURRENT 2                                ; body_limbs:101
+  0011  EQ_SMALL 4                                      ; body_limbs:101
+  0013  RETURN_VALUE                                    ; body_limbs:101
 
-f17: ; value function, stack 2, queries nested 0
+f17: ; value function, stack 1, queries nested 0
   0000  LOAD 2                                          ; body_limbs:102
-  0003  PUSH_SMALL 4                                    ; body_limbs:102
-  0005  EQ                                              ; body_limbs:102
-  0006  KEEP_IF_FALSE +8 -> 0017                        ; body_limbs:102
-  0009  CURRENT 0                                       ; body_limbs:102
-  0011  NFIELD 2                                        ; body_limbs:102
-  0014  PUSH_SMALL 4                                    ; body_limbs:102
-  0016  EQ                                              ; body_limbs:102
-  0017  RETURN_VALUE                                    ; body_limbs:102
+  0003  EQ_SMALL 4                                      ; body_limbs:102
+  0005  KEEP_IF_FALSE +5 -> 0013                        ; body_limbs:102
+  0008  NFIELD_CURRENT 2                                ; body_limbs:102
+  0011  EQ_SMALL 4                                      ; body_limbs:102
+  0013  RETURN_VALUE                                    ; body_limbs:102
 
 f18: ; body function, stack 1, queries nested 0
   0000  PUSH_SMALL 0                                    ; body_limbs:115
@@ -334,38 +264,30 @@ f23: ; body function, stack 1, queries nested 0
   0007  RETURN                                          ; body_limbs:120
 
 f24: ; value function, stack 2, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:128
-  0002  NFIELD 12                                       ; body_limbs:128
-  0005  LOAD 12                                         ; body_limbs:128
-  0008  HGT                                             ; body_limbs:128
-  0009  KEEP_IF_FALSE +49 -> 0061                       ; body_limbs:128
-  0012  CURRENT 0                                       ; body_limbs:128
-  0014  NFIELD 14                                       ; body_limbs:128
-  0017  CURRENT 0                                       ; body_limbs:128
-  0019  NFIELD 16                                       ; body_limbs:128
-  0022  HSUB                                            ; body_limbs:128
-  0023  HABS                                            ; body_limbs:128
-  0024  PARAM 9                                         ; body_limbs:128
-  0027  HLE                                             ; body_limbs:128
-  0028  KEEP_IF_FALSE +30 -> 0061                       ; body_limbs:128
-  0031  CURRENT 0                                       ; body_limbs:128
-  0033  NFIELD 11                                       ; body_limbs:128
-  0036  KEEP_IF_TRUE +21 -> 0060                        ; body_limbs:128
-  0039  CURRENT 0                                       ; body_limbs:128
-  0041  NFIELD 13                                       ; body_limbs:128
-  0044  KEEP_IF_TRUE +13 -> 0060                        ; body_limbs:128
-  0047  CURRENT 0                                       ; body_limbs:128
-  0049  NFIELD 15                                       ; body_limbs:128
-  0052  KEEP_IF_TRUE +5 -> 0060                         ; body_limbs:128
-  0055  CURRENT 0                                       ; body_limbs:128
-  0057  NFIELD 17                                       ; body_limbs:128
-  0060  NOT                                             ; body_limbs:128
-  0061  RETURN_VALUE                                    ; body_limbs:128
+  0000  NFIELD_CURRENT 12                               ; body_limbs:128
+  0003  LOAD 12                                         ; body_limbs:128
+  0006  HGT                                             ; body_limbs:128
+  0007  KEEP_IF_FALSE +37 -> 0047                       ; body_limbs:128
+  0010  NFIELD_CURRENT 14                               ; body_limbs:128
+  0013  NFIELD_CURRENT 16                               ; body_limbs:128
+  0016  HSUB                                            ; body_limbs:128
+  0017  HABS                                            ; body_limbs:128
+  0018  PARAM 9                                         ; body_limbs:128
+  0021  HLE                                             ; body_limbs:128
+  0022  KEEP_IF_FALSE +22 -> 0047                       ; body_limbs:128
+  0025  NFIELD_CURRENT 11                               ; body_limbs:128
+  0028  KEEP_IF_TRUE +15 -> 0046                        ; body_limbs:128
+  0031  NFIELD_CURRENT 13                               ; body_limbs:128
+  0034  KEEP_IF_TRUE +9 -> 0046                         ; body_limbs:128
+  0037  NFIELD_CURRENT 15                               ; body_limbs:128
+  0040  KEEP_IF_TRUE +3 -> 0046                         ; body_limbs:128
+  0043  NFIELD_CURRENT 17                               ; body_limbs:128
+  0046  NOT                                             ; body_limbs:128
+  0047  RETURN_VALUE                                    ; body_limbs:128
 
 f25: ; value function, stack 1, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:128
-  0002  NFIELD 12                                       ; body_limbs:128
-  0005  RETURN_VALUE                                    ; body_limbs:128
+  0000  NFIELD_CURRENT 12                               ; body_limbs:128
+  0003  RETURN_VALUE                                    ; body_limbs:128
 
 f26: ; body function, stack 2, queries nested 1
   0000  LOAD 11                                         ; body_limbs:126
@@ -381,38 +303,30 @@ f26: ; body function, stack 2, queries nested 1
   0031  RETURN                                          ; body_limbs:129
 
 f27: ; value function, stack 2, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:135
-  0002  NFIELD 10                                       ; body_limbs:135
-  0005  LOAD 10                                         ; body_limbs:135
-  0008  HGT                                             ; body_limbs:135
-  0009  KEEP_IF_FALSE +49 -> 0061                       ; body_limbs:135
-  0012  CURRENT 0                                       ; body_limbs:135
-  0014  NFIELD 14                                       ; body_limbs:135
-  0017  CURRENT 0                                       ; body_limbs:135
-  0019  NFIELD 16                                       ; body_limbs:135
-  0022  HSUB                                            ; body_limbs:135
-  0023  HABS                                            ; body_limbs:135
-  0024  PARAM 9                                         ; body_limbs:135
-  0027  HLE                                             ; body_limbs:135
-  0028  KEEP_IF_FALSE +30 -> 0061                       ; body_limbs:135
-  0031  CURRENT 0                                       ; body_limbs:135
-  0033  NFIELD 11                                       ; body_limbs:135
-  0036  KEEP_IF_TRUE +21 -> 0060                        ; body_limbs:135
-  0039  CURRENT 0                                       ; body_limbs:135
-  0041  NFIELD 13                                       ; body_limbs:135
-  0044  KEEP_IF_TRUE +13 -> 0060                        ; body_limbs:135
-  0047  CURRENT 0                                       ; body_limbs:135
-  0049  NFIELD 15                                       ; body_limbs:135
-  0052  KEEP_IF_TRUE +5 -> 0060                         ; body_limbs:135
-  0055  CURRENT 0                                       ; body_limbs:135
-  0057  NFIELD 17                                       ; body_limbs:135
-  0060  NOT                                             ; body_limbs:135
-  0061  RETURN_VALUE                                    ; body_limbs:135
+  0000  NFIELD_CURRENT 10                               ; body_limbs:135
+  0003  LOAD 10                                         ; body_limbs:135
+  0006  HGT                                             ; body_limbs:135
+  0007  KEEP_IF_FALSE +37 -> 0047                       ; body_limbs:135
+  0010  NFIELD_CURRENT 14                               ; body_limbs:135
+  0013  NFIELD_CURRENT 16                               ; body_limbs:135
+  0016  HSUB                                            ; body_limbs:135
+  0017  HABS                                            ; body_limbs:135
+  0018  PARAM 9                                         ; body_limbs:135
+  0021  HLE                                             ; body_limbs:135
+  0022  KEEP_IF_FALSE +22 -> 0047                       ; body_limbs:135
+  0025  NFIELD_CURRENT 11                               ; body_limbs:135
+  0028  KEEP_IF_TRUE +15 -> 0046                        ; body_limbs:135
+  0031  NFIELD_CURRENT 13                               ; body_limbs:135
+  0034  KEEP_IF_TRUE +9 -> 0046                         ; body_limbs:135
+  0037  NFIELD_CURRENT 15                               ; body_limbs:135
+  0040  KEEP_IF_TRUE +3 -> 0046                         ; body_limbs:135
+  0043  NFIELD_CURRENT 17                               ; body_limbs:135
+  0046  NOT                                             ; body_limbs:135
+  0047  RETURN_VALUE                                    ; body_limbs:135
 
 f28: ; value function, stack 1, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:135
-  0002  NFIELD 10                                       ; body_limbs:135
-  0005  RETURN_VALUE                                    ; body_limbs:135
+  0000  NFIELD_CURRENT 10                               ; body_limbs:135
+  0003  RETURN_VALUE                                    ; body_limbs:135
 
 f29: ; body function, stack 2, queries nested 1
   0000  LOAD 13                                         ; body_limbs:133
@@ -428,38 +342,30 @@ f29: ; body function, stack 2, queries nested 1
   0031  RETURN                                          ; body_limbs:136
 
 f30: ; value function, stack 2, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:142
-  0002  NFIELD 16                                       ; body_limbs:142
-  0005  LOAD 16                                         ; body_limbs:142
-  0008  HGT                                             ; body_limbs:142
-  0009  KEEP_IF_FALSE +49 -> 0061                       ; body_limbs:142
-  0012  CURRENT 0                                       ; body_limbs:142
-  0014  NFIELD 10                                       ; body_limbs:142
-  0017  CURRENT 0                                       ; body_limbs:142
-  0019  NFIELD 12                                       ; body_limbs:142
-  0022  HSUB                                            ; body_limbs:142
-  0023  HABS                                            ; body_limbs:142
-  0024  PARAM 9                                         ; body_limbs:142
-  0027  HLE                                             ; body_limbs:142
-  0028  KEEP_IF_FALSE +30 -> 0061                       ; body_limbs:142
-  0031  CURRENT 0                                       ; body_limbs:142
-  0033  NFIELD 11                                       ; body_limbs:142
-  0036  KEEP_IF_TRUE +21 -> 0060                        ; body_limbs:142
-  0039  CURRENT 0                                       ; body_limbs:142
-  0041  NFIELD 13                                       ; body_limbs:142
-  0044  KEEP_IF_TRUE +13 -> 0060                        ; body_limbs:142
-  0047  CURRENT 0                                       ; body_limbs:142
-  0049  NFIELD 15                                       ; body_limbs:142
-  0052  KEEP_IF_TRUE +5 -> 0060                         ; body_limbs:142
-  0055  CURRENT 0                                       ; body_limbs:142
-  0057  NFIELD 17                                       ; body_limbs:142
-  0060  NOT                                             ; body_limbs:142
-  0061  RETURN_VALUE                                    ; body_limbs:142
+  0000  NFIELD_CURRENT 16                               ; body_limbs:142
+  0003  LOAD 16                                         ; body_limbs:142
+  0006  HGT                                             ; body_limbs:142
+  0007  KEEP_IF_FALSE +37 -> 0047                       ; body_limbs:142
+  0010  NFIELD_CURRENT 10                               ; body_limbs:142
+  0013  NFIELD_CURRENT 12                               ; body_limbs:142
+  0016  HSUB                                            ; body_limbs:142
+  0017  HABS                                            ; body_limbs:142
+  0018  PARAM 9                                         ; body_limbs:142
+  0021  HLE                                             ; body_limbs:142
+  0022  KEEP_IF_FALSE +22 -> 0047                       ; body_limbs:142
+  0025  NFIELD_CURRENT 11                               ; body_limbs:142
+  0028  KEEP_IF_TRUE +15 -> 0046                        ; body_limbs:142
+  0031  NFIELD_CURRENT 13                               ; body_limbs:142
+  0034  KEEP_IF_TRUE +9 -> 0046                         ; body_limbs:142
+  0037  NFIELD_CURRENT 15                               ; body_limbs:142
+  0040  KEEP_IF_TRUE +3 -> 0046                         ; body_limbs:142
+  0043  NFIELD_CURRENT 17                               ; body_limbs:142
+  0046  NOT                                             ; body_limbs:142
+  0047  RETURN_VALUE                                    ; body_limbs:142
 
 f31: ; value function, stack 1, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:142
-  0002  NFIELD 16                                       ; body_limbs:142
-  0005  RETURN_VALUE                                    ; body_limbs:142
+  0000  NFIELD_CURRENT 16                               ; body_limbs:142
+  0003  RETURN_VALUE                                    ; body_limbs:142
 
 f32: ; body function, stack 2, queries nested 1
   0000  LOAD 15                                         ; body_limbs:140
@@ -475,38 +381,30 @@ f32: ; body function, stack 2, queries nested 1
   0031  RETURN                                          ; body_limbs:143
 
 f33: ; value function, stack 2, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:149
-  0002  NFIELD 14                                       ; body_limbs:149
-  0005  LOAD 14                                         ; body_limbs:149
-  0008  HGT                                             ; body_limbs:149
-  0009  KEEP_IF_FALSE +49 -> 0061                       ; body_limbs:149
-  0012  CURRENT 0                                       ; body_limbs:149
-  0014  NFIELD 10                                       ; body_limbs:149
-  0017  CURRENT 0                                       ; body_limbs:149
-  0019  NFIELD 12                                       ; body_limbs:149
-  0022  HSUB                                            ; body_limbs:149
-  0023  HABS                                            ; body_limbs:149
-  0024  PARAM 9                                         ; body_limbs:149
-  0027  HLE                                             ; body_limbs:149
-  0028  KEEP_IF_FALSE +30 -> 0061                       ; body_limbs:149
-  0031  CURRENT 0                                       ; body_limbs:149
-  0033  NFIELD 11                                       ; body_limbs:149
-  0036  KEEP_IF_TRUE +21 -> 0060                        ; body_limbs:149
-  0039  CURRENT 0                                       ; body_limbs:149
-  0041  NFIELD 13                                       ; body_limbs:149
-  0044  KEEP_IF_TRUE +13 -> 0060                        ; body_limbs:149
-  0047  CURRENT 0                                       ; body_limbs:149
-  0049  NFIELD 15                                       ; body_limbs:149
-  0052  KEEP_IF_TRUE +5 -> 0060                         ; body_limbs:149
-  0055  CURRENT 0                                       ; body_limbs:149
-  0057  NFIELD 17                                       ; body_limbs:149
-  0060  NOT                                             ; body_limbs:149
-  0061  RETURN_VALUE                                    ; body_limbs:149
+  0000  NFIELD_CURRENT 14                               ; body_limbs:149
+  0003  LOAD 14                                         ; body_limbs:149
+  0006  HGT                                             ; body_limbs:149
+  0007  KEEP_IF_FALSE +37 -> 0047                       ; body_limbs:149
+  0010  NFIELD_CURRENT 10                               ; body_limbs:149
+  0013  NFIELD_CURRENT 12                               ; body_limbs:149
+  0016  HSUB                                            ; body_limbs:149
+  0017  HABS                                            ; body_limbs:149
+  0018  PARAM 9                                         ; body_limbs:149
+  0021  HLE                                             ; body_limbs:149
+  0022  KEEP_IF_FALSE +22 -> 0047                       ; body_limbs:149
+  0025  NFIELD_CURRENT 11                               ; body_limbs:149
+  0028  KEEP_IF_TRUE +15 -> 0046                        ; body_limbs:149
+  0031  NFIELD_CURRENT 13                               ; body_limbs:149
+  0034  KEEP_IF_TRUE +9 -> 0046                         ; body_limbs:149
+  0037  NFIELD_CURRENT 15                               ; body_limbs:149
+  0040  KEEP_IF_TRUE +3 -> 0046                         ; body_limbs:149
+  0043  NFIELD_CURRENT 17                               ; body_limbs:149
+  0046  NOT                                             ; body_limbs:149
+  0047  RETURN_VALUE                                    ; body_limbs:149
 
 f34: ; value function, stack 1, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:149
-  0002  NFIELD 14                                       ; body_limbs:149
-  0005  RETURN_VALUE                                    ; body_limbs:149
+  0000  NFIELD_CURRENT 14                               ; body_limbs:149
+  0003  RETURN_VALUE                                    ; body_limbs:149
 
 f35: ; body function, stack 2, queries nested 1
   0000  LOAD 17                                         ; body_limbs:147
@@ -522,146 +420,120 @@ f35: ; body function, stack 2, queries nested 1
   0031  RETURN                                          ; body_limbs:150
 
 f36: ; body function, stack 2, queries nested 0
-  0000  LOAD 10                                         ; body_limbs:158
-  0003  DEFINED                                         ; body_limbs:158
-  0004  JUMP_IF_FALSE +21 -> 0028                       ; body_limbs:158
-  0007  LOAD 12                                         ; body_limbs:158
-  0010  DEFINED                                         ; body_limbs:158
-  0011  JUMP_IF_FALSE +14 -> 0028                       ; body_limbs:158
-  0014  LOAD 14                                         ; body_limbs:158
-  0017  DEFINED                                         ; body_limbs:158
-  0018  JUMP_IF_FALSE +7 -> 0028                        ; body_limbs:158
-  0021  LOAD 16                                         ; body_limbs:158
-  0024  DEFINED                                         ; body_limbs:158
-  0025  JUMP_IF_TRUE +6 -> 0034                         ; body_limbs:158
-  0028  PUSH_SMALL 0                                    ; body_limbs:159
-  0030  STORE 1                                         ; body_limbs:159
-  0033  RETURN                                          ; body_limbs:159
-  0034  LOAD 10                                         ; body_limbs:160
-  0037  LOAD 12                                         ; body_limbs:160
-  0040  HLE                                             ; body_limbs:160
-  0041  JUMP_IF_FALSE +26 -> 0070                       ; body_limbs:160
-  0044  LOAD 10                                         ; body_limbs:160
-  0047  LOAD 14                                         ; body_limbs:160
-  0050  HLE                                             ; body_limbs:160
-  0051  JUMP_IF_FALSE +16 -> 0070                       ; body_limbs:160
-  0054  LOAD 10                                         ; body_limbs:160
-  0057  LOAD 16                                         ; body_limbs:160
-  0060  HLE                                             ; body_limbs:160
-  0061  JUMP_IF_FALSE +6 -> 0070                        ; body_limbs:160
-  0064  PUSH_SMALL 1                                    ; body_limbs:161
-  0066  STORE 1                                         ; body_limbs:161
-  0069  RETURN                                          ; body_limbs:161
-  0070  LOAD 12                                         ; body_limbs:162
-  0073  LOAD 14                                         ; body_limbs:162
-  0076  HLE                                             ; body_limbs:162
-  0077  JUMP_IF_FALSE +16 -> 0096                       ; body_limbs:162
-  0080  LOAD 12                                         ; body_limbs:162
-  0083  LOAD 16                                         ; body_limbs:162
-  0086  HLE                                             ; body_limbs:162
-  0087  JUMP_IF_FALSE +6 -> 0096                        ; body_limbs:162
-  0090  PUSH_SMALL 2                                    ; body_limbs:163
-  0092  STORE 1                                         ; body_limbs:163
-  0095  RETURN                                          ; body_limbs:163
-  0096  LOAD 14                                         ; body_limbs:164
-  0099  LOAD 16                                         ; body_limbs:164
-  0102  HLE                                             ; body_limbs:164
-  0103  JUMP_IF_FALSE +6 -> 0112                        ; body_limbs:164
-  0106  PUSH_SMALL 3                                    ; body_limbs:165
-  0108  STORE 1                                         ; body_limbs:165
-  0111  RETURN                                          ; body_limbs:165
-  0112  PUSH_SMALL 4                                    ; body_limbs:167
-  0114  STORE 1                                         ; body_limbs:167
-  0117  RETURN                                          ; body_limbs:167
+  0000  LOAD_DEFINED 10                                 ; body_limbs:158
+  0003  JUMP_IF_FALSE +18 -> 0024                       ; body_limbs:158
+  0006  LOAD_DEFINED 12                                 ; body_limbs:158
+  0009  JUMP_IF_FALSE +12 -> 0024                       ; body_limbs:158
+  0012  LOAD_DEFINED 14                                 ; body_limbs:158
+  0015  JUMP_IF_FALSE +6 -> 0024                        ; body_limbs:158
+  0018  LOAD_DEFINED 16                                 ; body_limbs:158
+  0021  JUMP_IF_TRUE +6 -> 0030                         ; body_limbs:158
+  0024  PUSH_SMALL 0                                    ; body_limbs:159
+  0026  STORE 1                                         ; body_limbs:159
+  0029  RETURN                                          ; body_limbs:159
+  0030  LOAD 10                                         ; body_limbs:160
+  0033  LOAD 12                                         ; body_limbs:160
+  0036  HLE                                             ; body_limbs:160
+  0037  JUMP_IF_FALSE +26 -> 0066                       ; body_limbs:160
+  0040  LOAD 10                                         ; body_limbs:160
+  0043  LOAD 14                                         ; body_limbs:160
+  0046  HLE                                             ; body_limbs:160
+  0047  JUMP_IF_FALSE +16 -> 0066                       ; body_limbs:160
+  0050  LOAD 10                                         ; body_limbs:160
+  0053  LOAD 16                                         ; body_limbs:160
+  0056  HLE                                             ; body_limbs:160
+  0057  JUMP_IF_FALSE +6 -> 0066                        ; body_limbs:160
+  0060  PUSH_SMALL 1                                    ; body_limbs:161
+  0062  STORE 1                                         ; body_limbs:161
+  0065  RETURN                                          ; body_limbs:161
+  0066  LOAD 12                                         ; body_limbs:162
+  0069  LOAD 14                                         ; body_limbs:162
+  0072  HLE                                             ; body_limbs:162
+  0073  JUMP_IF_FALSE +16 -> 0092                       ; body_limbs:162
+  0076  LOAD 12                                         ; body_limbs:162
+  0079  LOAD 16                                         ; body_limbs:162
+  0082  HLE                                             ; body_limbs:162
+  0083  JUMP_IF_FALSE +6 -> 0092                        ; body_limbs:162
+  0086  PUSH_SMALL 2                                    ; body_limbs:163
+  0088  STORE 1                                         ; body_limbs:163
+  0091  RETURN                                          ; body_limbs:163
+  0092  LOAD 14                                         ; body_limbs:164
+  0095  LOAD 16                                         ; body_limbs:164
+  0098  HLE                                             ; body_limbs:164
+  0099  JUMP_IF_FALSE +6 -> 0108                        ; body_limbs:164
+  0102  PUSH_SMALL 3                                    ; body_limbs:165
+  0104  STORE 1                                         ; body_limbs:165
+  0107  RETURN                                          ; body_limbs:165
+  0108  PUSH_SMALL 4                                    ; body_limbs:167
+  0110  STORE 1                                         ; body_limbs:167
+  0113  RETURN                                          ; body_limbs:167
 
-f37: ; value function, stack 2, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:215
-  0002  NFIELD 0                                        ; body_limbs:215
-  0005  PUSH_SMALL 0                                    ; body_limbs:215
-  0007  EQ                                              ; body_limbs:215
-  0008  KEEP_IF_FALSE +73 -> 0084                       ; body_limbs:215
-  0011  CURRENT 0                                       ; body_limbs:215
-  0013  NFIELD 2                                        ; body_limbs:215
-  0016  PUSH_SMALL 1                                    ; body_limbs:215
-  0018  EQ                                              ; body_limbs:215
-  0019  JUMP_IF_FALSE +8 -> 0030                        ; body_limbs:215
-  0022  CURRENT 0                                       ; body_limbs:215
-  0024  NFIELD 11                                       ; body_limbs:215
-  0027  KEEP_IF_TRUE +54 -> 0084                        ; body_limbs:215
-  0030  CURRENT 0                                       ; body_limbs:215
-  0032  NFIELD 2                                        ; body_limbs:215
-  0035  PUSH_SMALL 2                                    ; body_limbs:215
-  0037  EQ                                              ; body_limbs:215
-  0038  JUMP_IF_FALSE +8 -> 0049                        ; body_limbs:215
-  0041  CURRENT 0                                       ; body_limbs:215
-  0043  NFIELD 13                                       ; body_limbs:215
-  0046  KEEP_IF_TRUE +35 -> 0084                        ; body_limbs:215
-  0049  CURRENT 0                                       ; body_limbs:215
-  0051  NFIELD 2                                        ; body_limbs:215
-  0054  PUSH_SMALL 3                                    ; body_limbs:215
-  0056  EQ                                              ; body_limbs:215
-  0057  JUMP_IF_FALSE +8 -> 0068                        ; body_limbs:215
-  0060  CURRENT 0                                       ; body_limbs:215
-  0062  NFIELD 15                                       ; body_limbs:215
-  0065  KEEP_IF_TRUE +16 -> 0084                        ; body_limbs:215
-  0068  CURRENT 0                                       ; body_limbs:215
-  0070  NFIELD 2                                        ; body_limbs:215
-  0073  PUSH_SMALL 4                                    ; body_limbs:215
-  0075  EQ                                              ; body_limbs:215
-  0076  KEEP_IF_FALSE +5 -> 0084                        ; body_limbs:215
-  0079  CURRENT 0                                       ; body_limbs:215
-  0081  NFIELD 17                                       ; body_limbs:215
-  0084  RETURN_VALUE                                    ; body_limbs:215
+f37: ; value function, stack 1, queries nested 0
+  0000  NFIELD_CURRENT 0                                ; body_limbs:215
+  0003  EQ_SMALL 0                                      ; body_limbs:215
+  0005  KEEP_IF_FALSE +53 -> 0061                       ; body_limbs:215
+  0008  NFIELD_CURRENT 2                                ; body_limbs:215
+  0011  EQ_SMALL 1                                      ; body_limbs:215
+  0013  JUMP_IF_FALSE +6 -> 0022                        ; body_limbs:215
+  0016  NFIELD_CURRENT 11                               ; body_limbs:215
+  0019  KEEP_IF_TRUE +39 -> 0061                        ; body_limbs:215
+  0022  NFIELD_CURRENT 2                                ; body_limbs:215
+  0025  EQ_SMALL 2                                      ; body_limbs:215
+  0027  JUMP_IF_FALSE +6 -> 0036                        ; body_limbs:215
+  0030  NFIELD_CURRENT 13                               ; body_limbs:215
+  0033  KEEP_IF_TRUE +25 -> 0061                        ; body_limbs:215
+  0036  NFIELD_CURRENT 2                                ; body_limbs:215
+  0039  EQ_SMALL 3                                      ; body_limbs:215
+  0041  JUMP_IF_FALSE +6 -> 0050                        ; body_limbs:215
+  0044  NFIELD_CURRENT 15                               ; body_limbs:215
+  0047  KEEP_IF_TRUE +11 -> 0061                        ; body_limbs:215
+  0050  NFIELD_CURRENT 2                                ; body_limbs:215
+  0053  EQ_SMALL 4                                      ; body_limbs:215
+  0055  KEEP_IF_FALSE +3 -> 0061                        ; body_limbs:215
+  0058  NFIELD_CURRENT 17                               ; body_limbs:215
+  0061  RETURN_VALUE                                    ; body_limbs:215
 
-f38: ; body function, stack 2, queries nested 1
+f38: ; body function, stack 1, queries nested 1
   0000  LOAD 0                                          ; body_limbs:215
-  0003  PUSH_SMALL 0                                    ; body_limbs:215
-  0005  EQ                                              ; body_limbs:215
-  0006  KEEP_IF_FALSE +81 -> 0090                       ; body_limbs:215
-  0009  LOAD 0                                          ; body_limbs:215
-  0012  PUSH_SMALL 0                                    ; body_limbs:215
-  0014  EQ                                              ; body_limbs:215
-  0015  KEEP_IF_FALSE +57 -> 0075                       ; body_limbs:215
-  0018  LOAD 2                                          ; body_limbs:215
-  0021  PUSH_SMALL 1                                    ; body_limbs:215
-  0023  EQ                                              ; body_limbs:215
-  0024  JUMP_IF_FALSE +6 -> 0033                        ; body_limbs:215
-  0027  LOAD 11                                         ; body_limbs:215
-  0030  KEEP_IF_TRUE +42 -> 0075                        ; body_limbs:215
-  0033  LOAD 2                                          ; body_limbs:215
-  0036  PUSH_SMALL 2                                    ; body_limbs:215
-  0038  EQ                                              ; body_limbs:215
-  0039  JUMP_IF_FALSE +6 -> 0048                        ; body_limbs:215
-  0042  LOAD 13                                         ; body_limbs:215
-  0045  KEEP_IF_TRUE +27 -> 0075                        ; body_limbs:215
-  0048  LOAD 2                                          ; body_limbs:215
-  0051  PUSH_SMALL 3                                    ; body_limbs:215
-  0053  EQ                                              ; body_limbs:215
-  0054  JUMP_IF_FALSE +6 -> 0063                        ; body_limbs:215
-  0057  LOAD 15                                         ; body_limbs:215
-  0060  KEEP_IF_TRUE +12 -> 0075                        ; body_limbs:215
-  0063  LOAD 2                                          ; body_limbs:215
-  0066  PUSH_SMALL 4                                    ; body_limbs:215
-  0068  EQ                                              ; body_limbs:215
-  0069  KEEP_IF_FALSE +3 -> 0075                        ; body_limbs:215
-  0072  LOAD 17                                         ; body_limbs:215
-  0075  NOT                                             ; body_limbs:215
-  0076  KEEP_IF_FALSE +11 -> 0090                       ; body_limbs:215
-  0079  QUERY exists depth=0 classes=0xffffffff where=f37 value=-; body_limbs:215
-  0090  STORE 4                                         ; body_limbs:215
-  0093  RETURN                                          ; body_limbs:215
+  0003  EQ_SMALL 0                                      ; body_limbs:215
+  0005  KEEP_IF_FALSE +76 -> 0084                       ; body_limbs:215
+  0008  LOAD 0                                          ; body_limbs:215
+  0011  EQ_SMALL 0                                      ; body_limbs:215
+  0013  KEEP_IF_FALSE +53 -> 0069                       ; body_limbs:215
+  0016  LOAD 2                                          ; body_limbs:215
+  0019  EQ_SMALL 1                                      ; body_limbs:215
+  0021  JUMP_IF_FALSE +6 -> 0030                        ; body_limbs:215
+  0024  LOAD 11                                         ; body_limbs:215
+  0027  KEEP_IF_TRUE +39 -> 0069                        ; body_limbs:215
+  0030  LOAD 2                                          ; body_limbs:215
+  0033  EQ_SMALL 2                                      ; body_limbs:215
+  0035  JUMP_IF_FALSE +6 -> 0044                        ; body_limbs:215
+  0038  LOAD 13                                         ; body_limbs:215
+  0041  KEEP_IF_TRUE +25 -> 0069                        ; body_limbs:215
+  0044  LOAD 2                                          ; body_limbs:215
+  0047  EQ_SMALL 3                                      ; body_limbs:215
+  0049  JUMP_IF_FALSE +6 -> 0058                        ; body_limbs:215
+  0052  LOAD 15                                         ; body_limbs:215
+  0055  KEEP_IF_TRUE +11 -> 0069                        ; body_limbs:215
+  0058  LOAD 2                                          ; body_limbs:215
+  0061  EQ_SMALL 4                                      ; body_limbs:215
+  0063  KEEP_IF_FALSE +3 -> 0069                        ; body_limbs:215
+  0066  LOAD 17                                         ; body_limbs:215
+  0069  NOT                                             ; body_limbs:215
+  0070  KEEP_IF_FALSE +11 -> 0084                       ; body_limbs:215
+  0073  QUERY exists depth=0 classes=0xffffffff where=f37 value=-; body_limbs:215
+  0084  STORE 4                                         ; body_limbs:215
+  0087  RETURN                                          ; body_limbs:215
 
 f39: ; value function, stack 2, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:223
-  0002  NFIELD 20                                       ; body_limbs:223
-  0005  LOAD 20                                         ; body_limbs:223
-  0008  HGT                                             ; body_limbs:223
-  0009  RETURN_VALUE                                    ; body_limbs:223
+  0000  NFIELD_CURRENT 20                               ; body_limbs:223
+  0003  LOAD 20                                         ; body_limbs:223
+  0006  HGT                                             ; body_limbs:223
+  0007  RETURN_VALUE                                    ; body_limbs:223
 
 f40: ; value function, stack 1, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:223
-  0002  NFIELD 20                                       ; body_limbs:223
-  0005  RETURN_VALUE                                    ; body_limbs:223
+  0000  NFIELD_CURRENT 20                               ; body_limbs:223
+  0003  RETURN_VALUE                                    ; body_limbs:223
 
 f41: ; body function, stack 2, queries nested 1
   0000  LOAD 19                                         ; body_limbs:222
@@ -677,16 +549,14 @@ f41: ; body function, stack 2, queries nested 1
   0031  RETURN                                          ; body_limbs:224
 
 f42: ; value function, stack 2, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:229
-  0002  NFIELD 24                                       ; body_limbs:229
-  0005  LOAD 24                                         ; body_limbs:229
-  0008  HGT                                             ; body_limbs:229
-  0009  RETURN_VALUE                                    ; body_limbs:229
+  0000  NFIELD_CURRENT 24                               ; body_limbs:229
+  0003  LOAD 24                                         ; body_limbs:229
+  0006  HGT                                             ; body_limbs:229
+  0007  RETURN_VALUE                                    ; body_limbs:229
 
 f43: ; value function, stack 1, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:229
-  0002  NFIELD 24                                       ; body_limbs:229
-  0005  RETURN_VALUE                                    ; body_limbs:229
+  0000  NFIELD_CURRENT 24                               ; body_limbs:229
+  0003  RETURN_VALUE                                    ; body_limbs:229
 
 f44: ; body function, stack 2, queries nested 1
   0000  LOAD 23                                         ; body_limbs:228
@@ -702,16 +572,14 @@ f44: ; body function, stack 2, queries nested 1
   0031  RETURN                                          ; body_limbs:230
 
 f45: ; value function, stack 2, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:235
-  0002  NFIELD 28                                       ; body_limbs:235
-  0005  LOAD 28                                         ; body_limbs:235
-  0008  HGT                                             ; body_limbs:235
-  0009  RETURN_VALUE                                    ; body_limbs:235
+  0000  NFIELD_CURRENT 28                               ; body_limbs:235
+  0003  LOAD 28                                         ; body_limbs:235
+  0006  HGT                                             ; body_limbs:235
+  0007  RETURN_VALUE                                    ; body_limbs:235
 
 f46: ; value function, stack 1, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:235
-  0002  NFIELD 28                                       ; body_limbs:235
-  0005  RETURN_VALUE                                    ; body_limbs:235
+  0000  NFIELD_CURRENT 28                               ; body_limbs:235
+  0003  RETURN_VALUE                                    ; body_limbs:235
 
 f47: ; body function, stack 2, queries nested 1
   0000  LOAD 27                                         ; body_limbs:234
@@ -727,16 +595,14 @@ f47: ; body function, stack 2, queries nested 1
   0031  RETURN                                          ; body_limbs:236
 
 f48: ; value function, stack 2, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:241
-  0002  NFIELD 32                                       ; body_limbs:241
-  0005  LOAD 32                                         ; body_limbs:241
-  0008  HGT                                             ; body_limbs:241
-  0009  RETURN_VALUE                                    ; body_limbs:241
+  0000  NFIELD_CURRENT 32                               ; body_limbs:241
+  0003  LOAD 32                                         ; body_limbs:241
+  0006  HGT                                             ; body_limbs:241
+  0007  RETURN_VALUE                                    ; body_limbs:241
 
 f49: ; value function, stack 1, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:241
-  0002  NFIELD 32                                       ; body_limbs:241
-  0005  RETURN_VALUE                                    ; body_limbs:241
+  0000  NFIELD_CURRENT 32                               ; body_limbs:241
+  0003  RETURN_VALUE                                    ; body_limbs:241
 
 f50: ; body function, stack 2, queries nested 1
   0000  LOAD 31                                         ; body_limbs:240
@@ -769,28 +635,27 @@ f52: ; value function, stack 1, queries nested 0
 
 f53: ; body function, stack 3, queries nested 1
   0000  LOAD 19                                         ; body_limbs:255
-  0003  JUMP_IF_FALSE +55 -> 0061                       ; body_limbs:255
+  0003  JUMP_IF_FALSE +54 -> 0060                       ; body_limbs:255
   0006  LOAD 6                                          ; body_limbs:255
   0009  PARAM 0                                         ; body_limbs:255
   0012  LT                                              ; body_limbs:255
-  0013  JUMP_IF_FALSE +45 -> 0061                       ; body_limbs:255
+  0013  JUMP_IF_FALSE +44 -> 0060                       ; body_limbs:255
   0016  LOAD 5                                          ; body_limbs:255
-  0019  PUSH_SMALL 0                                    ; body_limbs:255
-  0021  EQ                                              ; body_limbs:255
-  0022  JUMP_IF_FALSE +36 -> 0061                       ; body_limbs:255
-  0025  QUERY argmin depth=0 classes=0x2 where=- value=f52; body_limbs:256
-  0036  LOCAL_SET 0                                     ; body_limbs:256
-  0038  LOCAL_GET 0                                     ; body_limbs:257
-  0040  PUSH_SMALL -1                                   ; body_limbs:257
-  0042  NE                                              ; body_limbs:257
-  0043  JUMP_IF_FALSE +15 -> 0061                       ; body_limbs:257
-  0046  LOCAL_GET 0                                     ; body_limbs:258
-  0048  PUSH_SMALL 1                                    ; body_limbs:258
-  0050  LOAD 6                                          ; body_limbs:258
-  0053  SEND 0                                          ; body_limbs:258
-  0055  PARAM 10                                        ; body_limbs:259
-  0058  STORE 5                                         ; body_limbs:259
-  0061  RETURN                                          ; body_limbs:259
+  0019  EQ_SMALL 0                                      ; body_limbs:255
+  0021  JUMP_IF_FALSE +36 -> 0060                       ; body_limbs:255
+  0024  QUERY argmin depth=0 classes=0x2 where=- value=f52; body_limbs:256
+  0035  LOCAL_SET 0                                     ; body_limbs:256
+  0037  LOCAL_GET 0                                     ; body_limbs:257
+  0039  PUSH_SMALL -1                                   ; body_limbs:257
+  0041  NE                                              ; body_limbs:257
+  0042  JUMP_IF_FALSE +15 -> 0060                       ; body_limbs:257
+  0045  LOCAL_GET 0                                     ; body_limbs:258
+  0047  PUSH_SMALL 1                                    ; body_limbs:258
+  0049  LOAD 6                                          ; body_limbs:258
+  0052  SEND 0                                          ; body_limbs:258
+  0054  PARAM 10                                        ; body_limbs:259
+  0057  STORE 5                                         ; body_limbs:259
+  0060  RETURN                                          ; body_limbs:259
 
 f54: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:265
@@ -799,28 +664,27 @@ f54: ; value function, stack 1, queries nested 0
 
 f55: ; body function, stack 3, queries nested 1
   0000  LOAD 23                                         ; body_limbs:264
-  0003  JUMP_IF_FALSE +55 -> 0061                       ; body_limbs:264
+  0003  JUMP_IF_FALSE +54 -> 0060                       ; body_limbs:264
   0006  LOAD 7                                          ; body_limbs:264
   0009  PARAM 0                                         ; body_limbs:264
   0012  LT                                              ; body_limbs:264
-  0013  JUMP_IF_FALSE +45 -> 0061                       ; body_limbs:264
+  0013  JUMP_IF_FALSE +44 -> 0060                       ; body_limbs:264
   0016  LOAD 5                                          ; body_limbs:264
-  0019  PUSH_SMALL 0                                    ; body_limbs:264
-  0021  EQ                                              ; body_limbs:264
-  0022  JUMP_IF_FALSE +36 -> 0061                       ; body_limbs:264
-  0025  QUERY argmin depth=0 classes=0x2 where=- value=f54; body_limbs:265
-  0036  LOCAL_SET 0                                     ; body_limbs:265
-  0038  LOCAL_GET 0                                     ; body_limbs:266
-  0040  PUSH_SMALL -1                                   ; body_limbs:266
-  0042  NE                                              ; body_limbs:266
-  0043  JUMP_IF_FALSE +15 -> 0061                       ; body_limbs:266
-  0046  LOCAL_GET 0                                     ; body_limbs:267
-  0048  PUSH_SMALL 2                                    ; body_limbs:267
-  0050  LOAD 7                                          ; body_limbs:267
-  0053  SEND 0                                          ; body_limbs:267
-  0055  PARAM 10                                        ; body_limbs:268
-  0058  STORE 5                                         ; body_limbs:268
-  0061  RETURN                                          ; body_limbs:268
+  0019  EQ_SMALL 0                                      ; body_limbs:264
+  0021  JUMP_IF_FALSE +36 -> 0060                       ; body_limbs:264
+  0024  QUERY argmin depth=0 classes=0x2 where=- value=f54; body_limbs:265
+  0035  LOCAL_SET 0                                     ; body_limbs:265
+  0037  LOCAL_GET 0                                     ; body_limbs:266
+  0039  PUSH_SMALL -1                                   ; body_limbs:266
+  0041  NE                                              ; body_limbs:266
+  0042  JUMP_IF_FALSE +15 -> 0060                       ; body_limbs:266
+  0045  LOCAL_GET 0                                     ; body_limbs:267
+  0047  PUSH_SMALL 2                                    ; body_limbs:267
+  0049  LOAD 7                                          ; body_limbs:267
+  0052  SEND 0                                          ; body_limbs:267
+  0054  PARAM 10                                        ; body_limbs:268
+  0057  STORE 5                                         ; body_limbs:268
+  0060  RETURN                                          ; body_limbs:268
 
 f56: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:274
@@ -829,28 +693,27 @@ f56: ; value function, stack 1, queries nested 0
 
 f57: ; body function, stack 3, queries nested 1
   0000  LOAD 27                                         ; body_limbs:273
-  0003  JUMP_IF_FALSE +55 -> 0061                       ; body_limbs:273
+  0003  JUMP_IF_FALSE +54 -> 0060                       ; body_limbs:273
   0006  LOAD 8                                          ; body_limbs:273
   0009  PARAM 0                                         ; body_limbs:273
   0012  LT                                              ; body_limbs:273
-  0013  JUMP_IF_FALSE +45 -> 0061                       ; body_limbs:273
+  0013  JUMP_IF_FALSE +44 -> 0060                       ; body_limbs:273
   0016  LOAD 5                                          ; body_limbs:273
-  0019  PUSH_SMALL 0                                    ; body_limbs:273
-  0021  EQ                                              ; body_limbs:273
-  0022  JUMP_IF_FALSE +36 -> 0061                       ; body_limbs:273
-  0025  QUERY argmin depth=0 classes=0x2 where=- value=f56; body_limbs:274
-  0036  LOCAL_SET 0                                     ; body_limbs:274
-  0038  LOCAL_GET 0                                     ; body_limbs:275
-  0040  PUSH_SMALL -1                                   ; body_limbs:275
-  0042  NE                                              ; body_limbs:275
-  0043  JUMP_IF_FALSE +15 -> 0061                       ; body_limbs:275
-  0046  LOCAL_GET 0                                     ; body_limbs:276
-  0048  PUSH_SMALL 3                                    ; body_limbs:276
-  0050  LOAD 8                                          ; body_limbs:276
-  0053  SEND 0                                          ; body_limbs:276
-  0055  PARAM 10                                        ; body_limbs:277
-  0058  STORE 5                                         ; body_limbs:277
-  0061  RETURN                                          ; body_limbs:277
+  0019  EQ_SMALL 0                                      ; body_limbs:273
+  0021  JUMP_IF_FALSE +36 -> 0060                       ; body_limbs:273
+  0024  QUERY argmin depth=0 classes=0x2 where=- value=f56; body_limbs:274
+  0035  LOCAL_SET 0                                     ; body_limbs:274
+  0037  LOCAL_GET 0                                     ; body_limbs:275
+  0039  PUSH_SMALL -1                                   ; body_limbs:275
+  0041  NE                                              ; body_limbs:275
+  0042  JUMP_IF_FALSE +15 -> 0060                       ; body_limbs:275
+  0045  LOCAL_GET 0                                     ; body_limbs:276
+  0047  PUSH_SMALL 3                                    ; body_limbs:276
+  0049  LOAD 8                                          ; body_limbs:276
+  0052  SEND 0                                          ; body_limbs:276
+  0054  PARAM 10                                        ; body_limbs:277
+  0057  STORE 5                                         ; body_limbs:277
+  0060  RETURN                                          ; body_limbs:277
 
 f58: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:283
@@ -859,274 +722,241 @@ f58: ; value function, stack 1, queries nested 0
 
 f59: ; body function, stack 3, queries nested 1
   0000  LOAD 31                                         ; body_limbs:282
-  0003  JUMP_IF_FALSE +55 -> 0061                       ; body_limbs:282
+  0003  JUMP_IF_FALSE +54 -> 0060                       ; body_limbs:282
   0006  LOAD 9                                          ; body_limbs:282
   0009  PARAM 0                                         ; body_limbs:282
   0012  LT                                              ; body_limbs:282
-  0013  JUMP_IF_FALSE +45 -> 0061                       ; body_limbs:282
+  0013  JUMP_IF_FALSE +44 -> 0060                       ; body_limbs:282
   0016  LOAD 5                                          ; body_limbs:282
-  0019  PUSH_SMALL 0                                    ; body_limbs:282
-  0021  EQ                                              ; body_limbs:282
-  0022  JUMP_IF_FALSE +36 -> 0061                       ; body_limbs:282
-  0025  QUERY argmin depth=0 classes=0x2 where=- value=f58; body_limbs:283
-  0036  LOCAL_SET 0                                     ; body_limbs:283
-  0038  LOCAL_GET 0                                     ; body_limbs:284
-  0040  PUSH_SMALL -1                                   ; body_limbs:284
-  0042  NE                                              ; body_limbs:284
-  0043  JUMP_IF_FALSE +15 -> 0061                       ; body_limbs:284
-  0046  LOCAL_GET 0                                     ; body_limbs:285
-  0048  PUSH_SMALL 4                                    ; body_limbs:285
-  0050  LOAD 9                                          ; body_limbs:285
-  0053  SEND 0                                          ; body_limbs:285
-  0055  PARAM 10                                        ; body_limbs:286
-  0058  STORE 5                                         ; body_limbs:286
-  0061  RETURN                                          ; body_limbs:286
+  0019  EQ_SMALL 0                                      ; body_limbs:282
+  0021  JUMP_IF_FALSE +36 -> 0060                       ; body_limbs:282
+  0024  QUERY argmin depth=0 classes=0x2 where=- value=f58; body_limbs:283
+  0035  LOCAL_SET 0                                     ; body_limbs:283
+  0037  LOCAL_GET 0                                     ; body_limbs:284
+  0039  PUSH_SMALL -1                                   ; body_limbs:284
+  0041  NE                                              ; body_limbs:284
+  0042  JUMP_IF_FALSE +15 -> 0060                       ; body_limbs:284
+  0045  LOCAL_GET 0                                     ; body_limbs:285
+  0047  PUSH_SMALL 4                                    ; body_limbs:285
+  0049  LOAD 9                                          ; body_limbs:285
+  0052  SEND 0                                          ; body_limbs:285
+  0054  PARAM 10                                        ; body_limbs:286
+  0057  STORE 5                                         ; body_limbs:286
+  0060  RETURN                                          ; body_limbs:286
 
-f60: ; body function, stack 2, queries nested 0
+f60: ; body function, stack 1, queries nested 0
   0000  QUERY count depth=0 classes=0xffffffff where=- value=-; body_limbs:315
-  0011  PUSH_SMALL 0                                    ; body_limbs:315
-  0013  EQ                                              ; body_limbs:315
-  0014  JUMP_IF_FALSE +3 -> 0020                        ; body_limbs:315
-  0017  MOVE 1                                          ; body_limbs:316
-  0019  RETURN                                          ; body_limbs:316
-  0020  LOAD 0                                          ; body_limbs:318
-  0023  PUSH_SMALL 0                                    ; body_limbs:318
-  0025  EQ                                              ; body_limbs:318
-  0026  JUMP_IF_FALSE +32 -> 0061                       ; body_limbs:318
-  0029  LOAD 10                                         ; body_limbs:318
-  0032  DEFINED                                         ; body_limbs:318
-  0033  KEEP_IF_FALSE +18 -> 0054                       ; body_limbs:318
-  0036  LOAD 12                                         ; body_limbs:318
-  0039  DEFINED                                         ; body_limbs:318
-  0040  KEEP_IF_FALSE +11 -> 0054                       ; body_limbs:318
-  0043  LOAD 14                                         ; body_limbs:318
-  0046  DEFINED                                         ; body_limbs:318
-  0047  KEEP_IF_FALSE +4 -> 0054                        ; body_limbs:318
-  0050  LOAD 16                                         ; body_limbs:318
-  0053  DEFINED                                         ; body_limbs:318
-  0054  NOT                                             ; body_limbs:318
-  0055  JUMP_IF_FALSE +3 -> 0061                        ; body_limbs:318
-  0058  MOVE 1                                          ; body_limbs:319
-  0060  RETURN                                          ; body_limbs:319
-  0061  MOVE 0                                          ; body_limbs:321
-  0063  RETURN                                          ; body_limbs:321
+  0011  EQ_SMALL 0                                      ; body_limbs:315
+  0013  JUMP_IF_FALSE +3 -> 0019                        ; body_limbs:315
+  0016  MOVE 1                                          ; body_limbs:316
+  0018  RETURN                                          ; body_limbs:316
+  0019  LOAD 0                                          ; body_limbs:318
+  0022  EQ_SMALL 0                                      ; body_limbs:318
+  0024  JUMP_IF_FALSE +28 -> 0055                       ; body_limbs:318
+  0027  LOAD_DEFINED 10                                 ; body_limbs:318
+  0030  KEEP_IF_FALSE +15 -> 0048                       ; body_limbs:318
+  0033  LOAD_DEFINED 12                                 ; body_limbs:318
+  0036  KEEP_IF_FALSE +9 -> 0048                        ; body_limbs:318
+  0039  LOAD_DEFINED 14                                 ; body_limbs:318
+  0042  KEEP_IF_FALSE +3 -> 0048                        ; body_limbs:318
+  0045  LOAD_DEFINED 16                                 ; body_limbs:318
+  0048  NOT                                             ; body_limbs:318
+  0049  JUMP_IF_FALSE +3 -> 0055                        ; body_limbs:318
+  0052  MOVE 1                                          ; body_limbs:319
+  0054  RETURN                                          ; body_limbs:319
+  0055  MOVE 0                                          ; body_limbs:321
+  0057  RETURN                                          ; body_limbs:321
 
-f61: ; body function, stack 2, queries nested 0
+f61: ; body function, stack 1, queries nested 0
   0000  LOAD 0                                          ; body_limbs:326
-  0003  PUSH_SMALL 1                                    ; body_limbs:326
-  0005  EQ                                              ; body_limbs:326
-  0006  JUMP_IF_FALSE +10 -> 0019                       ; body_limbs:326
-  0009  LOAD 3                                          ; body_limbs:326
-  0012  NOT                                             ; body_limbs:326
-  0013  JUMP_IF_FALSE +3 -> 0019                        ; body_limbs:326
-  0016  MOVE 2                                          ; body_limbs:327
-  0018  RETURN                                          ; body_limbs:327
-  0019  MOVE 0                                          ; body_limbs:329
-  0021  RETURN                                          ; body_limbs:329
+  0003  EQ_SMALL 1                                      ; body_limbs:326
+  0005  JUMP_IF_FALSE +10 -> 0018                       ; body_limbs:326
+  0008  LOAD 3                                          ; body_limbs:326
+  0011  NOT                                             ; body_limbs:326
+  0012  JUMP_IF_FALSE +3 -> 0018                        ; body_limbs:326
+  0015  MOVE 2                                          ; body_limbs:327
+  0017  RETURN                                          ; body_limbs:327
+  0018  MOVE 0                                          ; body_limbs:329
+  0020  RETURN                                          ; body_limbs:329
 
 f62: ; body function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:294
-  0003  PUSH_SMALL 1                                    ; body_limbs:294
-  0005  EQ                                              ; body_limbs:294
-  0006  JUMP_IF_FALSE +90 -> 0099                       ; body_limbs:294
-  0009  LOAD 3                                          ; body_limbs:294
-  0012  NOT                                             ; body_limbs:294
-  0013  JUMP_IF_FALSE +83 -> 0099                       ; body_limbs:294
-  0016  FIELD 0                                         ; body_limbs:295
-  0018  STORE 2                                         ; body_limbs:295
-  0021  FIELD 0                                         ; body_limbs:296
-  0023  PUSH_SMALL 1                                    ; body_limbs:296
-  0025  EQ                                              ; body_limbs:296
-  0026  JUMP_IF_FALSE +11 -> 0040                       ; body_limbs:296
-  0029  FIELD 1                                         ; body_limbs:297
-  0031  PUSH_SMALL 1                                    ; body_limbs:297
-  0033  ADD                                             ; body_limbs:297
-  0034  STORE 6                                         ; body_limbs:297
-  0037  JUMP +54 -> 0094                                ; body_limbs:297
-  0040  FIELD 0                                         ; body_limbs:298
-  0042  PUSH_SMALL 2                                    ; body_limbs:298
-  0044  EQ                                              ; body_limbs:298
-  0045  JUMP_IF_FALSE +11 -> 0059                       ; body_limbs:298
-  0048  FIELD 1                                         ; body_limbs:299
-  0050  PUSH_SMALL 1                                    ; body_limbs:299
-  0052  ADD                                             ; body_limbs:299
-  0053  STORE 7                                         ; body_limbs:299
-  0056  JUMP +35 -> 0094                                ; body_limbs:299
-  0059  FIELD 0                                         ; body_limbs:300
-  0061  PUSH_SMALL 3                                    ; body_limbs:300
-  0063  EQ                                              ; body_limbs:300
-  0064  JUMP_IF_FALSE +11 -> 0078                       ; body_limbs:300
-  0067  FIELD 1                                         ; body_limbs:301
-  0069  PUSH_SMALL 1                                    ; body_limbs:301
-  0071  ADD                                             ; body_limbs:301
-  0072  STORE 8                                         ; body_limbs:301
-  0075  JUMP +16 -> 0094                                ; body_limbs:301
-  0078  FIELD 0                                         ; body_limbs:302
-  0080  PUSH_SMALL 4                                    ; body_limbs:302
-  0082  EQ                                              ; body_limbs:302
-  0083  JUMP_IF_FALSE +8 -> 0094                        ; body_limbs:302
-  0086  FIELD 1                                         ; body_limbs:303
-  0088  PUSH_SMALL 1                                    ; body_limbs:303
-  0090  ADD                                             ; body_limbs:303
-  0091  STORE 9                                         ; body_limbs:303
-  0094  PUSH_SMALL 1                                    ; body_limbs:305
-  0096  STORE 3                                         ; body_limbs:305
-  0099  RETURN                                          ; body_limbs:305
+  0003  EQ_SMALL 1                                      ; body_limbs:294
+  0005  JUMP_IF_FALSE +86 -> 0094                       ; body_limbs:294
+  0008  LOAD 3                                          ; body_limbs:294
+  0011  NOT                                             ; body_limbs:294
+  0012  JUMP_IF_FALSE +79 -> 0094                       ; body_limbs:294
+  0015  FIELD 0                                         ; body_limbs:295
+  0017  STORE 2                                         ; body_limbs:295
+  0020  FIELD 0                                         ; body_limbs:296
+  0022  EQ_SMALL 1                                      ; body_limbs:296
+  0024  JUMP_IF_FALSE +11 -> 0038                       ; body_limbs:296
+  0027  FIELD 1                                         ; body_limbs:297
+  0029  PUSH_SMALL 1                                    ; body_limbs:297
+  0031  ADD                                             ; body_limbs:297
+  0032  STORE 6                                         ; body_limbs:297
+  0035  JUMP +51 -> 0089                                ; body_limbs:297
+  0038  FIELD 0                                         ; body_limbs:298
+  0040  EQ_SMALL 2                                      ; body_limbs:298
+  0042  JUMP_IF_FALSE +11 -> 0056                       ; body_limbs:298
+  0045  FIELD 1                                         ; body_limbs:299
+  0047  PUSH_SMALL 1                                    ; body_limbs:299
+  0049  ADD                                             ; body_limbs:299
+  0050  STORE 7                                         ; body_limbs:299
+  0053  JUMP +33 -> 0089                                ; body_limbs:299
+  0056  FIELD 0                                         ; body_limbs:300
+  0058  EQ_SMALL 3                                      ; body_limbs:300
+  0060  JUMP_IF_FALSE +11 -> 0074                       ; body_limbs:300
+  0063  FIELD 1                                         ; body_limbs:301
+  0065  PUSH_SMALL 1                                    ; body_limbs:301
+  0067  ADD                                             ; body_limbs:301
+  0068  STORE 8                                         ; body_limbs:301
+  0071  JUMP +15 -> 0089                                ; body_limbs:301
+  0074  FIELD 0                                         ; body_limbs:302
+  0076  EQ_SMALL 4                                      ; body_limbs:302
+  0078  JUMP_IF_FALSE +8 -> 0089                        ; body_limbs:302
+  0081  FIELD 1                                         ; body_limbs:303
+  0083  PUSH_SMALL 1                                    ; body_limbs:303
+  0085  ADD                                             ; body_limbs:303
+  0086  STORE 9                                         ; body_limbs:303
+  0089  PUSH_SMALL 1                                    ; body_limbs:305
+  0091  STORE 3                                         ; body_limbs:305
+  0094  RETURN                                          ; body_limbs:305
 
 f63: ; value function, stack 2, queries nested 0
-  0000  CURRENT 0                                       ; body_limbs:187
-  0002  NFIELD 0                                        ; body_limbs:187
-  0005  PUSH_SMALL 0                                    ; body_limbs:187
-  0007  EQ                                              ; body_limbs:187
-  0008  KEEP_IF_FALSE +20 -> 0031                       ; body_limbs:187
-  0011  CURRENT 0                                       ; body_limbs:187
-  0013  NFIELD 1                                        ; body_limbs:187
-  0016  PUSH_SMALL 0                                    ; body_limbs:187
-  0018  NE                                              ; body_limbs:187
-  0019  KEEP_IF_FALSE +9 -> 0031                        ; body_limbs:187
-  0022  CURRENT 0                                       ; body_limbs:187
-  0024  NFIELD 1                                        ; body_limbs:187
-  0027  LOAD 1                                          ; body_limbs:187
-  0030  NE                                              ; body_limbs:187
-  0031  RETURN_VALUE                                    ; body_limbs:187
+  0000  NFIELD_CURRENT 0                                ; body_limbs:187
+  0003  EQ_SMALL 0                                      ; body_limbs:187
+  0005  KEEP_IF_FALSE +16 -> 0024                       ; body_limbs:187
+  0008  NFIELD_CURRENT 1                                ; body_limbs:187
+  0011  PUSH_SMALL 0                                    ; body_limbs:187
+  0013  NE                                              ; body_limbs:187
+  0014  KEEP_IF_FALSE +7 -> 0024                        ; body_limbs:187
+  0017  NFIELD_CURRENT 1                                ; body_limbs:187
+  0020  LOAD 1                                          ; body_limbs:187
+  0023  NE                                              ; body_limbs:187
+  0024  RETURN_VALUE                                    ; body_limbs:187
 
 f64: ; body function, stack 2, queries nested 1
-  0000  LOAD 10                                         ; body_limbs:173
-  0003  DEFINED                                         ; body_limbs:173
-  0004  KEEP_IF_FALSE +35 -> 0042                       ; body_limbs:173
-  0007  LOAD 12                                         ; body_limbs:173
-  0010  DEFINED                                         ; body_limbs:173
-  0011  KEEP_IF_FALSE +28 -> 0042                       ; body_limbs:173
-  0014  LOAD 14                                         ; body_limbs:173
-  0017  DEFINED                                         ; body_limbs:173
-  0018  KEEP_IF_FALSE +21 -> 0042                       ; body_limbs:173
-  0021  LOAD 16                                         ; body_limbs:173
-  0024  DEFINED                                         ; body_limbs:173
-  0025  KEEP_IF_FALSE +14 -> 0042                       ; body_limbs:173
-  0028  QUERY count depth=0 classes=0xffffffff where=- value=-; body_limbs:173
-  0039  PUSH_SMALL 1                                    ; body_limbs:173
-  0041  GE                                              ; body_limbs:173
-  0042  LOCAL_SET 0                                     ; body_limbs:173
-  0044  LOCAL_GET 0                                     ; body_limbs:174
-  0046  JUMP_IF_FALSE +242 -> 0291                      ; body_limbs:174
-  0049  PUSH_SMALL 0                                    ; body_limbs:175
-  0051  STORE 0                                         ; body_limbs:175
-  0054  LOAD 1                                          ; body_limbs:177
-  0057  PUSH_SMALL 1                                    ; body_limbs:177
-  0059  EQ                                              ; body_limbs:177
-  0060  JUMP_IF_FALSE +14 -> 0077                       ; body_limbs:177
-  0063  PARAM 1                                         ; body_limbs:177
-  0066  JUMP_IF_FALSE +8 -> 0077                        ; body_limbs:177
-  0069  PUSH_SMALL 1                                    ; body_limbs:178
-  0071  STORE 2                                         ; body_limbs:178
-  0074  JUMP +66 -> 0143                                ; body_limbs:178
-  0077  LOAD 1                                          ; body_limbs:179
-  0080  PUSH_SMALL 2                                    ; body_limbs:179
-  0082  EQ                                              ; body_limbs:179
-  0083  JUMP_IF_FALSE +14 -> 0100                       ; body_limbs:179
-  0086  PARAM 2                                         ; body_limbs:179
-  0089  JUMP_IF_FALSE +8 -> 0100                        ; body_limbs:179
-  0092  PUSH_SMALL 2                                    ; body_limbs:180
-  0094  STORE 2                                         ; body_limbs:180
-  0097  JUMP +43 -> 0143                                ; body_limbs:180
-  0100  LOAD 1                                          ; body_limbs:181
-  0103  PUSH_SMALL 3                                    ; body_limbs:181
-  0105  EQ                                              ; body_limbs:181
-  0106  JUMP_IF_FALSE +14 -> 0123                       ; body_limbs:181
-  0109  PARAM 3                                         ; body_limbs:181
-  0112  JUMP_IF_FALSE +8 -> 0123                        ; body_limbs:181
-  0115  PUSH_SMALL 3                                    ; body_limbs:182
-  0117  STORE 2                                         ; body_limbs:182
-  0120  JUMP +20 -> 0143                                ; body_limbs:182
-  0123  LOAD 1                                          ; body_limbs:183
-  0126  PUSH_SMALL 4                                    ; body_limbs:183
-  0128  EQ                                              ; body_limbs:183
-  0129  JUMP_IF_FALSE +11 -> 0143                       ; body_limbs:183
-  0132  PARAM 4                                         ; body_limbs:183
-  0135  JUMP_IF_FALSE +5 -> 0143                        ; body_limbs:183
-  0138  PUSH_SMALL 4                                    ; body_limbs:184
-  0140  STORE 2                                         ; body_limbs:184
-  0143  QUERY exists depth=0 classes=0xffffffff where=f63 value=-; body_limbs:187
-  0154  LOCAL_SET 1                                     ; body_limbs:187
-  0156  LOAD 2                                          ; body_limbs:188
-  0159  PUSH_SMALL 1                                    ; body_limbs:188
-  0161  EQ                                              ; body_limbs:188
-  0162  JUMP_IF_FALSE +7 -> 0172                        ; body_limbs:188
-  0165  LOCAL_GET 1                                     ; body_limbs:188
-  0167  JUMP_IF_FALSE +2 -> 0172                        ; body_limbs:188
-  0170  SOURCE_BECOME 5                                 ; body_limbs:188
-  0172  LOAD 2                                          ; body_limbs:189
-  0175  PUSH_SMALL 2                                    ; body_limbs:189
-  0177  EQ                                              ; body_limbs:189
-  0178  JUMP_IF_FALSE +7 -> 0188                        ; body_limbs:189
-  0181  LOCAL_GET 1                                     ; body_limbs:189
-  0183  JUMP_IF_FALSE +2 -> 0188                        ; body_limbs:189
-  0186  SOURCE_BECOME 7                                 ; body_limbs:189
-  0188  LOAD 2                                          ; body_limbs:190
-  0191  PUSH_SMALL 3                                    ; body_limbs:190
-  0193  EQ                                              ; body_limbs:190
-  0194  JUMP_IF_FALSE +7 -> 0204                        ; body_limbs:190
-  0197  LOCAL_GET 1                                     ; body_limbs:190
-  0199  JUMP_IF_FALSE +2 -> 0204                        ; body_limbs:190
-  0202  SOURCE_BECOME 9                                 ; body_limbs:190
-  0204  LOAD 2                                          ; body_limbs:191
-  0207  PUSH_SMALL 4                                    ; body_limbs:191
-  0209  EQ                                              ; body_limbs:191
-  0210  JUMP_IF_FALSE +7 -> 0220                        ; body_limbs:191
-  0213  LOCAL_GET 1                                     ; body_limbs:191
-  0215  JUMP_IF_FALSE +2 -> 0220                        ; body_limbs:191
-  0218  SOURCE_BECOME 11                                ; body_limbs:191
-  0220  LOAD 2                                          ; body_limbs:193
-  0223  PUSH_SMALL 1                                    ; body_limbs:193
-  0225  EQ                                              ; body_limbs:193
-  0226  JUMP_IF_FALSE +8 -> 0237                        ; body_limbs:193
-  0229  LOAD 11                                         ; body_limbs:193
-  0232  JUMP_IF_FALSE +2 -> 0237                        ; body_limbs:193
-  0235  SOURCE_BECOME 4                                 ; body_limbs:193
-  0237  LOAD 2                                          ; body_limbs:194
-  0240  PUSH_SMALL 2                                    ; body_limbs:194
-  0242  EQ                                              ; body_limbs:194
-  0243  JUMP_IF_FALSE +8 -> 0254                        ; body_limbs:194
-  0246  LOAD 13                                         ; body_limbs:194
-  0249  JUMP_IF_FALSE +2 -> 0254                        ; body_limbs:194
-  0252  SOURCE_BECOME 6                                 ; body_limbs:194
-  0254  LOAD 2                                          ; body_limbs:195
-  0257  PUSH_SMALL 3                                    ; body_limbs:195
-  0259  EQ                                              ; body_limbs:195
-  0260  JUMP_IF_FALSE +8 -> 0271                        ; body_limbs:195
-  0263  LOAD 15                                         ; body_limbs:195
-  0266  JUMP_IF_FALSE +2 -> 0271                        ; body_limbs:195
-  0269  SOURCE_BECOME 8                                 ; body_limbs:195
-  0271  LOAD 2                                          ; body_limbs:196
-  0274  PUSH_SMALL 4                                    ; body_limbs:196
-  0276  EQ                                              ; body_limbs:196
-  0277  JUMP_IF_FALSE +53 -> 0333                       ; body_limbs:196
-  0280  LOAD 17                                         ; body_limbs:196
-  0283  JUMP_IF_FALSE +47 -> 0333                       ; body_limbs:196
-  0286  SOURCE_BECOME 10                                ; body_limbs:196
-  0288  JUMP +42 -> 0333                                ; body_limbs:196
-  0291  PUSH_SMALL 1                                    ; body_limbs:199
-  0293  STORE 0                                         ; body_limbs:199
-  0296  PUSH_SMALL 0                                    ; body_limbs:200
-  0298  STORE 1                                         ; body_limbs:200
-  0301  LOAD 11                                         ; body_limbs:201
-  0304  JUMP_IF_FALSE +2 -> 0309                        ; body_limbs:201
-  0307  SOURCE_STOP 0                                   ; body_limbs:201
-  0309  LOAD 13                                         ; body_limbs:202
-  0312  JUMP_IF_FALSE +2 -> 0317                        ; body_limbs:202
-  0315  SOURCE_STOP 1                                   ; body_limbs:202
-  0317  LOAD 15                                         ; body_limbs:203
-  0320  JUMP_IF_FALSE +2 -> 0325                        ; body_limbs:203
-  0323  SOURCE_STOP 2                                   ; body_limbs:203
-  0325  LOAD 17                                         ; body_limbs:204
-  0328  JUMP_IF_FALSE +2 -> 0333                        ; body_limbs:204
-  0331  SOURCE_STOP 3                                   ; body_limbs:204
-  0333  PUSH_SMALL 0                                    ; body_limbs:207
-  0335  STORE 6                                         ; body_limbs:207
-  0338  PUSH_SMALL 0                                    ; body_limbs:208
-  0340  STORE 7                                         ; body_limbs:208
-  0343  PUSH_SMALL 0                                    ; body_limbs:209
-  0345  STORE 8                                         ; body_limbs:209
-  0348  PUSH_SMALL 0                                    ; body_limbs:210
-  0350  STORE 9                                         ; body_limbs:210
-  0353  RETURN                                          ; body_limbs:210
+  0000  LOAD_DEFINED 10                                 ; body_limbs:173
+  0003  KEEP_IF_FALSE +32 -> 0038                       ; body_limbs:173
+  0006  LOAD_DEFINED 12                                 ; body_limbs:173
+  0009  KEEP_IF_FALSE +26 -> 0038                       ; body_limbs:173
+  0012  LOAD_DEFINED 14                                 ; body_limbs:173
+  0015  KEEP_IF_FALSE +20 -> 0038                       ; body_limbs:173
+  0018  LOAD_DEFINED 16                                 ; body_limbs:173
+  0021  KEEP_IF_FALSE +14 -> 0038                       ; body_limbs:173
+  0024  QUERY count depth=0 classes=0xffffffff where=- value=-; body_limbs:173
+  0035  PUSH_SMALL 1                                    ; body_limbs:173
+  0037  GE                                              ; body_limbs:173
+  0038  LOCAL_SET 0                                     ; body_limbs:173
+  0040  LOCAL_GET 0                                     ; body_limbs:174
+  0042  JUMP_IF_FALSE +230 -> 0275                      ; body_limbs:174
+  0045  PUSH_SMALL 0                                    ; body_limbs:175
+  0047  STORE 0                                         ; body_limbs:175
+  0050  LOAD 1                                          ; body_limbs:177
+  0053  EQ_SMALL 1                                      ; body_limbs:177
+  0055  JUMP_IF_FALSE +14 -> 0072                       ; body_limbs:177
+  0058  PARAM 1                                         ; body_limbs:177
+  0061  JUMP_IF_FALSE +8 -> 0072                        ; body_limbs:177
+  0064  PUSH_SMALL 1                                    ; body_limbs:178
+  0066  STORE 2                                         ; body_limbs:178
+  0069  JUMP +63 -> 0135                                ; body_limbs:178
+  0072  LOAD 1                                          ; body_limbs:179
+  0075  EQ_SMALL 2                                      ; body_limbs:179
+  0077  JUMP_IF_FALSE +14 -> 0094                       ; body_limbs:179
+  0080  PARAM 2                                         ; body_limbs:179
+  0083  JUMP_IF_FALSE +8 -> 0094                        ; body_limbs:179
+  0086  PUSH_SMALL 2                                    ; body_limbs:180
+  0088  STORE 2                                         ; body_limbs:180
+  0091  JUMP +41 -> 0135                                ; body_limbs:180
+  0094  LOAD 1                                          ; body_limbs:181
+  0097  EQ_SMALL 3                                      ; body_limbs:181
+  0099  JUMP_IF_FALSE +14 -> 0116                       ; body_limbs:181
+  0102  PARAM 3                                         ; body_limbs:181
+  0105  JUMP_IF_FALSE +8 -> 0116                        ; body_limbs:181
+  0108  PUSH_SMALL 3                                    ; body_limbs:182
+  0110  STORE 2                                         ; body_limbs:182
+  0113  JUMP +19 -> 0135                                ; body_limbs:182
+  0116  LOAD 1                                          ; body_limbs:183
+  0119  EQ_SMALL 4                                      ; body_limbs:183
+  0121  JUMP_IF_FALSE +11 -> 0135                       ; body_limbs:183
+  0124  PARAM 4                                         ; body_limbs:183
+  0127  JUMP_IF_FALSE +5 -> 0135                        ; body_limbs:183
+  0130  PUSH_SMALL 4                                    ; body_limbs:184
+  0132  STORE 2                                         ; body_limbs:184
+  0135  QUERY exists depth=0 classes=0xffffffff where=f63 value=-; body_limbs:187
+  0146  LOCAL_SET 1                                     ; body_limbs:187
+  0148  LOAD 2                                          ; body_limbs:188
+  0151  EQ_SMALL 1                                      ; body_limbs:188
+  0153  JUMP_IF_FALSE +7 -> 0163                        ; body_limbs:188
+  0156  LOCAL_GET 1                                     ; body_limbs:188
+  0158  JUMP_IF_FALSE +2 -> 0163                        ; body_limbs:188
+  0161  SOURCE_BECOME 5                                 ; body_limbs:188
+  0163  LOAD 2                                          ; body_limbs:189
+  0166  EQ_SMALL 2                                      ; body_limbs:189
+  0168  JUMP_IF_FALSE +7 -> 0178                        ; body_limbs:189
+  0171  LOCAL_GET 1                                     ; body_limbs:189
+  0173  JUMP_IF_FALSE +2 -> 0178                        ; body_limbs:189
+  0176  SOURCE_BECOME 7                                 ; body_limbs:189
+  0178  LOAD 2                                          ; body_limbs:190
+  0181  EQ_SMALL 3                                      ; body_limbs:190
+  0183  JUMP_IF_FALSE +7 -> 0193                        ; body_limbs:190
+  0186  LOCAL_GET 1                                     ; body_limbs:190
+  0188  JUMP_IF_FALSE +2 -> 0193                        ; body_limbs:190
+  0191  SOURCE_BECOME 9                                 ; body_limbs:190
+  0193  LOAD 2                                          ; body_limbs:191
+  0196  EQ_SMALL 4                                      ; body_limbs:191
+  0198  JUMP_IF_FALSE +7 -> 0208                        ; body_limbs:191
+  0201  LOCAL_GET 1                                     ; body_limbs:191
+  0203  JUMP_IF_FALSE +2 -> 0208                        ; body_limbs:191
+  0206  SOURCE_BECOME 11                                ; body_limbs:191
+  0208  LOAD 2                                          ; body_limbs:193
+  0211  EQ_SMALL 1                                      ; body_limbs:193
+  0213  JUMP_IF_FALSE +8 -> 0224                        ; body_limbs:193
+  0216  LOAD 11                                         ; body_limbs:193
+  0219  JUMP_IF_FALSE +2 -> 0224                        ; body_limbs:193
+  0222  SOURCE_BECOME 4                                 ; body_limbs:193
+  0224  LOAD 2                                          ; body_limbs:194
+  0227  EQ_SMALL 2                                      ; body_limbs:194
+  0229  JUMP_IF_FALSE +8 -> 0240                        ; body_limbs:194
+  0232  LOAD 13                                         ; body_limbs:194
+  0235  JUMP_IF_FALSE +2 -> 0240                        ; body_limbs:194
+  0238  SOURCE_BECOME 6                                 ; body_limbs:194
+  0240  LOAD 2                                          ; body_limbs:195
+  0243  EQ_SMALL 3                                      ; body_limbs:195
+  0245  JUMP_IF_FALSE +8 -> 0256                        ; body_limbs:195
+  0248  LOAD 15                                         ; body_limbs:195
+  0251  JUMP_IF_FALSE +2 -> 0256                        ; body_limbs:195
+  0254  SOURCE_BECOME 8                                 ; body_limbs:195
+  0256  LOAD 2                                          ; body_limbs:196
+  0259  EQ_SMALL 4                                      ; body_limbs:196
+  0261  JUMP_IF_FALSE +53 -> 0317                       ; body_limbs:196
+  0264  LOAD 17                                         ; body_limbs:196
+  0267  JUMP_IF_FALSE +47 -> 0317                       ; body_limbs:196
+  0270  SOURCE_BECOME 10                                ; body_limbs:196
+  0272  JUMP +42 -> 0317                                ; body_limbs:196
+  0275  PUSH_SMALL 1                                    ; body_limbs:199
+  0277  STORE 0                                         ; body_limbs:199
+  0280  PUSH_SMALL 0                                    ; body_limbs:200
+  0282  STORE 1                                         ; body_limbs:200
+  0285  LOAD 11                                         ; body_limbs:201
+  0288  JUMP_IF_FALSE +2 -> 0293                        ; body_limbs:201
+  0291  SOURCE_STOP 0                                   ; body_limbs:201
+  0293  LOAD 13                                         ; body_limbs:202
+  0296  JUMP_IF_FALSE +2 -> 0301                        ; body_limbs:202
+  0299  SOURCE_STOP 1                                   ; body_limbs:202
+  0301  LOAD 15                                         ; body_limbs:203
+  0304  JUMP_IF_FALSE +2 -> 0309                        ; body_limbs:203
+  0307  SOURCE_STOP 2                                   ; body_limbs:203
+  0309  LOAD 17                                         ; body_limbs:204
+  0312  JUMP_IF_FALSE +2 -> 0317                        ; body_limbs:204
+  0315  SOURCE_STOP 3                                   ; body_limbs:204
+  0317  PUSH_SMALL 0                                    ; body_limbs:207
+  0319  STORE 6                                         ; body_limbs:207
+  0322  PUSH_SMALL 0                                    ; body_limbs:208
+  0324  STORE 7                                         ; body_limbs:208
+  0327  PUSH_SMALL 0                                    ; body_limbs:209
+  0329  STORE 8                                         ; body_limbs:209
+  0332  PUSH_SMALL 0                                    ; body_limbs:210
+  0334  STORE 9                                         ; body_limbs:210
+  0337  RETURN                                          ; body_limbs:210

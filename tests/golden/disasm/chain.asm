@@ -1,5 +1,5 @@
-; image of genome chain: 618 bytes, source hash d7b081b3
-; 6 params, 6 slots (22 broadcast bits), 1 ports, 4 classes, 2 gradients, 0 relays, 0 messages, 8 functions, 133 code bytes
+; image of genome chain: 611 bytes, source hash d7b081b3
+; 6 params, 6 slots (22 broadcast bits), 1 ports, 4 classes, 2 gradients, 0 relays, 0 messages, 8 functions, 126 code bytes
 
 f0: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; chain:25
@@ -7,13 +7,11 @@ f0: ; value function, stack 1, queries nested 0
   0004  RETURN_VALUE                                    ; chain:25
 
 f1: ; value function, stack 1, queries nested 0
-  0000  LOAD 0                                          ; chain:29
-  0003  DEFINED                                         ; chain:29
-  0004  KEEP_IF_FALSE +6 -> 0013                        ; chain:29
-  0007  CURRENT 0                                       ; chain:29
-  0009  NFIELD 0                                        ; chain:29
-  0012  DEFINED                                         ; chain:29
-  0013  RETURN_VALUE                                    ; chain:29
+  0000  LOAD_DEFINED 0                                  ; chain:29
+  0003  KEEP_IF_FALSE +4 -> 0010                        ; chain:29
+  0006  NFIELD_CURRENT 0                                ; chain:29
+  0009  DEFINED                                         ; chain:29
+  0010  RETURN_VALUE                                    ; chain:29
 
 f2: ; value function, stack 1, queries nested 0
   0000  PARAM 5                                         ; chain:33
@@ -47,35 +45,31 @@ f6: ; body function, stack 3, queries nested 0
   0016  LOAD 0                                          ; chain:59
   0019  PUSH_SMALL 0                                    ; chain:59
   0021  HGE                                             ; chain:59
-  0022  JUMP_IF_FALSE +11 -> 0036                       ; chain:59
+  0022  JUMP_IF_FALSE +10 -> 0035                       ; chain:59
   0025  LOAD 5                                          ; chain:59
-  0028  PUSH_SMALL 0                                    ; chain:59
-  0030  EQ                                              ; chain:59
-  0031  JUMP_IF_FALSE +2 -> 0036                        ; chain:59
-  0034  PORT_OPEN 1                                     ; chain:60
-  0036  RETURN                                          ; chain:60
+  0028  EQ_SMALL 0                                      ; chain:59
+  0030  JUMP_IF_FALSE +2 -> 0035                        ; chain:59
+  0033  PORT_OPEN 1                                     ; chain:60
+  0035  RETURN                                          ; chain:60
 
-f7: ; body function, stack 2, queries nested 0
-  0000  LOAD 0                                          ; chain:66
-  0003  DEFINED                                         ; chain:66
-  0004  JUMP_IF_FALSE +3 -> 0010                        ; chain:66
-  0007  MOVE 0                                          ; chain:67
-  0009  RETURN                                          ; chain:67
-  0010  QUERY count depth=0 classes=0xffffffff where=- value=-; chain:68
-  0021  PUSH_SMALL 0                                    ; chain:68
-  0023  EQ                                              ; chain:68
-  0024  JUMP_IF_TRUE +14 -> 0041                        ; chain:68
-  0027  PARAM 5                                         ; chain:68
-  0030  JUMP_IF_FALSE +11 -> 0044                       ; chain:68
-  0033  LOAD 2                                          ; chain:68
-  0036  DEFINED                                         ; chain:68
-  0037  NOT                                             ; chain:68
-  0038  JUMP_IF_FALSE +3 -> 0044                        ; chain:68
-  0041  MOVE 1                                          ; chain:69
-  0043  RETURN                                          ; chain:69
-  0044  PARAM 5                                         ; chain:70
-  0047  JUMP_IF_FALSE +3 -> 0053                        ; chain:70
-  0050  MOVE 0                                          ; chain:71
-  0052  RETURN                                          ; chain:71
-  0053  MOVE 3                                          ; chain:73
-  0055  RETURN                                          ; chain:73
+f7: ; body function, stack 1, queries nested 0
+  0000  LOAD_DEFINED 0                                  ; chain:66
+  0003  JUMP_IF_FALSE +3 -> 0009                        ; chain:66
+  0006  MOVE 0                                          ; chain:67
+  0008  RETURN                                          ; chain:67
+  0009  QUERY count depth=0 classes=0xffffffff where=- value=-; chain:68
+  0020  EQ_SMALL 0                                      ; chain:68
+  0022  JUMP_IF_TRUE +13 -> 0038                        ; chain:68
+  0025  PARAM 5                                         ; chain:68
+  0028  JUMP_IF_FALSE +10 -> 0041                       ; chain:68
+  0031  LOAD_DEFINED 2                                  ; chain:68
+  0034  NOT                                             ; chain:68
+  0035  JUMP_IF_FALSE +3 -> 0041                        ; chain:68
+  0038  MOVE 1                                          ; chain:69
+  0040  RETURN                                          ; chain:69
+  0041  PARAM 5                                         ; chain:70
+  0044  JUMP_IF_FALSE +3 -> 0050                        ; chain:70
+  0047  MOVE 0                                          ; chain:71
+  0049  RETURN                                          ; chain:71
+  0050  MOVE 3                                          ; chain:73
+  0052  RETURN                                          ; chain:73

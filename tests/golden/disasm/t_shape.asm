@@ -1,5 +1,5 @@
-; image of genome t_shape: 1151 bytes, source hash 0b9af3d7
-; 7 params, 14 slots (48 broadcast bits), 3 ports, 4 classes, 4 gradients, 0 relays, 0 messages, 12 functions, 329 code bytes
+; image of genome t_shape: 1131 bytes, source hash 0b9af3d7
+; 7 params, 14 slots (48 broadcast bits), 3 ports, 4 classes, 4 gradients, 0 relays, 0 messages, 12 functions, 309 code bytes
 
 f0: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; t_shape:42
@@ -7,27 +7,21 @@ f0: ; value function, stack 1, queries nested 0
   0004  RETURN_VALUE                                    ; t_shape:42
 
 f1: ; value function, stack 1, queries nested 0
-  0000  LOAD 0                                          ; t_shape:46
-  0003  DEFINED                                         ; t_shape:46
-  0004  JUMP_IF_TRUE +14 -> 0021                        ; t_shape:46
-  0007  LOAD 2                                          ; t_shape:46
-  0010  DEFINED                                         ; t_shape:46
-  0011  JUMP_IF_TRUE +7 -> 0021                         ; t_shape:46
-  0014  LOAD 4                                          ; t_shape:46
-  0017  DEFINED                                         ; t_shape:46
-  0018  KEEP_IF_FALSE +24 -> 0045                       ; t_shape:46
-  0021  CURRENT 0                                       ; t_shape:46
-  0023  NFIELD 0                                        ; t_shape:46
-  0026  DEFINED                                         ; t_shape:46
-  0027  KEEP_IF_TRUE +15 -> 0045                        ; t_shape:46
-  0030  CURRENT 0                                       ; t_shape:46
-  0032  NFIELD 2                                        ; t_shape:46
+  0000  LOAD_DEFINED 0                                  ; t_shape:46
+  0003  JUMP_IF_TRUE +12 -> 0018                        ; t_shape:46
+  0006  LOAD_DEFINED 2                                  ; t_shape:46
+  0009  JUMP_IF_TRUE +6 -> 0018                         ; t_shape:46
+  0012  LOAD_DEFINED 4                                  ; t_shape:46
+  0015  KEEP_IF_FALSE +18 -> 0036                       ; t_shape:46
+  0018  NFIELD_CURRENT 0                                ; t_shape:46
+  0021  DEFINED                                         ; t_shape:46
+  0022  KEEP_IF_TRUE +11 -> 0036                        ; t_shape:46
+  0025  NFIELD_CURRENT 2                                ; t_shape:46
+  0028  DEFINED                                         ; t_shape:46
+  0029  KEEP_IF_TRUE +4 -> 0036                         ; t_shape:46
+  0032  NFIELD_CURRENT 4                                ; t_shape:46
   0035  DEFINED                                         ; t_shape:46
-  0036  KEEP_IF_TRUE +6 -> 0045                         ; t_shape:46
-  0039  CURRENT 0                                       ; t_shape:46
-  0041  NFIELD 4                                        ; t_shape:46
-  0044  DEFINED                                         ; t_shape:46
-  0045  RETURN_VALUE                                    ; t_shape:46
+  0036  RETURN_VALUE                                    ; t_shape:46
 
 f2: ; value function, stack 1, queries nested 0
   0000  PARAM 6                                         ; t_shape:50
@@ -69,13 +63,12 @@ f6: ; body function, stack 3, queries nested 0
   0016  LOAD 0                                          ; t_shape:79
   0019  PUSH_SMALL 0                                    ; t_shape:79
   0021  HGE                                             ; t_shape:79
-  0022  JUMP_IF_FALSE +11 -> 0036                       ; t_shape:79
+  0022  JUMP_IF_FALSE +10 -> 0035                       ; t_shape:79
   0025  LOAD 9                                          ; t_shape:79
-  0028  PUSH_SMALL 0                                    ; t_shape:79
-  0030  EQ                                              ; t_shape:79
-  0031  JUMP_IF_FALSE +2 -> 0036                        ; t_shape:79
-  0034  PORT_OPEN 1                                     ; t_shape:80
-  0036  RETURN                                          ; t_shape:80
+  0028  EQ_SMALL 0                                      ; t_shape:79
+  0030  JUMP_IF_FALSE +2 -> 0035                        ; t_shape:79
+  0033  PORT_OPEN 1                                     ; t_shape:80
+  0035  RETURN                                          ; t_shape:80
 
 f7: ; body function, stack 3, queries nested 0
   0000  LOAD 0                                          ; t_shape:88
@@ -100,13 +93,12 @@ f8: ; body function, stack 3, queries nested 0
   0016  LOAD 2                                          ; t_shape:97
   0019  PUSH_SMALL 0                                    ; t_shape:97
   0021  HGE                                             ; t_shape:97
-  0022  JUMP_IF_FALSE +11 -> 0036                       ; t_shape:97
+  0022  JUMP_IF_FALSE +10 -> 0035                       ; t_shape:97
   0025  LOAD 11                                         ; t_shape:97
-  0028  PUSH_SMALL 0                                    ; t_shape:97
-  0030  EQ                                              ; t_shape:97
-  0031  JUMP_IF_FALSE +2 -> 0036                        ; t_shape:97
-  0034  PORT_OPEN 3                                     ; t_shape:98
-  0036  RETURN                                          ; t_shape:98
+  0028  EQ_SMALL 0                                      ; t_shape:97
+  0030  JUMP_IF_FALSE +2 -> 0035                        ; t_shape:97
+  0033  PORT_OPEN 3                                     ; t_shape:98
+  0035  RETURN                                          ; t_shape:98
 
 f9: ; body function, stack 3, queries nested 0
   0000  LOAD 4                                          ; t_shape:103
@@ -120,64 +112,55 @@ f9: ; body function, stack 3, queries nested 0
   0016  LOAD 4                                          ; t_shape:105
   0019  PUSH_SMALL 0                                    ; t_shape:105
   0021  HGE                                             ; t_shape:105
-  0022  JUMP_IF_FALSE +11 -> 0036                       ; t_shape:105
+  0022  JUMP_IF_FALSE +10 -> 0035                       ; t_shape:105
   0025  LOAD 13                                         ; t_shape:105
-  0028  PUSH_SMALL 0                                    ; t_shape:105
-  0030  EQ                                              ; t_shape:105
-  0031  JUMP_IF_FALSE +2 -> 0036                        ; t_shape:105
-  0034  PORT_OPEN 5                                     ; t_shape:106
-  0036  RETURN                                          ; t_shape:106
+  0028  EQ_SMALL 0                                      ; t_shape:105
+  0030  JUMP_IF_FALSE +2 -> 0035                        ; t_shape:105
+  0033  PORT_OPEN 5                                     ; t_shape:106
+  0035  RETURN                                          ; t_shape:106
 
-f10: ; body function, stack 2, queries nested 0
+f10: ; body function, stack 1, queries nested 0
   0000  LOAD 8                                          ; t_shape:113
-  0003  PUSH_SMALL 2                                    ; t_shape:113
-  0005  EQ                                              ; t_shape:113
-  0006  JUMP_IF_FALSE +5 -> 0014                        ; t_shape:113
-  0009  PORT_CLOSE 2                                    ; t_shape:114
-  0011  PORT_CLOSE 4                                    ; t_shape:115
-  0013  RETURN                                          ; t_shape:115
-  0014  LOAD 10                                         ; t_shape:116
-  0017  PUSH_SMALL 2                                    ; t_shape:116
-  0019  EQ                                              ; t_shape:116
-  0020  JUMP_IF_FALSE +5 -> 0028                        ; t_shape:116
-  0023  PORT_CLOSE 0                                    ; t_shape:117
-  0025  PORT_CLOSE 4                                    ; t_shape:118
-  0027  RETURN                                          ; t_shape:118
-  0028  LOAD 12                                         ; t_shape:119
-  0031  PUSH_SMALL 2                                    ; t_shape:119
-  0033  EQ                                              ; t_shape:119
-  0034  JUMP_IF_FALSE +4 -> 0041                        ; t_shape:119
-  0037  PORT_CLOSE 0                                    ; t_shape:120
-  0039  PORT_CLOSE 2                                    ; t_shape:121
-  0041  RETURN                                          ; t_shape:121
+  0003  EQ_SMALL 2                                      ; t_shape:113
+  0005  JUMP_IF_FALSE +5 -> 0013                        ; t_shape:113
+  0008  PORT_CLOSE 2                                    ; t_shape:114
+  0010  PORT_CLOSE 4                                    ; t_shape:115
+  0012  RETURN                                          ; t_shape:115
+  0013  LOAD 10                                         ; t_shape:116
+  0016  EQ_SMALL 2                                      ; t_shape:116
+  0018  JUMP_IF_FALSE +5 -> 0026                        ; t_shape:116
+  0021  PORT_CLOSE 0                                    ; t_shape:117
+  0023  PORT_CLOSE 4                                    ; t_shape:118
+  0025  RETURN                                          ; t_shape:118
+  0026  LOAD 12                                         ; t_shape:119
+  0029  EQ_SMALL 2                                      ; t_shape:119
+  0031  JUMP_IF_FALSE +4 -> 0038                        ; t_shape:119
+  0034  PORT_CLOSE 0                                    ; t_shape:120
+  0036  PORT_CLOSE 2                                    ; t_shape:121
+  0038  RETURN                                          ; t_shape:121
 
-f11: ; body function, stack 2, queries nested 0
-  0000  LOAD 0                                          ; t_shape:127
-  0003  DEFINED                                         ; t_shape:127
-  0004  JUMP_IF_TRUE +14 -> 0021                        ; t_shape:127
-  0007  LOAD 2                                          ; t_shape:127
-  0010  DEFINED                                         ; t_shape:127
-  0011  JUMP_IF_TRUE +7 -> 0021                         ; t_shape:127
-  0014  LOAD 4                                          ; t_shape:127
-  0017  DEFINED                                         ; t_shape:127
-  0018  JUMP_IF_FALSE +3 -> 0024                        ; t_shape:127
-  0021  MOVE 0                                          ; t_shape:128
-  0023  RETURN                                          ; t_shape:128
-  0024  QUERY count depth=0 classes=0xffffffff where=- value=-; t_shape:129
-  0035  PUSH_SMALL 0                                    ; t_shape:129
-  0037  EQ                                              ; t_shape:129
-  0038  JUMP_IF_TRUE +14 -> 0055                        ; t_shape:129
-  0041  PARAM 6                                         ; t_shape:129
-  0044  JUMP_IF_FALSE +11 -> 0058                       ; t_shape:129
-  0047  LOAD 6                                          ; t_shape:129
-  0050  DEFINED                                         ; t_shape:129
-  0051  NOT                                             ; t_shape:129
-  0052  JUMP_IF_FALSE +3 -> 0058                        ; t_shape:129
-  0055  MOVE 1                                          ; t_shape:130
-  0057  RETURN                                          ; t_shape:130
-  0058  PARAM 6                                         ; t_shape:131
-  0061  JUMP_IF_FALSE +3 -> 0067                        ; t_shape:131
-  0064  MOVE 0                                          ; t_shape:132
-  0066  RETURN                                          ; t_shape:132
-  0067  MOVE 3                                          ; t_shape:134
-  0069  RETURN                                          ; t_shape:134
+f11: ; body function, stack 1, queries nested 0
+  0000  LOAD_DEFINED 0                                  ; t_shape:127
+  0003  JUMP_IF_TRUE +12 -> 0018                        ; t_shape:127
+  0006  LOAD_DEFINED 2                                  ; t_shape:127
+  0009  JUMP_IF_TRUE +6 -> 0018                         ; t_shape:127
+  0012  LOAD_DEFINED 4                                  ; t_shape:127
+  0015  JUMP_IF_FALSE +3 -> 0021                        ; t_shape:127
+  0018  MOVE 0                                          ; t_shape:128
+  0020  RETURN                                          ; t_shape:128
+  0021  QUERY count depth=0 classes=0xffffffff where=- value=-; t_shape:129
+  0032  EQ_SMALL 0                                      ; t_shape:129
+  0034  JUMP_IF_TRUE +13 -> 0050                        ; t_shape:129
+  0037  PARAM 6                                         ; t_shape:129
+  0040  JUMP_IF_FALSE +10 -> 0053                       ; t_shape:129
+  0043  LOAD_DEFINED 6                                  ; t_shape:129
+  0046  NOT                                             ; t_shape:129
+  0047  JUMP_IF_FALSE +3 -> 0053                        ; t_shape:129
+  0050  MOVE 1                                          ; t_shape:130
+  0052  RETURN                                          ; t_shape:130
+  0053  PARAM 6                                         ; t_shape:131
+  0056  JUMP_IF_FALSE +3 -> 0062                        ; t_shape:131
+  0059  MOVE 0                                          ; t_shape:132
+  0061  RETURN                                          ; t_shape:132
+  0062  MOVE 3                                          ; t_shape:134
+  0064  RETURN                                          ; t_shape:134
