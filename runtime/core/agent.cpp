@@ -142,14 +142,21 @@ void Agent::set_neighbours(const Neighbour* neighbours, int count) {
 }
 
 void Agent::prefetch_step() const {
+    // Every 64-byte line that [start, start + bytes) touches.
     auto lines = [](const void* start, int bytes) {
-        const char* p = static_cast<const char*>(start);
-        for (int offset = 0; offset < bytes; offset += 64) {
-            __builtin_prefetch(p + offset);
+        const char* first = static_cast<const char*>(start);
+        const char* last = first + bytes - 1;
+        for (const char* at = first; at <= last; at += 64) {
+            __builtin_prefetch(at);
+        }
+        if (bytes > 0) {
+            __builtin_prefetch(last);
         }
     };
     const Program& p = *program_;
-    lines(this, 64);
+    // The members before record_ are what every step reads first (agent.h).
+    lines(this, static_cast<int>(reinterpret_cast<const char*>(record_) -
+                                 reinterpret_cast<const char*>(this)));
     lines(record_, p.broadcast_bytes());
     lines(slots_, 4 * p.slot_count);
     lines(params_, 4 * p.param_count);
