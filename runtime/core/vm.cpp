@@ -22,20 +22,19 @@ namespace devo::core {
 
 namespace {
 
-// Bytes taken by each opcode's operands, by opcode byte.
-struct OperandSizes {
-    uint8_t bytes[isa::opcode_count];
-};
-constexpr OperandSizes make_operand_sizes() {
-    OperandSizes sizes{};
-    for (int op = 0; op < isa::opcode_count; ++op) {
-        sizes.bytes[op] = static_cast<uint8_t>(isa::operand_bytes(isa::opcode_table[op].format));
-    }
-    return sizes;
+// Bytes taken by an opcode's operands (a constant in each handler).
+constexpr int operand_bytes_of(isa::Opcode op) {
+    return isa::operand_bytes(isa::info(op).format);
 }
-constexpr OperandSizes operand_sizes = make_operand_sizes();
 
 } // namespace
+
+int Interpreter::pop_fields(const int32_t* stack, int sp, uint8_t message, int32_t* fields) const {
+    for (int f = program_.messages[message].field_count - 1; f >= 0; --f) {
+        fields[f] = stack[--sp];
+    }
+    return sp;
+}
 
 // QUERY operands: kind u8, depth u8, classes u32, filter u16, value u16.
 int32_t Interpreter::query(Agent& agent, const uint8_t* a) const {
@@ -109,24 +108,23 @@ int32_t Interpreter::call(Agent& agent, uint16_t function) const {
 #undef DEVO_VM_LABEL
 #define TARGET(name)                                                                               \
     case Opcode::name:                                                                             \
-        op_##name:
-#define TARGET_COUNT() case Opcode::Count:
+        op_##name : pc = operand + operand_bytes_of(Opcode::name);
 #define DISPATCH()                                                                                 \
     do {                                                                                           \
-        op = static_cast<Opcode>(*pc);                                                             \
         operand = pc + 1;                                                                          \
-        pc = operand + operand_sizes.bytes[*pc];                                                   \
-        goto* handlers[static_cast<int>(op)];                                                      \
+        goto* handlers[*pc];                                                                       \
     } while (0)
 #else
-#define TARGET(name) case Opcode::name:
-#define TARGET_COUNT() case Opcode::Count:
+#define TARGET(name)                                                                               \
+    case Opcode::name:                                                                             \
+        pc = operand + operand_bytes_of(Opcode::name);
 #define DISPATCH() continue
 #endif
+    // Each handler sets `pc` to the next instruction from its own operand size, a constant:
+    // the address of the next instruction never waits for a load, only the jump does.
     for (;;) {
         auto op = static_cast<Opcode>(*pc);
         const uint8_t* operand = pc + 1;
-        pc = operand + operand_sizes.bytes[*pc];
         switch (op) {
             TARGET(PUSH)
             PUSH(read_i32(operand));
@@ -287,18 +285,14 @@ int32_t Interpreter::call(Agent& agent, uint16_t function) const {
             TARGET(HANDOVER)
             agent.handover(operand[0], POP());
             DISPATCH();
-            TARGET(SEND)
+            TARGET(SEND) {
+                sp = pop_fields(stack, sp, operand[0], fields);
+                agent.send(operand[0], POP(), fields);
+                DISPATCH();
+            }
             TARGET(BROADCAST) {
-                int count = program_.messages[operand[0]].field_count;
-                for (int f = count - 1; f >= 0; --f) {
-                    fields[f] = POP();
-                }
-                if (op == Opcode::SEND) {
-                    agent.send(operand[0], POP(), fields);
-                } else {
-                    agent.broadcast(operand[0], static_cast<uint32_t>(read_i32(operand + 1)),
-                                    fields);
-                }
+                sp = pop_fields(stack, sp, operand[0], fields);
+                agent.broadcast(operand[0], static_cast<uint32_t>(read_i32(operand + 1)), fields);
                 DISPATCH();
             }
             TARGET(MOVE)
@@ -315,7 +309,6 @@ int32_t Interpreter::call(Agent& agent, uint16_t function) const {
 #undef POP
 #undef PUSH
 #undef TARGET
-#undef TARGET_COUNT
 #undef DISPATCH
 }
 

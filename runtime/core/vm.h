@@ -13,6 +13,8 @@ class Interpreter final : public GenomeCode {
 
   private:
     int32_t query(Agent& agent, const uint8_t* operands) const;
+    // Pops message `message`'s fields into `fields` (the last field was on top); the new sp.
+    int pop_fields(const int32_t* stack, int sp, uint8_t message, int32_t* fields) const;
 
     const Program& program_;
 };
