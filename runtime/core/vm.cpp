@@ -95,7 +95,16 @@ int32_t Interpreter::call(Agent& agent, uint16_t function) const {
     namespace s = semantics;
     const FunctionInfo& info = program_.functions[function];
     const uint8_t* pc = program_.code + info.code_offset;
+#ifdef DEVO_TARGET_PSISWARM
+    // On the robot the operand stack is as deep as the verifier found this function to need,
+    // not the ProgramLimits::stack maximum: queries nest calls inside calls on a 1 KB stack,
+    // and most functions need two or three entries, not 32. (On the host the fixed array is
+    // faster: calls from gradient filters are many.)
+    auto* stack = static_cast<int32_t*>(
+        __builtin_alloca(sizeof(int32_t) * (info.max_stack > 0 ? info.max_stack : 1)));
+#else
     int32_t stack[ProgramLimits::stack];
+#endif
     int sp = 0; // next free entry
     int32_t fields[ProgramLimits::fields];
 #define POP() (stack[--sp])
