@@ -142,9 +142,16 @@ echo "cortex-m3: largest symbols (nm --size-sort):"
 arm-none-eabi-nm -S --size-sort -C "$elf" | tail -12 | tac | awk '{ name = $4; for (i = 5; i <= NF; i++) name = name " " $i
         v = 0; h = tolower($2); for (i = 1; i <= length(h); i++) v = v * 16 + index("0123456789abcdef", substr(h, i, 1)) - 1
         printf "    %6d %s %s\n", v, ($3 ~ /[bBdD]/ ? "ram  " : "flash"), name }'
-echo "cortex-m3: largest stack frames of the core (-fstack-usage):"
-find "$build/CMakeFiles/devo_core_m3.dir" -name '*.su' -exec cat {} + | sort -t$'\t' -k2 -n | tail -4 |
-    awk -F'\t' '{ f = $1; sub(/^[^:]*:[0-9]+:[0-9]+:/, "", f); printf "    %5d bytes  %s\n", $2, f }'
+# -fstack-usage writes .su files only where code is generated: with -flto that is the link,
+# which writes none, so older files would only mislead. The QEMU run below measures the stack.
+fresh_su=$(find "$build/CMakeFiles/devo_core_m3.dir" -name '*.su' -newer "$elf")
+if [ -n "$fresh_su" ]; then
+    echo "cortex-m3: largest stack frames of the core (-fstack-usage):"
+    cat $fresh_su | sort -t$'\t' -k2 -n | tail -4 |
+        awk -F'\t' '{ f = $1; sub(/^[^:]*:[0-9]+:[0-9]+:/, "", f); printf "    %5d bytes  %s\n", $2, f }'
+else
+    echo "cortex-m3: no per-function stack frames with -flto (the QEMU run measures the stack)"
+fi
 
 # ---------------------------------------------------------------- QEMU
 if [ "$qemu" = yes ] || { [ "$qemu" = auto ] && command -v qemu-system-arm > /dev/null; }; then
