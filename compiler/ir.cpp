@@ -145,9 +145,8 @@ bool is_jump(Opcode op) {
            op == Opcode::KEEP_IF_FALSE || op == Opcode::KEEP_IF_TRUE;
 }
 
-// What a jump's arrival at `target` amounts to. `zero`: the value on top of the stack when it
-// arrives (known for KEEP_IF_*: it jumped on it); none for JUMP and JUMP_IF_*, which leave
-// nothing known.
+// What a jump knows of the value on top of the stack where it lands: KEEP_IF_FALSE jumped on
+// a zero and kept it, KEEP_IF_TRUE on a non-zero; JUMP and JUMP_IF_* leave nothing known.
 enum class Known { Nothing, Zero, NonZero };
 
 } // namespace
@@ -158,6 +157,15 @@ void fuse_instructions(Function& f) {
     for (std::size_t i = 0; i < f.code.size(); ++i) {
         const Instr& first = f.code[i];
         const Instr* second = i + 1 < f.code.size() ? &f.code[i + 1] : nullptr;
+        if (second != nullptr && first.op == Opcode::NOT &&
+            (second->op == Opcode::JUMP_IF_FALSE || second->op == Opcode::JUMP_IF_TRUE)) {
+            Instr jump = *second; // NOT, then a conditional jump: the opposite jump
+            jump.op =
+                jump.op == Opcode::JUMP_IF_FALSE ? Opcode::JUMP_IF_TRUE : Opcode::JUMP_IF_FALSE;
+            fused.push_back(jump);
+            ++i;
+            continue;
+        }
         Opcode op = Opcode::Count;
         if (second != nullptr && first.op == Opcode::LOAD && second->op == Opcode::DEFINED) {
             op = Opcode::LOAD_DEFINED;
@@ -182,18 +190,6 @@ void fuse_instructions(Function& f) {
 }
 
 void thread_jumps(Function& f) {
-    // NOT before a conditional jump (no label between) is the opposite jump.
-    for (std::size_t i = 0; i + 1 < f.code.size(); ++i) {
-        Instr& next = f.code[i + 1];
-        if (f.code[i].op == Opcode::NOT &&
-            (next.op == Opcode::JUMP_IF_FALSE || next.op == Opcode::JUMP_IF_TRUE)) {
-            next.op =
-                next.op == Opcode::JUMP_IF_FALSE ? Opcode::JUMP_IF_TRUE : Opcode::JUMP_IF_FALSE;
-            f.code[i].op = Opcode::Count; // marked, removed below
-            f.code[i].a = -1;
-        }
-    }
-    std::erase_if(f.code, [](const Instr& instr) { return instr.is_label() && instr.a < 0; });
     // Every jump is forward and each rewrite moves one strictly further on (or removes it), so
     // rounds end when chains are followed to their ends; the bound is only a guard.
     for (int round = 0; round < 64; ++round) {

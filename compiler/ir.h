@@ -152,14 +152,14 @@ std::string dump(const Module& module);
 
 // Superinstructions, in place: the commonest pairs of the shipped genomes become one
 // instruction each (LOAD a; DEFINED -> LOAD_DEFINED a; PUSH_SMALL a; EQ -> EQ_SMALL a;
-// CURRENT 0; NFIELD a -> NFIELD_CURRENT a), when no label falls between them.
+// CURRENT 0; NFIELD a -> NFIELD_CURRENT a), and NOT before a conditional jump becomes the
+// opposite jump; only where no label falls between the two.
 void fuse_instructions(Function& function);
 
 // Jump threading, in place: a jump whose target is another jump (or, for JUMP, a return) goes
 // straight to where that one leads, when the value on the stack decides the second jump the
 // same way every time it arrives from the first (KEEP_IF_FALSE keeps a zero, so a
-// JUMP_IF_FALSE there always jumps); and NOT before a conditional jump becomes the opposite
-// jump. The stack depth at every label is unchanged.
+// JUMP_IF_FALSE there always jumps). The stack depth at every label is unchanged.
 void thread_jumps(Function& function);
 
 } // namespace devo::ir
