@@ -46,17 +46,27 @@ bool memoisable(const Program& p, uint16_t f) {
 #endif
 
 #if DEVO_CLASS_MEMO || DEVO_PUBLISH_CACHE
-// The host's caches of slot values (a few dozen bytes: inline loops, not library calls).
+// The host's caches of slot values (a few dozen bytes: inline loops, two slots at a time, not
+// library calls).
 bool same_slots(const int32_t* a, const int32_t* b, int count) {
-    int32_t diff = 0;
-    for (int s = 0; s < count; ++s) {
-        diff |= a[s] ^ b[s];
+    uint64_t diff = count % 2 == 0 ? 0 : static_cast<uint32_t>(a[count - 1] ^ b[count - 1]);
+    for (int s = 0; s + 1 < count; s += 2) {
+        uint64_t x;
+        uint64_t y;
+        __builtin_memcpy(&x, a + s, 8);
+        __builtin_memcpy(&y, b + s, 8);
+        diff |= x ^ y;
     }
     return diff == 0;
 }
 void copy_slots(int32_t* to, const int32_t* from, int count) {
-    for (int s = 0; s < count; ++s) {
-        to[s] = from[s];
+    for (int s = 0; s + 1 < count; s += 2) {
+        uint64_t x;
+        __builtin_memcpy(&x, from + s, 8);
+        __builtin_memcpy(to + s, &x, 8);
+    }
+    if (count % 2 != 0) {
+        to[count - 1] = from[count - 1];
     }
 }
 #endif
@@ -94,6 +104,11 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
     memo_valid_ = false;
     memo_count_ = 0;
     memo_words_ = (program.broadcast_bytes() + 7) / 8;
+    memo_[0][0].id = memo_[1][0].id = no_agent; // the sentinels of the empty memo
+    const int tail_bytes = program.broadcast_bytes() % 8;
+    memo_tail_mask_ = program.broadcast_bytes() == 0 ? 0
+                      : tail_bytes == 0              ? ~uint64_t{0}
+                                                     : (uint64_t{1} << (8 * tail_bytes)) - 1;
 #endif
     random_state_ = (seed ^ (0x9E3779B9u * (static_cast<uint32_t>(id) + 1))) | 1u;
     phase_ = 0;
@@ -208,86 +223,113 @@ void Agent::step() {
 // ---------------------------------------------------------------- sense
 
 // Each neighbour is placed in the first class whose condition holds for it.
-#if DEVO_CLASS_MEMO
-
-// Neighbour n's class from the memo if it and this agent are as they were, else evaluated;
-// `cursor` walks last step's memo (both tables are sorted by id). True if it was remembered.
-bool Agent::classify_memoised(int n, bool self_same, int& cursor) {
-    const ClassMemo* last = memo_[memo_current_ ^ 1];
-    Neighbour& neighbour = neighbours_[n];
-    while (cursor < memo_count_ && last[cursor].id < neighbour.id) {
-        ++cursor;
-    }
-    bool same = self_same && cursor < memo_count_ && last[cursor].id == neighbour.id;
-    // The record is copied into this step's memo and compared with last step's, 8 bytes at a
-    // time; bytes past the program's broadcast_bytes are masked off.
-    static_assert(ProgramLimits::broadcast_bytes % 8 == 0, "records are whole 8-byte words");
-    const int bytes = program_->broadcast_bytes();
-    const uint64_t* old_words = memo_records_[memo_current_ ^ 1] + cursor * memo_words_;
-    uint64_t* new_words = memo_records_[memo_current_] + n * memo_words_;
-    for (int w = 0; w < memo_words_; ++w) {
-        uint64_t word = detail::load_le64(neighbour.record + 8 * w);
-        if (same) {
-            uint64_t diff = word ^ old_words[w];
-            if (bytes - 8 * w < 8) {
-                diff &= (uint64_t{1} << (8 * (bytes - 8 * w))) - 1;
-            }
-            same = diff == 0;
+uint8_t Agent::classify(int n) {
+    const Program& p = *program_;
+    neighbours_[n].neighbour_class = no_class; // a condition's query sees it unclassified
+    current_[0] = n;
+    for (uint8_t c = 0; c < p.class_count; ++c) {
+        if (code_->call(*this, p.classes[c].condition) != 0) {
+            return c;
         }
-        new_words[w] = word;
     }
-    ClassMemo& next = memo_[memo_current_][n];
-    next.id = neighbour.id;
-    if (same) {
-        neighbour.neighbour_class = next.neighbour_class = last[cursor].neighbour_class;
+    return no_class;
+}
+
+#if DEVO_CLASS_MEMO
+// A neighbour keeps last step's class if it has the same id and record and this agent's slots,
+// phase and links are as they were: a memoisable condition reads nothing else. Both memo tables
+// are sorted by id and end in a no_agent sentinel, so one cursor walks last step's. Records are
+// remembered packed and masked to broadcast_bytes, so that a small record is one word.
+// Returns how many neighbours are left to classify, listed in `unknown`.
+template <int Words>
+int Agent::remember_classes(bool self_same, uint8_t* unknown) {
+    const ClassMemo* last = memo_[memo_current_ ^ 1];
+    ClassMemo* next = memo_[memo_current_];
+    const uint64_t* last_records = memo_records_[memo_current_ ^ 1];
+    uint64_t* next_records = memo_records_[memo_current_];
+    const int words = Words > 0 ? Words : memo_words_;
+    const uint64_t tail_mask = memo_tail_mask_;
+    const int last_count = memo_count_;
+    const int count = neighbour_count_;
+    int unknown_count = 0;
+    int cursor = 0;
+    for (int n = 0; n < count; ++n) {
+        Neighbour& neighbour = neighbours_[n];
+        const AgentId id = neighbour.id;
+        while (last[cursor].id < id) {
+            ++cursor;
+        }
+        uint64_t* record = next_records + n * words;
+        for (int w = 0; w < words; ++w) {
+            record[w] = detail::load_le64(neighbour.record + 8 * w);
+        }
+        record[words - 1] &= tail_mask;
+        next[n].id = id;
+        if (self_same && last[cursor].id == id && cursor < last_count) {
+            const uint64_t* remembered = last_records + cursor * words;
+            uint64_t diff = 0;
+            for (int w = 0; w < words; ++w) {
+                diff |= record[w] ^ remembered[w];
+            }
+            if (diff == 0) {
+                neighbour.neighbour_class = next[n].neighbour_class = last[cursor].neighbour_class;
+                continue;
+            }
+        }
+        unknown[unknown_count++] = static_cast<uint8_t>(n);
     }
-    return same;
+    next[count].id = no_agent;
+    return unknown_count;
+}
+
+void Agent::sense_memoised() {
+    const Program& p = *program_;
+    const bool self_same = memo_valid_ && phase_ == memo_phase_ &&
+                           links_version_ == memo_links_version_ &&
+                           same_slots(memo_slots_, slots_, p.slot_count);
+    copy_slots(memo_slots_, slots_, p.slot_count);
+    memo_phase_ = phase_;
+    memo_links_version_ = links_version_;
+    memo_current_ ^= 1; // this step's memo is written over the one before last
+    // First the remembered classes, in a loop without calls; then the conditions of the rest
+    // (a memoisable condition reads no other neighbour's class, so the order does not matter).
+    uint8_t unknown[CoreLimits::neighbours];
+    static_assert(ProgramLimits::broadcast_bytes % 8 == 0, "records are whole 8-byte words");
+    int unknown_count = 0;
+    switch (memo_words_) {
+    case 0: // no broadcast: nothing to compare, so a zero word stands for the record
+    case 1:
+        unknown_count = remember_classes<1>(self_same, unknown);
+        break;
+    case 2:
+        unknown_count = remember_classes<2>(self_same, unknown);
+        break;
+    default:
+        unknown_count = remember_classes<0>(self_same, unknown);
+        break;
+    }
+    for (int u = 0; u < unknown_count; ++u) {
+        const int n = unknown[u];
+        memo_[memo_current_][n].neighbour_class = neighbours_[n].neighbour_class = classify(n);
+    }
+    memo_count_ = neighbour_count_;
+    memo_valid_ = true;
+    if (neighbour_count_ > 0) {
+        current_[0] = neighbour_count_ - 1; // as if every condition had run
+    }
 }
 #endif
 
 void Agent::sense() {
-    const Program& p = *program_;
 #if DEVO_CLASS_MEMO
-    bool self_same = false;
-    int cursor = 0;
     if (classes_memoisable_) {
-        self_same = memo_valid_ && phase_ == memo_phase_ && links_version_ == memo_links_version_ &&
-                    same_slots(memo_slots_, slots_, p.slot_count);
-        copy_slots(memo_slots_, slots_, p.slot_count);
-        memo_phase_ = phase_;
-        memo_links_version_ = links_version_;
-        memo_current_ ^= 1; // this step's memo is written over the one before last
+        sense_memoised();
+        return;
     }
 #endif
     for (int n = 0; n < neighbour_count_; ++n) {
-#if DEVO_CLASS_MEMO
-        if (classes_memoisable_ && classify_memoised(n, self_same, cursor)) {
-            continue;
-        }
-#endif
-        neighbours_[n].neighbour_class = no_class;
-        current_[0] = n;
-        for (uint8_t c = 0; c < p.class_count; ++c) {
-            if (code_->call(*this, p.classes[c].condition) != 0) {
-                neighbours_[n].neighbour_class = c;
-                break;
-            }
-        }
-#if DEVO_CLASS_MEMO
-        if (classes_memoisable_) {
-            memo_[memo_current_][n].neighbour_class = neighbours_[n].neighbour_class;
-        }
-#endif
+        neighbours_[n].neighbour_class = classify(n);
     }
-#if DEVO_CLASS_MEMO
-    if (classes_memoisable_) {
-        memo_count_ = neighbour_count_;
-        memo_valid_ = true;
-        if (neighbour_count_ > 0) {
-            current_[0] = neighbour_count_ - 1; // as if every condition had run
-        }
-    }
-#endif
 }
 
 // ---------------------------------------------------------------- fields

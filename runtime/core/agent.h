@@ -200,6 +200,7 @@ class Agent {
   private:
     // The stages of a step, in order.
     void sense();
+    uint8_t classify(int n);
     void fields();
     void handlers();
     void rules();
@@ -248,7 +249,8 @@ class Agent {
     uint8_t memo_phase_ = 0;
     int memo_count_ = 0;
     int memo_current_ = 0;
-    int memo_words_ = 0; // 8-byte words of a remembered record
+    int memo_words_ = 0;          // 8-byte words of a remembered record
+    uint64_t memo_tail_mask_ = 0; // the bytes of its last word that are broadcast_bytes
     uint32_t memo_links_version_ = 0;
 #endif
     alignas(8) uint8_t record_[ProgramLimits::broadcast_bytes];
@@ -267,10 +269,12 @@ class Agent {
         AgentId id;
         uint8_t neighbour_class;
     };
-    ClassMemo memo_[2][CoreLimits::neighbours];
+    ClassMemo memo_[2][CoreLimits::neighbours + 1]; // + a sentinel
     uint64_t memo_records_[2][CoreLimits::neighbours * ProgramLimits::broadcast_bytes / 8];
     int32_t memo_slots_[ProgramLimits::slots];
-    bool classify_memoised(int n, bool self_same, int& cursor);
+    void sense_memoised();
+    template <int Words>
+    int remember_classes(bool self_same, uint8_t* unknown);
 #endif
     Neighbour neighbours_[CoreLimits::neighbours];
     int32_t locals_[ProgramLimits::locals];
