@@ -265,14 +265,17 @@ int Agent::remember_classes(bool self_same, uint8_t* unknown) {
         }
         record[words - 1] &= tail_mask;
         next[n].id = id;
-        if (self_same && last[cursor].id == id && cursor < last_count) {
-            const uint64_t* remembered = last_records + cursor * words;
+        const int at = cursor;
+        const bool found = last[at].id == id && at < last_count;
+        cursor += found ? 1 : 0; // the next neighbour's id is larger
+        if (self_same && found) {
+            const uint64_t* remembered = last_records + at * words;
             uint64_t diff = 0;
             for (int w = 0; w < words; ++w) {
                 diff |= record[w] ^ remembered[w];
             }
             if (diff == 0) {
-                neighbour.neighbour_class = next[n].neighbour_class = last[cursor].neighbour_class;
+                neighbour.neighbour_class = next[n].neighbour_class = last[at].neighbour_class;
                 continue;
             }
         }
@@ -385,18 +388,27 @@ void Agent::update_gradient(const GradientInfo& g) {
         }
     } else {
         const FieldReader reader = slot_reader(*program_, g.value_slot);
-        for (int n = 0; n < neighbour_count_; ++n) {
+        const uint32_t classes = g.classes;
+        const int count = neighbour_count_;
+        auto in_classes = [&](int n) {
             uint8_t c = neighbours_[n].neighbour_class;
-            if (c == no_class || !(g.classes >> c & 1u)) {
-                continue;
-            }
-            if (g.filter != isa::no_function) {
-                current_[0] = n;
-                if (code_->call(*this, g.filter) == 0) {
-                    continue;
+            return c != no_class && (classes >> c & 1u) != 0;
+        };
+        if (g.filter == isa::no_function) { // the common case: a loop without calls
+            for (int n = 0; n < count; ++n) {
+                if (in_classes(n)) {
+                    offer(reader.read(neighbours_[n].record));
                 }
             }
-            offer(reader.read(neighbours_[n].record));
+        } else {
+            for (int n = 0; n < count; ++n) {
+                if (in_classes(n)) {
+                    current_[0] = n;
+                    if (code_->call(*this, g.filter) != 0) {
+                        offer(reader.read(neighbours_[n].record));
+                    }
+                }
+            }
         }
     }
     if (!any_offer || (value != isa::undefined_value && !supported)) {

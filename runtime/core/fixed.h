@@ -90,6 +90,16 @@ constexpr SineTable make_sine_table() {
     return table;
 }
 inline constexpr SineTable sine_table = make_sine_table();
+constexpr bool never_falls(const SineTable& table) {
+    for (int i = 0; i + 1 < 258; ++i) {
+        if (table.q15[i + 1] < table.q15[i]) {
+            return false;
+        }
+    }
+    return true;
+}
+// So the interpolation below never scales a negative step, and a shift divides exactly as / 64.
+static_assert(never_falls(sine_table), "sin rises through the quarter turn");
 
 // sin over the first quarter turn (`within` in 0..0x4000), Q15, linearly interpolated.
 constexpr int32_t quarter_sine_q15(int32_t within) {
@@ -97,7 +107,7 @@ constexpr int32_t quarter_sine_q15(int32_t within) {
     int32_t fraction = within & 63;
     int32_t low = sine_table.q15[index];
     int32_t high = sine_table.q15[index + 1];
-    return low + ((high - low) * fraction + 32) / 64;
+    return low + (((high - low) * fraction + 32) >> 6);
 }
 
 struct SineCosine {
