@@ -162,15 +162,18 @@ constexpr Polar to_polar(int32_t vx, int32_t vy) {
 #pragma GCC unroll 15
 #endif
     for (int i = 0; i < 15; ++i) {
-        // Rotate toward y = 0: clockwise while y > 0. Branch-free (the direction is data,
-        // and a mispredicted branch per round costs more than the round): with m = 0 the
-        // terms are added as they are, with m = -1 negated ((v ^ -1) + 1 = -v).
-        int64_t m = -static_cast<int64_t>(y <= 0);
+        // Rotate toward y = 0: clockwise while y > 0. Branch-free, since the direction is data
+        // and a mispredicted branch per round costs more than the round: both rotations are
+        // computed and a mask m (-1 when y <= 0; |y| < 2^62, so y - 1 cannot wrap) selects one,
+        // so that a round waits only on the mask and the select.
+        int64_t m = (y - 1) >> 63;
         int32_t m32 = static_cast<int32_t>(m);
         int64_t dx = y >> i;
         int64_t dy = x >> i;
-        x += (dx ^ m) - m;
-        y -= (dy ^ m) - m;
+        int64_t clockwise_x = x + dx;
+        int64_t clockwise_y = y - dy;
+        x = clockwise_x ^ ((clockwise_x ^ (x - dx)) & m);
+        y = clockwise_y ^ ((clockwise_y ^ (y + dy)) & m);
         angle += (detail::cordic_angles[i] ^ m32) - m32;
     }
     int64_t length = ((x >> 16) * detail::cordic_gain_q16 + (int64_t{1} << 15)) >> 16;
