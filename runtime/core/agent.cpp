@@ -650,8 +650,10 @@ void Agent::compute_motion() {
         return;
     }
     const Program& p = *program_;
-    // 32-bit sums: a force is clamped to +-2^23 thousandths, and 16 of them fit in int32.
-    // (64-bit division would pull in a library routine on the robot.)
+    // 32-bit sums: a force is clamped to +-2^23 thousandths, and up to 255 of them fit in int32
+    // (and in divide_small's |n| < 2^31). 64-bit division would be a library routine on the robot.
+    static_assert(CoreLimits::neighbours < 256 && CoreLimits::neighbours <= fixed::small_divisors,
+                  "spring sums fit in int32 and divide by their count");
     int32_t fx = 0;
     int32_t fy = 0;
     int springs = 0;
@@ -680,7 +682,7 @@ void Agent::compute_motion() {
         return;
     }
     fixed::Polar result =
-        fixed::to_polar(static_cast<int32_t>(fx / springs), static_cast<int32_t>(fy / springs));
+        fixed::to_polar(fixed::divide_small(fx, springs), fixed::divide_small(fy, springs));
     motion_.turn = result.angle;
     motion_.distance = result.length;
 }

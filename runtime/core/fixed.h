@@ -180,4 +180,45 @@ constexpr Polar to_polar(int32_t vx, int32_t vy) {
     return {wrap_angle(angle), static_cast<int32_t>(length)};
 }
 
+// n / d, truncated toward zero, for |n| < 2^31 and d in 1..small_divisors. On the host a multiply
+// and a shift, since an integer division is the slowest instruction of an agent's step there:
+// with 2^l >= d, S = 31 + l and m = ceil(2^S / d), floor(|n| * m / 2^S) = floor(|n| / d)
+// (Granlund and Montgomery 1994, theorem 4.2), and |n| * m < 2^31 * (2^32 + 1) fits in 64
+// bits. The robot divides (the Cortex-M3 has a hardware divider) and carries no table.
+inline constexpr int small_divisors = 64;
+#ifndef DEVO_TARGET_PSISWARM
+namespace detail {
+struct Reciprocals {
+    uint64_t multiplier[small_divisors + 1];
+    uint8_t shift[small_divisors + 1];
+};
+constexpr Reciprocals make_reciprocals() {
+    Reciprocals r{};
+    for (int d = 1; d <= small_divisors; ++d) {
+        int l = 0;
+        while ((1 << l) < d) {
+            ++l;
+        }
+        r.shift[d] = static_cast<uint8_t>(31 + l);
+        r.multiplier[d] =
+            ((uint64_t{1} << (31 + l)) + static_cast<uint64_t>(d) - 1) / static_cast<uint64_t>(d);
+    }
+    return r;
+}
+inline constexpr Reciprocals reciprocals = make_reciprocals();
+} // namespace detail
+
+constexpr int32_t divide_small(int32_t n, int32_t d) {
+    uint64_t magnitude =
+        n < 0 ? uint64_t{0} - static_cast<uint64_t>(int64_t{n}) : static_cast<uint64_t>(n);
+    auto q = static_cast<int32_t>(magnitude * detail::reciprocals.multiplier[d] >>
+                                  detail::reciprocals.shift[d]);
+    return n < 0 ? -q : q;
+}
+#else
+constexpr int32_t divide_small(int32_t n, int32_t d) {
+    return n / d;
+}
+#endif
+
 } // namespace devo::fixed
