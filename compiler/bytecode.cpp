@@ -107,6 +107,12 @@ EncodedFunction encode_function(const ir::Function& f, const std::vector<std::ui
             w.u16(label_at[static_cast<std::size_t>(instr.a)] - next);
             break;
         }
+        case isa::Format::I16I8: {
+            std::uint32_t next = here + 4;
+            w.u16(label_at[static_cast<std::size_t>(instr.a)] - next);
+            w.u8(instr.b & 0xFF);
+            break;
+        }
         case isa::Format::I32:
             w.i32(instr.a);
             break;
@@ -294,6 +300,11 @@ std::string disassemble(const core::Program& p) {
             case isa::Format::I16:
                 operands = fmt::format(" {:+} -> {:04}", static_cast<std::int16_t>(u16(0)),
                                        next + static_cast<std::int16_t>(u16(0)));
+                break;
+            case isa::Format::I16I8:
+                operands = fmt::format(" {:+} -> {:04} {}", static_cast<std::int16_t>(u16(0)),
+                                       next + static_cast<std::int16_t>(u16(0)),
+                                       static_cast<std::int8_t>(a[2]));
                 break;
             case isa::Format::I32:
                 operands = fmt::format(" {}", static_cast<std::int32_t>(u32(0)));

@@ -91,6 +91,8 @@ class FunctionWriter {
                     break;
                 case Opcode::JUMP_IF_FALSE:
                 case Opcode::JUMP_IF_TRUE:
+                case Opcode::JUMP_IF_NE_SMALL:
+                case Opcode::JUMP_IF_EQ_SMALL:
                     targets_[to] = depth - 1;
                     break;
                 case Opcode::KEEP_IF_FALSE:
@@ -235,6 +237,14 @@ class FunctionWriter {
             break;
         case Opcode::JUMP_IF_TRUE:
             line(fmt::format("if ({} != 0) goto L{};", v(top), to));
+            break;
+        case Opcode::JUMP_IF_NE_SMALL:
+            line(fmt::format("if (S::binary(O::EQ, {}, {}) == 0) goto L{};", v(top),
+                             static_cast<std::int8_t>(a[2]), to));
+            break;
+        case Opcode::JUMP_IF_EQ_SMALL:
+            line(fmt::format("if (S::binary(O::EQ, {}, {}) != 0) goto L{};", v(top),
+                             static_cast<std::int8_t>(a[2]), to));
             break;
         case Opcode::KEEP_IF_FALSE:
             line(fmt::format("if ({} == 0) goto L{};", v(top), to));

@@ -41,6 +41,8 @@ std::string operands(const Instr& instr) {
         return "";
     case Format::I16:
         return fmt::format(" L{}", instr.a);
+    case Format::I16I8:
+        return fmt::format(" L{} {}", instr.a, static_cast<std::int32_t>(instr.b));
     case Format::U8:
     case Format::I8:
     case Format::U16:
@@ -257,6 +259,46 @@ void thread_jumps(Function& f) {
             return;
         }
     }
+}
+
+void fuse_compare_jumps(Function& f) {
+    // Threading leaves labels no jump goes to any more (where an `and` ended, say); they must
+    // not keep a compare from its jump.
+    std::vector<bool> used(static_cast<std::size_t>(f.labels), false);
+    for (const Instr& instr : f.code) {
+        if (!instr.is_label() && (isa::info(instr.op).format == isa::Format::I16 ||
+                                  isa::info(instr.op).format == isa::Format::I16I8)) {
+            used[static_cast<std::size_t>(instr.a)] = true;
+        }
+    }
+    std::erase_if(f.code, [&](const Instr& instr) {
+        return instr.is_label() && !used[static_cast<std::size_t>(instr.a)];
+    });
+    std::vector<Instr> fused;
+    fused.reserve(f.code.size());
+    for (std::size_t i = 0; i < f.code.size(); ++i) {
+        const Instr& compare = f.code[i];
+        const Instr* jump = i + 1 < f.code.size() ? &f.code[i + 1] : nullptr;
+        if (compare.op == Opcode::EQ_SMALL && jump != nullptr &&
+            (jump->op == Opcode::JUMP_IF_FALSE || jump->op == Opcode::JUMP_IF_TRUE)) {
+            Instr one = *jump; // its label and line
+            one.op = jump->op == Opcode::JUMP_IF_FALSE ? Opcode::JUMP_IF_NE_SMALL
+                                                       : Opcode::JUMP_IF_EQ_SMALL;
+            one.b = static_cast<std::uint32_t>(compare.a);
+            one.line = compare.line;
+            fused.push_back(one);
+            ++i;
+            continue;
+        }
+        fused.push_back(compare);
+    }
+    f.code = std::move(fused);
+}
+
+void optimise(Function& f) {
+    fuse_instructions(f);
+    thread_jumps(f);
+    fuse_compare_jumps(f);
 }
 
 } // namespace devo::ir

@@ -162,4 +162,11 @@ void fuse_instructions(Function& function);
 // JUMP_IF_FALSE there always jumps). The stack depth at every label is unchanged.
 void thread_jumps(Function& function);
 
+// Compare-and-branch, in place, after jump threading (which reasons about JUMP_IF_* alone):
+// EQ_SMALL b; JUMP_IF_FALSE a -> JUMP_IF_NE_SMALL a b, and with JUMP_IF_TRUE -> JUMP_IF_EQ_SMALL.
+void fuse_compare_jumps(Function& function);
+
+// The passes above in their order: what the lowerer runs on every function it ends.
+void optimise(Function& function);
+
 } // namespace devo::ir

@@ -285,8 +285,7 @@ std::uint16_t Lowerer::body_function(std::string name, const ast::Block& body) {
     query_depth_ = 0;
     block(body);
     emit(Opcode::RETURN);
-    ir::fuse_instructions(fn());
-    ir::thread_jumps(fn());
+    ir::optimise(fn());
     end_function();
     m_.locals = static_cast<std::uint8_t>(std::max<int>(m_.locals, locals_));
     return index;
@@ -300,8 +299,7 @@ std::uint16_t Lowerer::value_function(std::string name, const ast::Expr& e, int 
     line_ = e.location.line;
     expr(e);
     emit(Opcode::RETURN_VALUE);
-    ir::fuse_instructions(fn());
-    ir::thread_jumps(fn());
+    ir::optimise(fn());
     query_depth_ = saved_depth;
     end_function();
     return index;

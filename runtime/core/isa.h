@@ -28,6 +28,7 @@ enum class Format : uint8_t {
     I32,   // a: i32
     U8U32, // a: u8, b: u32
     Query, // kind: u8, depth: u8, classes: u32, filter: u16, value: u16
+    I16I8, // a: i16 (a forward jump offset, relative to the next instruction), b: i8
 };
 
 // Operand bytes per format.
@@ -47,6 +48,8 @@ constexpr int operand_bytes(Format format) {
         return 5;
     case Format::Query:
         return 10;
+    case Format::I16I8:
+        return 3;
     }
     return 0;
 }
@@ -123,7 +126,11 @@ constexpr int operand_bytes(Format format) {
     X(LOAD_DEFINED, U16, 0, 1, "push 1 if this agent's slot a is not UNDEFINED (LOAD a; DEFINED)") \
     X(EQ_SMALL, I8, 1, 1, "pop v, push v == a (PUSH_SMALL a; EQ)")                                 \
     X(NFIELD_CURRENT, U16, 0, 1,                                                                   \
-      "push slot a of the neighbour of the query at depth 0 (CURRENT 0; NFIELD a)")
+      "push slot a of the neighbour of the query at depth 0 (CURRENT 0; NFIELD a)")                \
+    X(JUMP_IF_NE_SMALL, I16I8, 1, 0,                                                               \
+      "pop v; jump forward by a if v != b (EQ_SMALL b; JUMP_IF_FALSE a)")                          \
+    X(JUMP_IF_EQ_SMALL, I16I8, 1, 0,                                                               \
+      "pop v; jump forward by a if v == b (EQ_SMALL b; JUMP_IF_TRUE a)")
 
 enum class Opcode : uint8_t {
 #define DEVO_OPCODE_ENUM(name, format, pops, pushes, meaning) name,

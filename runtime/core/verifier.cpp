@@ -587,7 +587,9 @@ bool Verifier::code(uint16_t f) {
         case Opcode::JUMP_IF_FALSE:
         case Opcode::JUMP_IF_TRUE:
         case Opcode::KEEP_IF_FALSE:
-        case Opcode::KEEP_IF_TRUE: {
+        case Opcode::KEEP_IF_TRUE:
+        case Opcode::JUMP_IF_NE_SMALL:
+        case Opcode::JUMP_IF_EQ_SMALL: {
             if (i16 < 0) {
                 return DEVO_FAIL("backward jump (genome code has no loops)", f, pc);
             }

@@ -262,6 +262,16 @@ int32_t Interpreter::call(Agent& agent, uint16_t function) const {
                 pc += static_cast<int16_t>(read_u16(operand));
             }
             DISPATCH();
+            TARGET(JUMP_IF_NE_SMALL)
+            if (s::binary(Opcode::EQ, POP(), static_cast<int8_t>(operand[2])) == 0) {
+                pc += static_cast<int16_t>(read_u16(operand));
+            }
+            DISPATCH();
+            TARGET(JUMP_IF_EQ_SMALL)
+            if (s::binary(Opcode::EQ, POP(), static_cast<int8_t>(operand[2])) != 0) {
+                pc += static_cast<int16_t>(read_u16(operand));
+            }
+            DISPATCH();
             TARGET(KEEP_IF_FALSE)
             if (stack[sp - 1] == 0) {
                 pc += static_cast<int16_t>(read_u16(operand));

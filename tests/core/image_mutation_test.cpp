@@ -942,7 +942,8 @@ std::uint8_t op_byte(Opcode op) {
 
 bool is_jump(Opcode op) {
     return op == Opcode::JUMP || op == Opcode::JUMP_IF_FALSE || op == Opcode::JUMP_IF_TRUE ||
-           op == Opcode::KEEP_IF_FALSE || op == Opcode::KEEP_IF_TRUE;
+           op == Opcode::KEEP_IF_FALSE || op == Opcode::KEEP_IF_TRUE ||
+           op == Opcode::JUMP_IF_NE_SMALL || op == Opcode::JUMP_IF_EQ_SMALL;
 }
 
 std::int32_t jump_offset(const Found& at) {
@@ -973,6 +974,15 @@ TEST(ImageVerifier, RefusesBackwardJump) {
     v = patch_code(*cond->genome, cond->instr.function, cond->instr.pc + 1, {lo(back), hi(back)});
     EXPECT_REFUSED_AT(refusal(v), "backward jump (genome code has no loops)", cond->instr.function,
                       cond->instr.pc);
+    // The compare-and-branch jumps carry their offset first, as every jump does.
+    for (Opcode op : {Opcode::JUMP_IF_NE_SMALL, Opcode::JUMP_IF_EQ_SMALL}) {
+        auto compare = find_op(op);
+        ASSERT_TRUE(compare) << isa::name(op);
+        v = patch_code(*compare->genome, compare->instr.function, compare->instr.pc + 1,
+                       {lo(back), hi(back)});
+        EXPECT_REFUSED_AT(refusal(v), "backward jump (genome code has no loops)",
+                          compare->instr.function, compare->instr.pc, << isa::name(op));
+    }
 }
 
 TEST(ImageVerifier, RefusesJumpIntoTheMiddleOfAnInstruction) {
@@ -988,7 +998,8 @@ TEST(ImageVerifier, RefusesJumpIntoTheMiddleOfAnInstruction) {
                     continue;
                 }
                 Found found{&s, jump, code};
-                std::uint32_t target = jump.pc + 3 + static_cast<std::uint32_t>(jump_offset(found));
+                std::uint32_t target =
+                    jump.pc + jump.size + static_cast<std::uint32_t>(jump_offset(found));
                 for (std::size_t k = j + 1; k + 1 < code.size(); ++k) {
                     if (code[k + 1].pc == target && code[k].size > 1) {
                         std::uint32_t off = static_cast<std::uint32_t>(jump_offset(found) - 1);
@@ -1018,6 +1029,17 @@ TEST(ImageVerifier, RefusesJumpOutsideTheFunction) {
     v = patch_code(*at->genome, at->instr.function, at->instr.pc + 1, {0xFF, 0x7F});
     EXPECT_REFUSED_AT(refusal(v), "jump target outside the function", at->instr.function,
                       at->instr.pc);
+    for (Opcode op : {Opcode::JUMP_IF_NE_SMALL, Opcode::JUMP_IF_EQ_SMALL}) {
+        auto compare = find_op(op);
+        ASSERT_TRUE(compare) << isa::name(op);
+        std::uint32_t bytes =
+            compare->genome->program->functions[compare->instr.function].code_bytes;
+        std::uint32_t past = bytes - (compare->instr.pc + 4); // one past the last instruction
+        v = patch_code(*compare->genome, compare->instr.function, compare->instr.pc + 1,
+                       {lo(past), hi(past)});
+        EXPECT_REFUSED_AT(refusal(v), "jump target outside the function", compare->instr.function,
+                          compare->instr.pc, << isa::name(op));
+    }
 }
 
 TEST(ImageVerifier, RefusesStackUnderflow) {

@@ -1,85 +1,75 @@
-; image of genome body_limbs: 4582 bytes, source hash 1da1a942
-; 11 params, 34 slots (149 broadcast bits), 0 ports, 6 classes, 12 gradients, 4 relays, 1 messages, 65 functions, 2127 code bytes
+; image of genome body_limbs: 4540 bytes, source hash 1da1a942
+; 11 params, 34 slots (149 broadcast bits), 0 ports, 6 classes, 12 gradients, 4 relays, 1 messages, 65 functions, 2085 code bytes
 
 f0: ; value function, stack 2, queries nested 0
   0000  LOAD 2                                          ; body_limbs:64
   0003  PUSH_SMALL 0                                    ; body_limbs:64
   0005  NE                                              ; body_limbs:64
-  0006  KEEP_IF_FALSE +207 -> 0216                      ; body_limbs:64
+  0006  KEEP_IF_FALSE +197 -> 0206                      ; body_limbs:64
   0009  LOAD 2                                          ; body_limbs:64
   0012  NFIELD_CURRENT 2                                ; body_limbs:64
   0015  EQ                                              ; body_limbs:64
-  0016  KEEP_IF_FALSE +197 -> 0216                      ; body_limbs:64
+  0016  KEEP_IF_FALSE +187 -> 0206                      ; body_limbs:64
   0019  LOAD 3                                          ; body_limbs:64
   0022  JUMP_IF_TRUE +6 -> 0031                         ; body_limbs:64
   0025  NFIELD_CURRENT 3                                ; body_limbs:64
-  0028  KEEP_IF_FALSE +185 -> 0216                      ; body_limbs:64
+  0028  KEEP_IF_FALSE +175 -> 0206                      ; body_limbs:64
   0031  LOAD 3                                          ; body_limbs:64
-  0034  JUMP_IF_TRUE +88 -> 0125                        ; body_limbs:64
+  0034  JUMP_IF_TRUE +83 -> 0120                        ; body_limbs:64
   0037  LOAD 0                                          ; body_limbs:64
-  0040  EQ_SMALL 0                                      ; body_limbs:64
-  0042  JUMP_IF_FALSE +56 -> 0101                       ; body_limbs:64
-  0045  LOAD 2                                          ; body_limbs:64
-  0048  EQ_SMALL 1                                      ; body_limbs:64
-  0050  JUMP_IF_FALSE +6 -> 0059                        ; body_limbs:64
-  0053  LOAD 11                                         ; body_limbs:64
-  0056  JUMP_IF_TRUE +66 -> 0125                        ; body_limbs:64
-  0059  LOAD 2                                          ; body_limbs:64
-  0062  EQ_SMALL 2                                      ; body_limbs:64
-  0064  JUMP_IF_FALSE +6 -> 0073                        ; body_limbs:64
-  0067  LOAD 13                                         ; body_limbs:64
-  0070  JUMP_IF_TRUE +52 -> 0125                        ; body_limbs:64
-  0073  LOAD 2                                          ; body_limbs:64
-  0076  EQ_SMALL 3                                      ; body_limbs:64
-  0078  JUMP_IF_FALSE +6 -> 0087                        ; body_limbs:64
-  0081  LOAD 15                                         ; body_limbs:64
-  0084  JUMP_IF_TRUE +38 -> 0125                        ; body_limbs:64
-  0087  LOAD 2                                          ; body_limbs:64
-  0090  EQ_SMALL 4                                      ; body_limbs:64
-  0092  JUMP_IF_FALSE +6 -> 0101                        ; body_limbs:64
-  0095  LOAD 17                                         ; body_limbs:64
-  0098  JUMP_IF_TRUE +24 -> 0125                        ; body_limbs:64
-  0101  LOAD 19                                         ; body_limbs:64
-  0104  JUMP_IF_TRUE +18 -> 0125                        ; body_limbs:64
-  0107  LOAD 23                                         ; body_limbs:64
-  0110  JUMP_IF_TRUE +12 -> 0125                        ; body_limbs:64
-  0113  LOAD 27                                         ; body_limbs:64
-  0116  JUMP_IF_TRUE +6 -> 0125                         ; body_limbs:64
-  0119  LOAD 31                                         ; body_limbs:64
-  0122  KEEP_IF_FALSE +91 -> 0216                       ; body_limbs:64
-  0125  NFIELD_CURRENT 3                                ; body_limbs:64
-  0128  KEEP_IF_TRUE +85 -> 0216                        ; body_limbs:64
-  0131  NFIELD_CURRENT 0                                ; body_limbs:64
-  0134  EQ_SMALL 0                                      ; body_limbs:64
-  0136  JUMP_IF_FALSE +56 -> 0195                       ; body_limbs:64
-  0139  NFIELD_CURRENT 2                                ; body_limbs:64
-  0142  EQ_SMALL 1                                      ; body_limbs:64
-  0144  JUMP_IF_FALSE +6 -> 0153                        ; body_limbs:64
-  0147  NFIELD_CURRENT 11                               ; body_limbs:64
-  0150  KEEP_IF_TRUE +63 -> 0216                        ; body_limbs:64
-  0153  NFIELD_CURRENT 2                                ; body_limbs:64
-  0156  EQ_SMALL 2                                      ; body_limbs:64
-  0158  JUMP_IF_FALSE +6 -> 0167                        ; body_limbs:64
-  0161  NFIELD_CURRENT 13                               ; body_limbs:64
-  0164  KEEP_IF_TRUE +49 -> 0216                        ; body_limbs:64
-  0167  NFIELD_CURRENT 2                                ; body_limbs:64
-  0170  EQ_SMALL 3                                      ; body_limbs:64
-  0172  JUMP_IF_FALSE +6 -> 0181                        ; body_limbs:64
-  0175  NFIELD_CURRENT 15                               ; body_limbs:64
-  0178  KEEP_IF_TRUE +35 -> 0216                        ; body_limbs:64
-  0181  NFIELD_CURRENT 2                                ; body_limbs:64
-  0184  EQ_SMALL 4                                      ; body_limbs:64
-  0186  JUMP_IF_FALSE +6 -> 0195                        ; body_limbs:64
-  0189  NFIELD_CURRENT 17                               ; body_limbs:64
-  0192  KEEP_IF_TRUE +21 -> 0216                        ; body_limbs:64
-  0195  NFIELD_CURRENT 19                               ; body_limbs:64
-  0198  KEEP_IF_TRUE +15 -> 0216                        ; body_limbs:64
-  0201  NFIELD_CURRENT 23                               ; body_limbs:64
-  0204  KEEP_IF_TRUE +9 -> 0216                         ; body_limbs:64
-  0207  NFIELD_CURRENT 27                               ; body_limbs:64
-  0210  KEEP_IF_TRUE +3 -> 0216                         ; body_limbs:64
-  0213  NFIELD_CURRENT 31                               ; body_limbs:64
-  0216  RETURN_VALUE                                    ; body_limbs:64
+  0040  JUMP_IF_NE_SMALL +52 -> 0096 0                  ; body_limbs:64
+  0044  LOAD 2                                          ; body_limbs:64
+  0047  JUMP_IF_NE_SMALL +6 -> 0057 1                   ; body_limbs:64
+  0051  LOAD 11                                         ; body_limbs:64
+  0054  JUMP_IF_TRUE +63 -> 0120                        ; body_limbs:64
+  0057  LOAD 2                                          ; body_limbs:64
+  0060  JUMP_IF_NE_SMALL +6 -> 0070 2                   ; body_limbs:64
+  0064  LOAD 13                                         ; body_limbs:64
+  0067  JUMP_IF_TRUE +50 -> 0120                        ; body_limbs:64
+  0070  LOAD 2                                          ; body_limbs:64
+  0073  JUMP_IF_NE_SMALL +6 -> 0083 3                   ; body_limbs:64
+  0077  LOAD 15                                         ; body_limbs:64
+  0080  JUMP_IF_TRUE +37 -> 0120                        ; body_limbs:64
+  0083  LOAD 2                                          ; body_limbs:64
+  0086  JUMP_IF_NE_SMALL +6 -> 0096 4                   ; body_limbs:64
+  0090  LOAD 17                                         ; body_limbs:64
+  0093  JUMP_IF_TRUE +24 -> 0120                        ; body_limbs:64
+  0096  LOAD 19                                         ; body_limbs:64
+  0099  JUMP_IF_TRUE +18 -> 0120                        ; body_limbs:64
+  0102  LOAD 23                                         ; body_limbs:64
+  0105  JUMP_IF_TRUE +12 -> 0120                        ; body_limbs:64
+  0108  LOAD 27                                         ; body_limbs:64
+  0111  JUMP_IF_TRUE +6 -> 0120                         ; body_limbs:64
+  0114  LOAD 31                                         ; body_limbs:64
+  0117  KEEP_IF_FALSE +86 -> 0206                       ; body_limbs:64
+  0120  NFIELD_CURRENT 3                                ; body_limbs:64
+  0123  KEEP_IF_TRUE +80 -> 0206                        ; body_limbs:64
+  0126  NFIELD_CURRENT 0                                ; body_limbs:64
+  0129  JUMP_IF_NE_SMALL +52 -> 0185 0                  ; body_limbs:64
+  0133  NFIELD_CURRENT 2                                ; body_limbs:64
+  0136  JUMP_IF_NE_SMALL +6 -> 0146 1                   ; body_limbs:64
+  0140  NFIELD_CURRENT 11                               ; body_limbs:64
+  0143  KEEP_IF_TRUE +60 -> 0206                        ; body_limbs:64
+  0146  NFIELD_CURRENT 2                                ; body_limbs:64
+  0149  JUMP_IF_NE_SMALL +6 -> 0159 2                   ; body_limbs:64
+  0153  NFIELD_CURRENT 13                               ; body_limbs:64
+  0156  KEEP_IF_TRUE +47 -> 0206                        ; body_limbs:64
+  0159  NFIELD_CURRENT 2                                ; body_limbs:64
+  0162  JUMP_IF_NE_SMALL +6 -> 0172 3                   ; body_limbs:64
+  0166  NFIELD_CURRENT 15                               ; body_limbs:64
+  0169  KEEP_IF_TRUE +34 -> 0206                        ; body_limbs:64
+  0172  NFIELD_CURRENT 2                                ; body_limbs:64
+  0175  JUMP_IF_NE_SMALL +6 -> 0185 4                   ; body_limbs:64
+  0179  NFIELD_CURRENT 17                               ; body_limbs:64
+  0182  KEEP_IF_TRUE +21 -> 0206                        ; body_limbs:64
+  0185  NFIELD_CURRENT 19                               ; body_limbs:64
+  0188  KEEP_IF_TRUE +15 -> 0206                        ; body_limbs:64
+  0191  NFIELD_CURRENT 23                               ; body_limbs:64
+  0194  KEEP_IF_TRUE +9 -> 0206                         ; body_limbs:64
+  0197  NFIELD_CURRENT 27                               ; body_limbs:64
+  0200  KEEP_IF_TRUE +3 -> 0206                         ; body_limbs:64
+  0203  NFIELD_CURRENT 31                               ; body_limbs:64
+  0206  RETURN_VALUE                                    ; body_limbs:64
 
 f1: ; value function, stack 1, queries nested 0
   0000  LOAD 19                                         ; body_limbs:69
@@ -89,39 +79,37 @@ f1: ; value function, stack 1, queries nested 0
   0012  LOAD 27                                         ; body_limbs:69
   0015  JUMP_IF_TRUE +6 -> 0024                         ; body_limbs:69
   0018  LOAD 31                                         ; body_limbs:69
-  0021  JUMP_IF_FALSE +15 -> 0039                       ; body_limbs:69
+  0021  JUMP_IF_FALSE +14 -> 0038                       ; body_limbs:69
   0024  NFIELD_CURRENT 0                                ; body_limbs:69
-  0027  EQ_SMALL 1                                      ; body_limbs:69
-  0029  JUMP_IF_FALSE +7 -> 0039                        ; body_limbs:69
-  0032  NFIELD_CURRENT 3                                ; body_limbs:69
-  0035  NOT                                             ; body_limbs:69
-  0036  KEEP_IF_TRUE +36 -> 0075                        ; body_limbs:69
-  0039  NFIELD_CURRENT 19                               ; body_limbs:69
-  0042  JUMP_IF_TRUE +18 -> 0063                        ; body_limbs:69
-  0045  NFIELD_CURRENT 23                               ; body_limbs:69
-  0048  JUMP_IF_TRUE +12 -> 0063                        ; body_limbs:69
-  0051  NFIELD_CURRENT 27                               ; body_limbs:69
-  0054  JUMP_IF_TRUE +6 -> 0063                         ; body_limbs:69
-  0057  NFIELD_CURRENT 31                               ; body_limbs:69
-  0060  KEEP_IF_FALSE +12 -> 0075                       ; body_limbs:69
-  0063  LOAD 0                                          ; body_limbs:69
-  0066  EQ_SMALL 1                                      ; body_limbs:69
-  0068  KEEP_IF_FALSE +4 -> 0075                        ; body_limbs:69
-  0071  LOAD 3                                          ; body_limbs:69
-  0074  NOT                                             ; body_limbs:69
-  0075  RETURN_VALUE                                    ; body_limbs:69
+  0027  JUMP_IF_NE_SMALL +7 -> 0038 1                   ; body_limbs:69
+  0031  NFIELD_CURRENT 3                                ; body_limbs:69
+  0034  NOT                                             ; body_limbs:69
+  0035  KEEP_IF_TRUE +36 -> 0074                        ; body_limbs:69
+  0038  NFIELD_CURRENT 19                               ; body_limbs:69
+  0041  JUMP_IF_TRUE +18 -> 0062                        ; body_limbs:69
+  0044  NFIELD_CURRENT 23                               ; body_limbs:69
+  0047  JUMP_IF_TRUE +12 -> 0062                        ; body_limbs:69
+  0050  NFIELD_CURRENT 27                               ; body_limbs:69
+  0053  JUMP_IF_TRUE +6 -> 0062                         ; body_limbs:69
+  0056  NFIELD_CURRENT 31                               ; body_limbs:69
+  0059  KEEP_IF_FALSE +12 -> 0074                       ; body_limbs:69
+  0062  LOAD 0                                          ; body_limbs:69
+  0065  EQ_SMALL 1                                      ; body_limbs:69
+  0067  KEEP_IF_FALSE +4 -> 0074                        ; body_limbs:69
+  0070  LOAD 3                                          ; body_limbs:69
+  0073  NOT                                             ; body_limbs:69
+  0074  RETURN_VALUE                                    ; body_limbs:69
 
 f2: ; value function, stack 1, queries nested 0
   0000  LOAD 0                                          ; body_limbs:73
-  0003  EQ_SMALL 1                                      ; body_limbs:73
-  0005  JUMP_IF_FALSE +6 -> 0014                        ; body_limbs:73
-  0008  NFIELD_CURRENT 4                                ; body_limbs:73
-  0011  KEEP_IF_TRUE +11 -> 0025                        ; body_limbs:73
-  0014  LOAD 4                                          ; body_limbs:73
-  0017  KEEP_IF_FALSE +5 -> 0025                        ; body_limbs:73
-  0020  NFIELD_CURRENT 0                                ; body_limbs:73
-  0023  EQ_SMALL 1                                      ; body_limbs:73
-  0025  RETURN_VALUE                                    ; body_limbs:73
+  0003  JUMP_IF_NE_SMALL +6 -> 0013 1                   ; body_limbs:73
+  0007  NFIELD_CURRENT 4                                ; body_limbs:73
+  0010  KEEP_IF_TRUE +11 -> 0024                        ; body_limbs:73
+  0013  LOAD 4                                          ; body_limbs:73
+  0016  KEEP_IF_FALSE +5 -> 0024                        ; body_limbs:73
+  0019  NFIELD_CURRENT 0                                ; body_limbs:73
+  0022  EQ_SMALL 1                                      ; body_limbs:73
+  0024  RETURN_VALUE                                    ; body_limbs:73
 
 f3: ; value function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:76
@@ -471,59 +459,53 @@ f36: ; body function, stack 2, queries nested 0
 f37: ; value function, stack 1, queries nested 0
   0000  NFIELD_CURRENT 0                                ; body_limbs:215
   0003  EQ_SMALL 0                                      ; body_limbs:215
-  0005  KEEP_IF_FALSE +53 -> 0061                       ; body_limbs:215
+  0005  KEEP_IF_FALSE +50 -> 0058                       ; body_limbs:215
   0008  NFIELD_CURRENT 2                                ; body_limbs:215
-  0011  EQ_SMALL 1                                      ; body_limbs:215
-  0013  JUMP_IF_FALSE +6 -> 0022                        ; body_limbs:215
-  0016  NFIELD_CURRENT 11                               ; body_limbs:215
-  0019  KEEP_IF_TRUE +39 -> 0061                        ; body_limbs:215
-  0022  NFIELD_CURRENT 2                                ; body_limbs:215
-  0025  EQ_SMALL 2                                      ; body_limbs:215
-  0027  JUMP_IF_FALSE +6 -> 0036                        ; body_limbs:215
-  0030  NFIELD_CURRENT 13                               ; body_limbs:215
-  0033  KEEP_IF_TRUE +25 -> 0061                        ; body_limbs:215
-  0036  NFIELD_CURRENT 2                                ; body_limbs:215
-  0039  EQ_SMALL 3                                      ; body_limbs:215
-  0041  JUMP_IF_FALSE +6 -> 0050                        ; body_limbs:215
-  0044  NFIELD_CURRENT 15                               ; body_limbs:215
-  0047  KEEP_IF_TRUE +11 -> 0061                        ; body_limbs:215
-  0050  NFIELD_CURRENT 2                                ; body_limbs:215
-  0053  EQ_SMALL 4                                      ; body_limbs:215
-  0055  KEEP_IF_FALSE +3 -> 0061                        ; body_limbs:215
-  0058  NFIELD_CURRENT 17                               ; body_limbs:215
-  0061  RETURN_VALUE                                    ; body_limbs:215
+  0011  JUMP_IF_NE_SMALL +6 -> 0021 1                   ; body_limbs:215
+  0015  NFIELD_CURRENT 11                               ; body_limbs:215
+  0018  KEEP_IF_TRUE +37 -> 0058                        ; body_limbs:215
+  0021  NFIELD_CURRENT 2                                ; body_limbs:215
+  0024  JUMP_IF_NE_SMALL +6 -> 0034 2                   ; body_limbs:215
+  0028  NFIELD_CURRENT 13                               ; body_limbs:215
+  0031  KEEP_IF_TRUE +24 -> 0058                        ; body_limbs:215
+  0034  NFIELD_CURRENT 2                                ; body_limbs:215
+  0037  JUMP_IF_NE_SMALL +6 -> 0047 3                   ; body_limbs:215
+  0041  NFIELD_CURRENT 15                               ; body_limbs:215
+  0044  KEEP_IF_TRUE +11 -> 0058                        ; body_limbs:215
+  0047  NFIELD_CURRENT 2                                ; body_limbs:215
+  0050  EQ_SMALL 4                                      ; body_limbs:215
+  0052  KEEP_IF_FALSE +3 -> 0058                        ; body_limbs:215
+  0055  NFIELD_CURRENT 17                               ; body_limbs:215
+  0058  RETURN_VALUE                                    ; body_limbs:215
 
 f38: ; body function, stack 1, queries nested 1
   0000  LOAD 0                                          ; body_limbs:215
   0003  EQ_SMALL 0                                      ; body_limbs:215
-  0005  KEEP_IF_FALSE +76 -> 0084                       ; body_limbs:215
+  0005  KEEP_IF_FALSE +73 -> 0081                       ; body_limbs:215
   0008  LOAD 0                                          ; body_limbs:215
   0011  EQ_SMALL 0                                      ; body_limbs:215
-  0013  KEEP_IF_FALSE +53 -> 0069                       ; body_limbs:215
+  0013  KEEP_IF_FALSE +50 -> 0066                       ; body_limbs:215
   0016  LOAD 2                                          ; body_limbs:215
-  0019  EQ_SMALL 1                                      ; body_limbs:215
-  0021  JUMP_IF_FALSE +6 -> 0030                        ; body_limbs:215
-  0024  LOAD 11                                         ; body_limbs:215
-  0027  KEEP_IF_TRUE +39 -> 0069                        ; body_limbs:215
-  0030  LOAD 2                                          ; body_limbs:215
-  0033  EQ_SMALL 2                                      ; body_limbs:215
-  0035  JUMP_IF_FALSE +6 -> 0044                        ; body_limbs:215
-  0038  LOAD 13                                         ; body_limbs:215
-  0041  KEEP_IF_TRUE +25 -> 0069                        ; body_limbs:215
-  0044  LOAD 2                                          ; body_limbs:215
-  0047  EQ_SMALL 3                                      ; body_limbs:215
-  0049  JUMP_IF_FALSE +6 -> 0058                        ; body_limbs:215
-  0052  LOAD 15                                         ; body_limbs:215
-  0055  KEEP_IF_TRUE +11 -> 0069                        ; body_limbs:215
-  0058  LOAD 2                                          ; body_limbs:215
-  0061  EQ_SMALL 4                                      ; body_limbs:215
-  0063  KEEP_IF_FALSE +3 -> 0069                        ; body_limbs:215
-  0066  LOAD 17                                         ; body_limbs:215
-  0069  NOT                                             ; body_limbs:215
-  0070  KEEP_IF_FALSE +11 -> 0084                       ; body_limbs:215
-  0073  QUERY exists depth=0 classes=0xffffffff where=f37 value=-; body_limbs:215
-  0084  STORE 4                                         ; body_limbs:215
-  0087  RETURN                                          ; body_limbs:215
+  0019  JUMP_IF_NE_SMALL +6 -> 0029 1                   ; body_limbs:215
+  0023  LOAD 11                                         ; body_limbs:215
+  0026  KEEP_IF_TRUE +37 -> 0066                        ; body_limbs:215
+  0029  LOAD 2                                          ; body_limbs:215
+  0032  JUMP_IF_NE_SMALL +6 -> 0042 2                   ; body_limbs:215
+  0036  LOAD 13                                         ; body_limbs:215
+  0039  KEEP_IF_TRUE +24 -> 0066                        ; body_limbs:215
+  0042  LOAD 2                                          ; body_limbs:215
+  0045  JUMP_IF_NE_SMALL +6 -> 0055 3                   ; body_limbs:215
+  0049  LOAD 15                                         ; body_limbs:215
+  0052  KEEP_IF_TRUE +11 -> 0066                        ; body_limbs:215
+  0055  LOAD 2                                          ; body_limbs:215
+  0058  EQ_SMALL 4                                      ; body_limbs:215
+  0060  KEEP_IF_FALSE +3 -> 0066                        ; body_limbs:215
+  0063  LOAD 17                                         ; body_limbs:215
+  0066  NOT                                             ; body_limbs:215
+  0067  KEEP_IF_FALSE +11 -> 0081                       ; body_limbs:215
+  0070  QUERY exists depth=0 classes=0xffffffff where=f37 value=-; body_limbs:215
+  0081  STORE 4                                         ; body_limbs:215
+  0084  RETURN                                          ; body_limbs:215
 
 f39: ; value function, stack 2, queries nested 0
   0000  NFIELD_CURRENT 20                               ; body_limbs:223
@@ -635,27 +617,26 @@ f52: ; value function, stack 1, queries nested 0
 
 f53: ; body function, stack 3, queries nested 1
   0000  LOAD 19                                         ; body_limbs:255
-  0003  JUMP_IF_FALSE +54 -> 0060                       ; body_limbs:255
+  0003  JUMP_IF_FALSE +53 -> 0059                       ; body_limbs:255
   0006  LOAD 6                                          ; body_limbs:255
   0009  PARAM 0                                         ; body_limbs:255
   0012  LT                                              ; body_limbs:255
-  0013  JUMP_IF_FALSE +44 -> 0060                       ; body_limbs:255
+  0013  JUMP_IF_FALSE +43 -> 0059                       ; body_limbs:255
   0016  LOAD 5                                          ; body_limbs:255
-  0019  EQ_SMALL 0                                      ; body_limbs:255
-  0021  JUMP_IF_FALSE +36 -> 0060                       ; body_limbs:255
-  0024  QUERY argmin depth=0 classes=0x2 where=- value=f52; body_limbs:256
-  0035  LOCAL_SET 0                                     ; body_limbs:256
-  0037  LOCAL_GET 0                                     ; body_limbs:257
-  0039  PUSH_SMALL -1                                   ; body_limbs:257
-  0041  NE                                              ; body_limbs:257
-  0042  JUMP_IF_FALSE +15 -> 0060                       ; body_limbs:257
-  0045  LOCAL_GET 0                                     ; body_limbs:258
-  0047  PUSH_SMALL 1                                    ; body_limbs:258
-  0049  LOAD 6                                          ; body_limbs:258
-  0052  SEND 0                                          ; body_limbs:258
-  0054  PARAM 10                                        ; body_limbs:259
-  0057  STORE 5                                         ; body_limbs:259
-  0060  RETURN                                          ; body_limbs:259
+  0019  JUMP_IF_NE_SMALL +36 -> 0059 0                  ; body_limbs:255
+  0023  QUERY argmin depth=0 classes=0x2 where=- value=f52; body_limbs:256
+  0034  LOCAL_SET 0                                     ; body_limbs:256
+  0036  LOCAL_GET 0                                     ; body_limbs:257
+  0038  PUSH_SMALL -1                                   ; body_limbs:257
+  0040  NE                                              ; body_limbs:257
+  0041  JUMP_IF_FALSE +15 -> 0059                       ; body_limbs:257
+  0044  LOCAL_GET 0                                     ; body_limbs:258
+  0046  PUSH_SMALL 1                                    ; body_limbs:258
+  0048  LOAD 6                                          ; body_limbs:258
+  0051  SEND 0                                          ; body_limbs:258
+  0053  PARAM 10                                        ; body_limbs:259
+  0056  STORE 5                                         ; body_limbs:259
+  0059  RETURN                                          ; body_limbs:259
 
 f54: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:265
@@ -664,27 +645,26 @@ f54: ; value function, stack 1, queries nested 0
 
 f55: ; body function, stack 3, queries nested 1
   0000  LOAD 23                                         ; body_limbs:264
-  0003  JUMP_IF_FALSE +54 -> 0060                       ; body_limbs:264
+  0003  JUMP_IF_FALSE +53 -> 0059                       ; body_limbs:264
   0006  LOAD 7                                          ; body_limbs:264
   0009  PARAM 0                                         ; body_limbs:264
   0012  LT                                              ; body_limbs:264
-  0013  JUMP_IF_FALSE +44 -> 0060                       ; body_limbs:264
+  0013  JUMP_IF_FALSE +43 -> 0059                       ; body_limbs:264
   0016  LOAD 5                                          ; body_limbs:264
-  0019  EQ_SMALL 0                                      ; body_limbs:264
-  0021  JUMP_IF_FALSE +36 -> 0060                       ; body_limbs:264
-  0024  QUERY argmin depth=0 classes=0x2 where=- value=f54; body_limbs:265
-  0035  LOCAL_SET 0                                     ; body_limbs:265
-  0037  LOCAL_GET 0                                     ; body_limbs:266
-  0039  PUSH_SMALL -1                                   ; body_limbs:266
-  0041  NE                                              ; body_limbs:266
-  0042  JUMP_IF_FALSE +15 -> 0060                       ; body_limbs:266
-  0045  LOCAL_GET 0                                     ; body_limbs:267
-  0047  PUSH_SMALL 2                                    ; body_limbs:267
-  0049  LOAD 7                                          ; body_limbs:267
-  0052  SEND 0                                          ; body_limbs:267
-  0054  PARAM 10                                        ; body_limbs:268
-  0057  STORE 5                                         ; body_limbs:268
-  0060  RETURN                                          ; body_limbs:268
+  0019  JUMP_IF_NE_SMALL +36 -> 0059 0                  ; body_limbs:264
+  0023  QUERY argmin depth=0 classes=0x2 where=- value=f54; body_limbs:265
+  0034  LOCAL_SET 0                                     ; body_limbs:265
+  0036  LOCAL_GET 0                                     ; body_limbs:266
+  0038  PUSH_SMALL -1                                   ; body_limbs:266
+  0040  NE                                              ; body_limbs:266
+  0041  JUMP_IF_FALSE +15 -> 0059                       ; body_limbs:266
+  0044  LOCAL_GET 0                                     ; body_limbs:267
+  0046  PUSH_SMALL 2                                    ; body_limbs:267
+  0048  LOAD 7                                          ; body_limbs:267
+  0051  SEND 0                                          ; body_limbs:267
+  0053  PARAM 10                                        ; body_limbs:268
+  0056  STORE 5                                         ; body_limbs:268
+  0059  RETURN                                          ; body_limbs:268
 
 f56: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:274
@@ -693,27 +673,26 @@ f56: ; value function, stack 1, queries nested 0
 
 f57: ; body function, stack 3, queries nested 1
   0000  LOAD 27                                         ; body_limbs:273
-  0003  JUMP_IF_FALSE +54 -> 0060                       ; body_limbs:273
+  0003  JUMP_IF_FALSE +53 -> 0059                       ; body_limbs:273
   0006  LOAD 8                                          ; body_limbs:273
   0009  PARAM 0                                         ; body_limbs:273
   0012  LT                                              ; body_limbs:273
-  0013  JUMP_IF_FALSE +44 -> 0060                       ; body_limbs:273
+  0013  JUMP_IF_FALSE +43 -> 0059                       ; body_limbs:273
   0016  LOAD 5                                          ; body_limbs:273
-  0019  EQ_SMALL 0                                      ; body_limbs:273
-  0021  JUMP_IF_FALSE +36 -> 0060                       ; body_limbs:273
-  0024  QUERY argmin depth=0 classes=0x2 where=- value=f56; body_limbs:274
-  0035  LOCAL_SET 0                                     ; body_limbs:274
-  0037  LOCAL_GET 0                                     ; body_limbs:275
-  0039  PUSH_SMALL -1                                   ; body_limbs:275
-  0041  NE                                              ; body_limbs:275
-  0042  JUMP_IF_FALSE +15 -> 0060                       ; body_limbs:275
-  0045  LOCAL_GET 0                                     ; body_limbs:276
-  0047  PUSH_SMALL 3                                    ; body_limbs:276
-  0049  LOAD 8                                          ; body_limbs:276
-  0052  SEND 0                                          ; body_limbs:276
-  0054  PARAM 10                                        ; body_limbs:277
-  0057  STORE 5                                         ; body_limbs:277
-  0060  RETURN                                          ; body_limbs:277
+  0019  JUMP_IF_NE_SMALL +36 -> 0059 0                  ; body_limbs:273
+  0023  QUERY argmin depth=0 classes=0x2 where=- value=f56; body_limbs:274
+  0034  LOCAL_SET 0                                     ; body_limbs:274
+  0036  LOCAL_GET 0                                     ; body_limbs:275
+  0038  PUSH_SMALL -1                                   ; body_limbs:275
+  0040  NE                                              ; body_limbs:275
+  0041  JUMP_IF_FALSE +15 -> 0059                       ; body_limbs:275
+  0044  LOCAL_GET 0                                     ; body_limbs:276
+  0046  PUSH_SMALL 3                                    ; body_limbs:276
+  0048  LOAD 8                                          ; body_limbs:276
+  0051  SEND 0                                          ; body_limbs:276
+  0053  PARAM 10                                        ; body_limbs:277
+  0056  STORE 5                                         ; body_limbs:277
+  0059  RETURN                                          ; body_limbs:277
 
 f58: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; body_limbs:283
@@ -722,106 +701,97 @@ f58: ; value function, stack 1, queries nested 0
 
 f59: ; body function, stack 3, queries nested 1
   0000  LOAD 31                                         ; body_limbs:282
-  0003  JUMP_IF_FALSE +54 -> 0060                       ; body_limbs:282
+  0003  JUMP_IF_FALSE +53 -> 0059                       ; body_limbs:282
   0006  LOAD 9                                          ; body_limbs:282
   0009  PARAM 0                                         ; body_limbs:282
   0012  LT                                              ; body_limbs:282
-  0013  JUMP_IF_FALSE +44 -> 0060                       ; body_limbs:282
+  0013  JUMP_IF_FALSE +43 -> 0059                       ; body_limbs:282
   0016  LOAD 5                                          ; body_limbs:282
-  0019  EQ_SMALL 0                                      ; body_limbs:282
-  0021  JUMP_IF_FALSE +36 -> 0060                       ; body_limbs:282
-  0024  QUERY argmin depth=0 classes=0x2 where=- value=f58; body_limbs:283
-  0035  LOCAL_SET 0                                     ; body_limbs:283
-  0037  LOCAL_GET 0                                     ; body_limbs:284
-  0039  PUSH_SMALL -1                                   ; body_limbs:284
-  0041  NE                                              ; body_limbs:284
-  0042  JUMP_IF_FALSE +15 -> 0060                       ; body_limbs:284
-  0045  LOCAL_GET 0                                     ; body_limbs:285
-  0047  PUSH_SMALL 4                                    ; body_limbs:285
-  0049  LOAD 9                                          ; body_limbs:285
-  0052  SEND 0                                          ; body_limbs:285
-  0054  PARAM 10                                        ; body_limbs:286
-  0057  STORE 5                                         ; body_limbs:286
-  0060  RETURN                                          ; body_limbs:286
+  0019  JUMP_IF_NE_SMALL +36 -> 0059 0                  ; body_limbs:282
+  0023  QUERY argmin depth=0 classes=0x2 where=- value=f58; body_limbs:283
+  0034  LOCAL_SET 0                                     ; body_limbs:283
+  0036  LOCAL_GET 0                                     ; body_limbs:284
+  0038  PUSH_SMALL -1                                   ; body_limbs:284
+  0040  NE                                              ; body_limbs:284
+  0041  JUMP_IF_FALSE +15 -> 0059                       ; body_limbs:284
+  0044  LOCAL_GET 0                                     ; body_limbs:285
+  0046  PUSH_SMALL 4                                    ; body_limbs:285
+  0048  LOAD 9                                          ; body_limbs:285
+  0051  SEND 0                                          ; body_limbs:285
+  0053  PARAM 10                                        ; body_limbs:286
+  0056  STORE 5                                         ; body_limbs:286
+  0059  RETURN                                          ; body_limbs:286
 
 f60: ; body function, stack 1, queries nested 0
   0000  QUERY count depth=0 classes=0xffffffff where=- value=-; body_limbs:315
-  0011  EQ_SMALL 0                                      ; body_limbs:315
-  0013  JUMP_IF_FALSE +3 -> 0019                        ; body_limbs:315
-  0016  MOVE 1                                          ; body_limbs:316
-  0018  RETURN                                          ; body_limbs:316
-  0019  LOAD 0                                          ; body_limbs:318
-  0022  EQ_SMALL 0                                      ; body_limbs:318
-  0024  JUMP_IF_FALSE +28 -> 0055                       ; body_limbs:318
-  0027  LOAD_DEFINED 10                                 ; body_limbs:318
-  0030  KEEP_IF_FALSE +15 -> 0048                       ; body_limbs:318
-  0033  LOAD_DEFINED 12                                 ; body_limbs:318
-  0036  KEEP_IF_FALSE +9 -> 0048                        ; body_limbs:318
-  0039  LOAD_DEFINED 14                                 ; body_limbs:318
-  0042  KEEP_IF_FALSE +3 -> 0048                        ; body_limbs:318
-  0045  LOAD_DEFINED 16                                 ; body_limbs:318
-  0048  NOT                                             ; body_limbs:318
-  0049  JUMP_IF_FALSE +3 -> 0055                        ; body_limbs:318
-  0052  MOVE 1                                          ; body_limbs:319
-  0054  RETURN                                          ; body_limbs:319
-  0055  MOVE 0                                          ; body_limbs:321
-  0057  RETURN                                          ; body_limbs:321
+  0011  JUMP_IF_NE_SMALL +3 -> 0018 0                   ; body_limbs:315
+  0015  MOVE 1                                          ; body_limbs:316
+  0017  RETURN                                          ; body_limbs:316
+  0018  LOAD 0                                          ; body_limbs:318
+  0021  JUMP_IF_NE_SMALL +28 -> 0053 0                  ; body_limbs:318
+  0025  LOAD_DEFINED 10                                 ; body_limbs:318
+  0028  KEEP_IF_FALSE +15 -> 0046                       ; body_limbs:318
+  0031  LOAD_DEFINED 12                                 ; body_limbs:318
+  0034  KEEP_IF_FALSE +9 -> 0046                        ; body_limbs:318
+  0037  LOAD_DEFINED 14                                 ; body_limbs:318
+  0040  KEEP_IF_FALSE +3 -> 0046                        ; body_limbs:318
+  0043  LOAD_DEFINED 16                                 ; body_limbs:318
+  0046  NOT                                             ; body_limbs:318
+  0047  JUMP_IF_FALSE +3 -> 0053                        ; body_limbs:318
+  0050  MOVE 1                                          ; body_limbs:319
+  0052  RETURN                                          ; body_limbs:319
+  0053  MOVE 0                                          ; body_limbs:321
+  0055  RETURN                                          ; body_limbs:321
 
 f61: ; body function, stack 1, queries nested 0
   0000  LOAD 0                                          ; body_limbs:326
-  0003  EQ_SMALL 1                                      ; body_limbs:326
-  0005  JUMP_IF_FALSE +10 -> 0018                       ; body_limbs:326
-  0008  LOAD 3                                          ; body_limbs:326
-  0011  NOT                                             ; body_limbs:326
-  0012  JUMP_IF_FALSE +3 -> 0018                        ; body_limbs:326
-  0015  MOVE 2                                          ; body_limbs:327
-  0017  RETURN                                          ; body_limbs:327
-  0018  MOVE 0                                          ; body_limbs:329
-  0020  RETURN                                          ; body_limbs:329
+  0003  JUMP_IF_NE_SMALL +10 -> 0017 1                  ; body_limbs:326
+  0007  LOAD 3                                          ; body_limbs:326
+  0010  NOT                                             ; body_limbs:326
+  0011  JUMP_IF_FALSE +3 -> 0017                        ; body_limbs:326
+  0014  MOVE 2                                          ; body_limbs:327
+  0016  RETURN                                          ; body_limbs:327
+  0017  MOVE 0                                          ; body_limbs:329
+  0019  RETURN                                          ; body_limbs:329
 
 f62: ; body function, stack 2, queries nested 0
   0000  LOAD 0                                          ; body_limbs:294
-  0003  EQ_SMALL 1                                      ; body_limbs:294
-  0005  JUMP_IF_FALSE +86 -> 0094                       ; body_limbs:294
-  0008  LOAD 3                                          ; body_limbs:294
-  0011  NOT                                             ; body_limbs:294
-  0012  JUMP_IF_FALSE +79 -> 0094                       ; body_limbs:294
-  0015  FIELD 0                                         ; body_limbs:295
-  0017  STORE 2                                         ; body_limbs:295
-  0020  FIELD 0                                         ; body_limbs:296
-  0022  EQ_SMALL 1                                      ; body_limbs:296
-  0024  JUMP_IF_FALSE +11 -> 0038                       ; body_limbs:296
-  0027  FIELD 1                                         ; body_limbs:297
-  0029  PUSH_SMALL 1                                    ; body_limbs:297
-  0031  ADD                                             ; body_limbs:297
-  0032  STORE 6                                         ; body_limbs:297
-  0035  JUMP +51 -> 0089                                ; body_limbs:297
-  0038  FIELD 0                                         ; body_limbs:298
-  0040  EQ_SMALL 2                                      ; body_limbs:298
-  0042  JUMP_IF_FALSE +11 -> 0056                       ; body_limbs:298
-  0045  FIELD 1                                         ; body_limbs:299
-  0047  PUSH_SMALL 1                                    ; body_limbs:299
-  0049  ADD                                             ; body_limbs:299
-  0050  STORE 7                                         ; body_limbs:299
-  0053  JUMP +33 -> 0089                                ; body_limbs:299
-  0056  FIELD 0                                         ; body_limbs:300
-  0058  EQ_SMALL 3                                      ; body_limbs:300
-  0060  JUMP_IF_FALSE +11 -> 0074                       ; body_limbs:300
-  0063  FIELD 1                                         ; body_limbs:301
-  0065  PUSH_SMALL 1                                    ; body_limbs:301
-  0067  ADD                                             ; body_limbs:301
-  0068  STORE 8                                         ; body_limbs:301
-  0071  JUMP +15 -> 0089                                ; body_limbs:301
-  0074  FIELD 0                                         ; body_limbs:302
-  0076  EQ_SMALL 4                                      ; body_limbs:302
-  0078  JUMP_IF_FALSE +8 -> 0089                        ; body_limbs:302
-  0081  FIELD 1                                         ; body_limbs:303
-  0083  PUSH_SMALL 1                                    ; body_limbs:303
-  0085  ADD                                             ; body_limbs:303
-  0086  STORE 9                                         ; body_limbs:303
-  0089  PUSH_SMALL 1                                    ; body_limbs:305
-  0091  STORE 3                                         ; body_limbs:305
-  0094  RETURN                                          ; body_limbs:305
+  0003  JUMP_IF_NE_SMALL +82 -> 0089 1                  ; body_limbs:294
+  0007  LOAD 3                                          ; body_limbs:294
+  0010  NOT                                             ; body_limbs:294
+  0011  JUMP_IF_FALSE +75 -> 0089                       ; body_limbs:294
+  0014  FIELD 0                                         ; body_limbs:295
+  0016  STORE 2                                         ; body_limbs:295
+  0019  FIELD 0                                         ; body_limbs:296
+  0021  JUMP_IF_NE_SMALL +11 -> 0036 1                  ; body_limbs:296
+  0025  FIELD 1                                         ; body_limbs:297
+  0027  PUSH_SMALL 1                                    ; body_limbs:297
+  0029  ADD                                             ; body_limbs:297
+  0030  STORE 6                                         ; body_limbs:297
+  0033  JUMP +48 -> 0084                                ; body_limbs:297
+  0036  FIELD 0                                         ; body_limbs:298
+  0038  JUMP_IF_NE_SMALL +11 -> 0053 2                  ; body_limbs:298
+  0042  FIELD 1                                         ; body_limbs:299
+  0044  PUSH_SMALL 1                                    ; body_limbs:299
+  0046  ADD                                             ; body_limbs:299
+  0047  STORE 7                                         ; body_limbs:299
+  0050  JUMP +31 -> 0084                                ; body_limbs:299
+  0053  FIELD 0                                         ; body_limbs:300
+  0055  JUMP_IF_NE_SMALL +11 -> 0070 3                  ; body_limbs:300
+  0059  FIELD 1                                         ; body_limbs:301
+  0061  PUSH_SMALL 1                                    ; body_limbs:301
+  0063  ADD                                             ; body_limbs:301
+  0064  STORE 8                                         ; body_limbs:301
+  0067  JUMP +14 -> 0084                                ; body_limbs:301
+  0070  FIELD 0                                         ; body_limbs:302
+  0072  JUMP_IF_NE_SMALL +8 -> 0084 4                   ; body_limbs:302
+  0076  FIELD 1                                         ; body_limbs:303
+  0078  PUSH_SMALL 1                                    ; body_limbs:303
+  0080  ADD                                             ; body_limbs:303
+  0081  STORE 9                                         ; body_limbs:303
+  0084  PUSH_SMALL 1                                    ; body_limbs:305
+  0086  STORE 3                                         ; body_limbs:305
+  0089  RETURN                                          ; body_limbs:305
 
 f63: ; value function, stack 2, queries nested 0
   0000  NFIELD_CURRENT 0                                ; body_limbs:187
@@ -850,113 +820,101 @@ f64: ; body function, stack 2, queries nested 1
   0037  GE                                              ; body_limbs:173
   0038  LOCAL_SET 0                                     ; body_limbs:173
   0040  LOCAL_GET 0                                     ; body_limbs:174
-  0042  JUMP_IF_FALSE +230 -> 0275                      ; body_limbs:174
+  0042  JUMP_IF_FALSE +218 -> 0263                      ; body_limbs:174
   0045  PUSH_SMALL 0                                    ; body_limbs:175
   0047  STORE 0                                         ; body_limbs:175
   0050  LOAD 1                                          ; body_limbs:177
-  0053  EQ_SMALL 1                                      ; body_limbs:177
-  0055  JUMP_IF_FALSE +14 -> 0072                       ; body_limbs:177
-  0058  PARAM 1                                         ; body_limbs:177
-  0061  JUMP_IF_FALSE +8 -> 0072                        ; body_limbs:177
-  0064  PUSH_SMALL 1                                    ; body_limbs:178
-  0066  STORE 2                                         ; body_limbs:178
-  0069  JUMP +63 -> 0135                                ; body_limbs:178
-  0072  LOAD 1                                          ; body_limbs:179
-  0075  EQ_SMALL 2                                      ; body_limbs:179
-  0077  JUMP_IF_FALSE +14 -> 0094                       ; body_limbs:179
-  0080  PARAM 2                                         ; body_limbs:179
-  0083  JUMP_IF_FALSE +8 -> 0094                        ; body_limbs:179
-  0086  PUSH_SMALL 2                                    ; body_limbs:180
-  0088  STORE 2                                         ; body_limbs:180
-  0091  JUMP +41 -> 0135                                ; body_limbs:180
-  0094  LOAD 1                                          ; body_limbs:181
-  0097  EQ_SMALL 3                                      ; body_limbs:181
-  0099  JUMP_IF_FALSE +14 -> 0116                       ; body_limbs:181
-  0102  PARAM 3                                         ; body_limbs:181
-  0105  JUMP_IF_FALSE +8 -> 0116                        ; body_limbs:181
-  0108  PUSH_SMALL 3                                    ; body_limbs:182
-  0110  STORE 2                                         ; body_limbs:182
-  0113  JUMP +19 -> 0135                                ; body_limbs:182
-  0116  LOAD 1                                          ; body_limbs:183
-  0119  EQ_SMALL 4                                      ; body_limbs:183
-  0121  JUMP_IF_FALSE +11 -> 0135                       ; body_limbs:183
-  0124  PARAM 4                                         ; body_limbs:183
-  0127  JUMP_IF_FALSE +5 -> 0135                        ; body_limbs:183
-  0130  PUSH_SMALL 4                                    ; body_limbs:184
-  0132  STORE 2                                         ; body_limbs:184
-  0135  QUERY exists depth=0 classes=0xffffffff where=f63 value=-; body_limbs:187
-  0146  LOCAL_SET 1                                     ; body_limbs:187
-  0148  LOAD 2                                          ; body_limbs:188
-  0151  EQ_SMALL 1                                      ; body_limbs:188
-  0153  JUMP_IF_FALSE +7 -> 0163                        ; body_limbs:188
-  0156  LOCAL_GET 1                                     ; body_limbs:188
-  0158  JUMP_IF_FALSE +2 -> 0163                        ; body_limbs:188
-  0161  SOURCE_BECOME 5                                 ; body_limbs:188
-  0163  LOAD 2                                          ; body_limbs:189
-  0166  EQ_SMALL 2                                      ; body_limbs:189
-  0168  JUMP_IF_FALSE +7 -> 0178                        ; body_limbs:189
-  0171  LOCAL_GET 1                                     ; body_limbs:189
-  0173  JUMP_IF_FALSE +2 -> 0178                        ; body_limbs:189
-  0176  SOURCE_BECOME 7                                 ; body_limbs:189
-  0178  LOAD 2                                          ; body_limbs:190
-  0181  EQ_SMALL 3                                      ; body_limbs:190
-  0183  JUMP_IF_FALSE +7 -> 0193                        ; body_limbs:190
-  0186  LOCAL_GET 1                                     ; body_limbs:190
-  0188  JUMP_IF_FALSE +2 -> 0193                        ; body_limbs:190
-  0191  SOURCE_BECOME 9                                 ; body_limbs:190
-  0193  LOAD 2                                          ; body_limbs:191
-  0196  EQ_SMALL 4                                      ; body_limbs:191
-  0198  JUMP_IF_FALSE +7 -> 0208                        ; body_limbs:191
-  0201  LOCAL_GET 1                                     ; body_limbs:191
-  0203  JUMP_IF_FALSE +2 -> 0208                        ; body_limbs:191
-  0206  SOURCE_BECOME 11                                ; body_limbs:191
-  0208  LOAD 2                                          ; body_limbs:193
-  0211  EQ_SMALL 1                                      ; body_limbs:193
-  0213  JUMP_IF_FALSE +8 -> 0224                        ; body_limbs:193
-  0216  LOAD 11                                         ; body_limbs:193
-  0219  JUMP_IF_FALSE +2 -> 0224                        ; body_limbs:193
-  0222  SOURCE_BECOME 4                                 ; body_limbs:193
-  0224  LOAD 2                                          ; body_limbs:194
-  0227  EQ_SMALL 2                                      ; body_limbs:194
-  0229  JUMP_IF_FALSE +8 -> 0240                        ; body_limbs:194
-  0232  LOAD 13                                         ; body_limbs:194
-  0235  JUMP_IF_FALSE +2 -> 0240                        ; body_limbs:194
-  0238  SOURCE_BECOME 6                                 ; body_limbs:194
-  0240  LOAD 2                                          ; body_limbs:195
-  0243  EQ_SMALL 3                                      ; body_limbs:195
-  0245  JUMP_IF_FALSE +8 -> 0256                        ; body_limbs:195
-  0248  LOAD 15                                         ; body_limbs:195
-  0251  JUMP_IF_FALSE +2 -> 0256                        ; body_limbs:195
-  0254  SOURCE_BECOME 8                                 ; body_limbs:195
-  0256  LOAD 2                                          ; body_limbs:196
-  0259  EQ_SMALL 4                                      ; body_limbs:196
-  0261  JUMP_IF_FALSE +53 -> 0317                       ; body_limbs:196
-  0264  LOAD 17                                         ; body_limbs:196
-  0267  JUMP_IF_FALSE +47 -> 0317                       ; body_limbs:196
-  0270  SOURCE_BECOME 10                                ; body_limbs:196
-  0272  JUMP +42 -> 0317                                ; body_limbs:196
-  0275  PUSH_SMALL 1                                    ; body_limbs:199
-  0277  STORE 0                                         ; body_limbs:199
-  0280  PUSH_SMALL 0                                    ; body_limbs:200
-  0282  STORE 1                                         ; body_limbs:200
-  0285  LOAD 11                                         ; body_limbs:201
-  0288  JUMP_IF_FALSE +2 -> 0293                        ; body_limbs:201
-  0291  SOURCE_STOP 0                                   ; body_limbs:201
-  0293  LOAD 13                                         ; body_limbs:202
-  0296  JUMP_IF_FALSE +2 -> 0301                        ; body_limbs:202
-  0299  SOURCE_STOP 1                                   ; body_limbs:202
-  0301  LOAD 15                                         ; body_limbs:203
-  0304  JUMP_IF_FALSE +2 -> 0309                        ; body_limbs:203
-  0307  SOURCE_STOP 2                                   ; body_limbs:203
-  0309  LOAD 17                                         ; body_limbs:204
-  0312  JUMP_IF_FALSE +2 -> 0317                        ; body_limbs:204
-  0315  SOURCE_STOP 3                                   ; body_limbs:204
-  0317  PUSH_SMALL 0                                    ; body_limbs:207
-  0319  STORE 6                                         ; body_limbs:207
-  0322  PUSH_SMALL 0                                    ; body_limbs:208
-  0324  STORE 7                                         ; body_limbs:208
-  0327  PUSH_SMALL 0                                    ; body_limbs:209
-  0329  STORE 8                                         ; body_limbs:209
-  0332  PUSH_SMALL 0                                    ; body_limbs:210
-  0334  STORE 9                                         ; body_limbs:210
-  0337  RETURN                                          ; body_limbs:210
+  0053  JUMP_IF_NE_SMALL +14 -> 0071 1                  ; body_limbs:177
+  0057  PARAM 1                                         ; body_limbs:177
+  0060  JUMP_IF_FALSE +8 -> 0071                        ; body_limbs:177
+  0063  PUSH_SMALL 1                                    ; body_limbs:178
+  0065  STORE 2                                         ; body_limbs:178
+  0068  JUMP +60 -> 0131                                ; body_limbs:178
+  0071  LOAD 1                                          ; body_limbs:179
+  0074  JUMP_IF_NE_SMALL +14 -> 0092 2                  ; body_limbs:179
+  0078  PARAM 2                                         ; body_limbs:179
+  0081  JUMP_IF_FALSE +8 -> 0092                        ; body_limbs:179
+  0084  PUSH_SMALL 2                                    ; body_limbs:180
+  0086  STORE 2                                         ; body_limbs:180
+  0089  JUMP +39 -> 0131                                ; body_limbs:180
+  0092  LOAD 1                                          ; body_limbs:181
+  0095  JUMP_IF_NE_SMALL +14 -> 0113 3                  ; body_limbs:181
+  0099  PARAM 3                                         ; body_limbs:181
+  0102  JUMP_IF_FALSE +8 -> 0113                        ; body_limbs:181
+  0105  PUSH_SMALL 3                                    ; body_limbs:182
+  0107  STORE 2                                         ; body_limbs:182
+  0110  JUMP +18 -> 0131                                ; body_limbs:182
+  0113  LOAD 1                                          ; body_limbs:183
+  0116  JUMP_IF_NE_SMALL +11 -> 0131 4                  ; body_limbs:183
+  0120  PARAM 4                                         ; body_limbs:183
+  0123  JUMP_IF_FALSE +5 -> 0131                        ; body_limbs:183
+  0126  PUSH_SMALL 4                                    ; body_limbs:184
+  0128  STORE 2                                         ; body_limbs:184
+  0131  QUERY exists depth=0 classes=0xffffffff where=f63 value=-; body_limbs:187
+  0142  LOCAL_SET 1                                     ; body_limbs:187
+  0144  LOAD 2                                          ; body_limbs:188
+  0147  JUMP_IF_NE_SMALL +7 -> 0158 1                   ; body_limbs:188
+  0151  LOCAL_GET 1                                     ; body_limbs:188
+  0153  JUMP_IF_FALSE +2 -> 0158                        ; body_limbs:188
+  0156  SOURCE_BECOME 5                                 ; body_limbs:188
+  0158  LOAD 2                                          ; body_limbs:189
+  0161  JUMP_IF_NE_SMALL +7 -> 0172 2                   ; body_limbs:189
+  0165  LOCAL_GET 1                                     ; body_limbs:189
+  0167  JUMP_IF_FALSE +2 -> 0172                        ; body_limbs:189
+  0170  SOURCE_BECOME 7                                 ; body_limbs:189
+  0172  LOAD 2                                          ; body_limbs:190
+  0175  JUMP_IF_NE_SMALL +7 -> 0186 3                   ; body_limbs:190
+  0179  LOCAL_GET 1                                     ; body_limbs:190
+  0181  JUMP_IF_FALSE +2 -> 0186                        ; body_limbs:190
+  0184  SOURCE_BECOME 9                                 ; body_limbs:190
+  0186  LOAD 2                                          ; body_limbs:191
+  0189  JUMP_IF_NE_SMALL +7 -> 0200 4                   ; body_limbs:191
+  0193  LOCAL_GET 1                                     ; body_limbs:191
+  0195  JUMP_IF_FALSE +2 -> 0200                        ; body_limbs:191
+  0198  SOURCE_BECOME 11                                ; body_limbs:191
+  0200  LOAD 2                                          ; body_limbs:193
+  0203  JUMP_IF_NE_SMALL +8 -> 0215 1                   ; body_limbs:193
+  0207  LOAD 11                                         ; body_limbs:193
+  0210  JUMP_IF_FALSE +2 -> 0215                        ; body_limbs:193
+  0213  SOURCE_BECOME 4                                 ; body_limbs:193
+  0215  LOAD 2                                          ; body_limbs:194
+  0218  JUMP_IF_NE_SMALL +8 -> 0230 2                   ; body_limbs:194
+  0222  LOAD 13                                         ; body_limbs:194
+  0225  JUMP_IF_FALSE +2 -> 0230                        ; body_limbs:194
+  0228  SOURCE_BECOME 6                                 ; body_limbs:194
+  0230  LOAD 2                                          ; body_limbs:195
+  0233  JUMP_IF_NE_SMALL +8 -> 0245 3                   ; body_limbs:195
+  0237  LOAD 15                                         ; body_limbs:195
+  0240  JUMP_IF_FALSE +2 -> 0245                        ; body_limbs:195
+  0243  SOURCE_BECOME 8                                 ; body_limbs:195
+  0245  LOAD 2                                          ; body_limbs:196
+  0248  JUMP_IF_NE_SMALL +53 -> 0305 4                  ; body_limbs:196
+  0252  LOAD 17                                         ; body_limbs:196
+  0255  JUMP_IF_FALSE +47 -> 0305                       ; body_limbs:196
+  0258  SOURCE_BECOME 10                                ; body_limbs:196
+  0260  JUMP +42 -> 0305                                ; body_limbs:196
+  0263  PUSH_SMALL 1                                    ; body_limbs:199
+  0265  STORE 0                                         ; body_limbs:199
+  0268  PUSH_SMALL 0                                    ; body_limbs:200
+  0270  STORE 1                                         ; body_limbs:200
+  0273  LOAD 11                                         ; body_limbs:201
+  0276  JUMP_IF_FALSE +2 -> 0281                        ; body_limbs:201
+  0279  SOURCE_STOP 0                                   ; body_limbs:201
+  0281  LOAD 13                                         ; body_limbs:202
+  0284  JUMP_IF_FALSE +2 -> 0289                        ; body_limbs:202
+  0287  SOURCE_STOP 1                                   ; body_limbs:202
+  0289  LOAD 15                                         ; body_limbs:203
+  0292  JUMP_IF_FALSE +2 -> 0297                        ; body_limbs:203
+  0295  SOURCE_STOP 2                                   ; body_limbs:203
+  0297  LOAD 17                                         ; body_limbs:204
+  0300  JUMP_IF_FALSE +2 -> 0305                        ; body_limbs:204
+  0303  SOURCE_STOP 3                                   ; body_limbs:204
+  0305  PUSH_SMALL 0                                    ; body_limbs:207
+  0307  STORE 6                                         ; body_limbs:207
+  0310  PUSH_SMALL 0                                    ; body_limbs:208
+  0312  STORE 7                                         ; body_limbs:208
+  0315  PUSH_SMALL 0                                    ; body_limbs:209
+  0317  STORE 8                                         ; body_limbs:209
+  0320  PUSH_SMALL 0                                    ; body_limbs:210
+  0322  STORE 9                                         ; body_limbs:210
+  0325  RETURN                                          ; body_limbs:210

@@ -1,5 +1,5 @@
-; image of genome branched: 1060 bytes, source hash 9b36de17
-; 7 params, 12 slots (44 broadcast bits), 2 ports, 5 classes, 4 gradients, 0 relays, 0 messages, 12 functions, 288 code bytes
+; image of genome branched: 1052 bytes, source hash 9b36de17
+; 7 params, 12 slots (44 broadcast bits), 2 ports, 5 classes, 4 gradients, 0 relays, 0 messages, 12 functions, 280 code bytes
 
 f0: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; branched:28
@@ -67,67 +67,60 @@ f7: ; body function, stack 3, queries nested 0
   0016  LOAD 0                                          ; branched:71
   0019  PUSH_SMALL 0                                    ; branched:71
   0021  HGE                                             ; branched:71
-  0022  JUMP_IF_FALSE +10 -> 0035                       ; branched:71
+  0022  JUMP_IF_FALSE +9 -> 0034                        ; branched:71
   0025  LOAD 9                                          ; branched:71
-  0028  EQ_SMALL 0                                      ; branched:71
-  0030  JUMP_IF_FALSE +2 -> 0035                        ; branched:71
-  0033  PORT_OPEN 1                                     ; branched:72
-  0035  RETURN                                          ; branched:72
+  0028  JUMP_IF_NE_SMALL +2 -> 0034 0                   ; branched:71
+  0032  PORT_OPEN 1                                     ; branched:72
+  0034  RETURN                                          ; branched:72
 
 f8: ; body function, stack 3, queries nested 0
   0000  LOAD 0                                          ; branched:79
   0003  PUSH_SMALL 2                                    ; branched:79
   0005  HMOD                                            ; branched:79
-  0006  EQ_SMALL 1                                      ; branched:79
-  0008  JUMP_IF_FALSE +2 -> 0013                        ; branched:79
-  0011  SOURCE_BECOME 1                                 ; branched:80
-  0013  LOAD 2                                          ; branched:82
-  0016  PARAM 1                                         ; branched:82
-  0019  PUSH_SMALL 1                                    ; branched:82
-  0021  SUB                                             ; branched:82
-  0022  EQ                                              ; branched:82
-  0023  JUMP_IF_FALSE +3 -> 0029                        ; branched:82
-  0026  PORT_CLOSE 3                                    ; branched:83
-  0028  RETURN                                          ; branched:83
-  0029  LOAD 2                                          ; branched:84
-  0032  PUSH_SMALL 0                                    ; branched:84
-  0034  HGE                                             ; branched:84
-  0035  JUMP_IF_FALSE +11 -> 0049                       ; branched:84
-  0038  LOAD 11                                         ; branched:84
-  0041  EQ_SMALL 0                                      ; branched:84
-  0043  JUMP_IF_FALSE +3 -> 0049                        ; branched:84
-  0046  PORT_OPEN 3                                     ; branched:85
-  0048  RETURN                                          ; branched:85
-  0049  LOAD_DEFINED 2                                  ; branched:86
-  0052  JUMP_IF_TRUE +2 -> 0057                         ; branched:86
-  0055  PORT_CLOSE 3                                    ; branched:87
-  0057  RETURN                                          ; branched:87
+  0006  JUMP_IF_NE_SMALL +2 -> 0012 1                   ; branched:79
+  0010  SOURCE_BECOME 1                                 ; branched:80
+  0012  LOAD 2                                          ; branched:82
+  0015  PARAM 1                                         ; branched:82
+  0018  PUSH_SMALL 1                                    ; branched:82
+  0020  SUB                                             ; branched:82
+  0021  EQ                                              ; branched:82
+  0022  JUMP_IF_FALSE +3 -> 0028                        ; branched:82
+  0025  PORT_CLOSE 3                                    ; branched:83
+  0027  RETURN                                          ; branched:83
+  0028  LOAD 2                                          ; branched:84
+  0031  PUSH_SMALL 0                                    ; branched:84
+  0033  HGE                                             ; branched:84
+  0034  JUMP_IF_FALSE +10 -> 0047                       ; branched:84
+  0037  LOAD 11                                         ; branched:84
+  0040  JUMP_IF_NE_SMALL +3 -> 0047 0                   ; branched:84
+  0044  PORT_OPEN 3                                     ; branched:85
+  0046  RETURN                                          ; branched:85
+  0047  LOAD_DEFINED 2                                  ; branched:86
+  0050  JUMP_IF_TRUE +2 -> 0055                         ; branched:86
+  0053  PORT_CLOSE 3                                    ; branched:87
+  0055  RETURN                                          ; branched:87
 
 f9: ; body function, stack 1, queries nested 0
   0000  PARAM 6                                         ; branched:92
-  0003  JUMP_IF_FALSE +19 -> 0025                       ; branched:92
+  0003  JUMP_IF_FALSE +17 -> 0023                       ; branched:92
   0006  LOAD 9                                          ; branched:92
-  0009  EQ_SMALL 1                                      ; branched:92
-  0011  JUMP_IF_TRUE +8 -> 0022                         ; branched:92
-  0014  LOAD 11                                         ; branched:92
-  0017  EQ_SMALL 1                                      ; branched:92
-  0019  JUMP_IF_FALSE +3 -> 0025                        ; branched:92
-  0022  SOURCE_BECOME 3                                 ; branched:93
-  0024  RETURN                                          ; branched:93
-  0025  SOURCE_STOP 3                                   ; branched:95
-  0027  RETURN                                          ; branched:95
+  0009  JUMP_IF_EQ_SMALL +7 -> 0020 1                   ; branched:92
+  0013  LOAD 11                                         ; branched:92
+  0016  JUMP_IF_NE_SMALL +3 -> 0023 1                   ; branched:92
+  0020  SOURCE_BECOME 3                                 ; branched:93
+  0022  RETURN                                          ; branched:93
+  0023  SOURCE_STOP 3                                   ; branched:95
+  0025  RETURN                                          ; branched:95
 
 f10: ; body function, stack 1, queries nested 0
   0000  LOAD 8                                          ; branched:100
-  0003  EQ_SMALL 2                                      ; branched:100
-  0005  JUMP_IF_FALSE +3 -> 0011                        ; branched:100
-  0008  PORT_CLOSE 2                                    ; branched:101
-  0010  RETURN                                          ; branched:101
-  0011  LOAD 10                                         ; branched:102
-  0014  EQ_SMALL 2                                      ; branched:102
-  0016  JUMP_IF_FALSE +2 -> 0021                        ; branched:102
-  0019  PORT_CLOSE 0                                    ; branched:103
-  0021  RETURN                                          ; branched:103
+  0003  JUMP_IF_NE_SMALL +3 -> 0010 2                   ; branched:100
+  0007  PORT_CLOSE 2                                    ; branched:101
+  0009  RETURN                                          ; branched:101
+  0010  LOAD 10                                         ; branched:102
+  0013  JUMP_IF_NE_SMALL +2 -> 0019 2                   ; branched:102
+  0017  PORT_CLOSE 0                                    ; branched:103
+  0019  RETURN                                          ; branched:103
 
 f11: ; body function, stack 1, queries nested 0
   0000  LOAD_DEFINED 0                                  ; branched:109
@@ -137,18 +130,17 @@ f11: ; body function, stack 1, queries nested 0
   0012  MOVE 0                                          ; branched:110
   0014  RETURN                                          ; branched:110
   0015  QUERY count depth=0 classes=0xffffffff where=- value=-; branched:111
-  0026  EQ_SMALL 0                                      ; branched:111
-  0028  JUMP_IF_TRUE +13 -> 0044                        ; branched:111
-  0031  PARAM 6                                         ; branched:111
-  0034  JUMP_IF_FALSE +10 -> 0047                       ; branched:111
-  0037  LOAD_DEFINED 4                                  ; branched:111
-  0040  NOT                                             ; branched:111
-  0041  JUMP_IF_FALSE +3 -> 0047                        ; branched:111
-  0044  MOVE 1                                          ; branched:112
-  0046  RETURN                                          ; branched:112
-  0047  PARAM 6                                         ; branched:113
-  0050  JUMP_IF_FALSE +3 -> 0056                        ; branched:113
-  0053  MOVE 0                                          ; branched:114
-  0055  RETURN                                          ; branched:114
-  0056  MOVE 3                                          ; branched:116
-  0058  RETURN                                          ; branched:116
+  0026  JUMP_IF_EQ_SMALL +13 -> 0043 0                  ; branched:111
+  0030  PARAM 6                                         ; branched:111
+  0033  JUMP_IF_FALSE +10 -> 0046                       ; branched:111
+  0036  LOAD_DEFINED 4                                  ; branched:111
+  0039  NOT                                             ; branched:111
+  0040  JUMP_IF_FALSE +3 -> 0046                        ; branched:111
+  0043  MOVE 1                                          ; branched:112
+  0045  RETURN                                          ; branched:112
+  0046  PARAM 6                                         ; branched:113
+  0049  JUMP_IF_FALSE +3 -> 0055                        ; branched:113
+  0052  MOVE 0                                          ; branched:114
+  0054  RETURN                                          ; branched:114
+  0055  MOVE 3                                          ; branched:116
+  0057  RETURN                                          ; branched:116

@@ -1,5 +1,5 @@
-; image of genome chain: 611 bytes, source hash d7b081b3
-; 6 params, 6 slots (22 broadcast bits), 1 ports, 4 classes, 2 gradients, 0 relays, 0 messages, 8 functions, 126 code bytes
+; image of genome chain: 609 bytes, source hash d7b081b3
+; 6 params, 6 slots (22 broadcast bits), 1 ports, 4 classes, 2 gradients, 0 relays, 0 messages, 8 functions, 124 code bytes
 
 f0: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; chain:25
@@ -45,12 +45,11 @@ f6: ; body function, stack 3, queries nested 0
   0016  LOAD 0                                          ; chain:59
   0019  PUSH_SMALL 0                                    ; chain:59
   0021  HGE                                             ; chain:59
-  0022  JUMP_IF_FALSE +10 -> 0035                       ; chain:59
+  0022  JUMP_IF_FALSE +9 -> 0034                        ; chain:59
   0025  LOAD 5                                          ; chain:59
-  0028  EQ_SMALL 0                                      ; chain:59
-  0030  JUMP_IF_FALSE +2 -> 0035                        ; chain:59
-  0033  PORT_OPEN 1                                     ; chain:60
-  0035  RETURN                                          ; chain:60
+  0028  JUMP_IF_NE_SMALL +2 -> 0034 0                   ; chain:59
+  0032  PORT_OPEN 1                                     ; chain:60
+  0034  RETURN                                          ; chain:60
 
 f7: ; body function, stack 1, queries nested 0
   0000  LOAD_DEFINED 0                                  ; chain:66
@@ -58,18 +57,17 @@ f7: ; body function, stack 1, queries nested 0
   0006  MOVE 0                                          ; chain:67
   0008  RETURN                                          ; chain:67
   0009  QUERY count depth=0 classes=0xffffffff where=- value=-; chain:68
-  0020  EQ_SMALL 0                                      ; chain:68
-  0022  JUMP_IF_TRUE +13 -> 0038                        ; chain:68
-  0025  PARAM 5                                         ; chain:68
-  0028  JUMP_IF_FALSE +10 -> 0041                       ; chain:68
-  0031  LOAD_DEFINED 2                                  ; chain:68
-  0034  NOT                                             ; chain:68
-  0035  JUMP_IF_FALSE +3 -> 0041                        ; chain:68
-  0038  MOVE 1                                          ; chain:69
-  0040  RETURN                                          ; chain:69
-  0041  PARAM 5                                         ; chain:70
-  0044  JUMP_IF_FALSE +3 -> 0050                        ; chain:70
-  0047  MOVE 0                                          ; chain:71
-  0049  RETURN                                          ; chain:71
-  0050  MOVE 3                                          ; chain:73
-  0052  RETURN                                          ; chain:73
+  0020  JUMP_IF_EQ_SMALL +13 -> 0037 0                  ; chain:68
+  0024  PARAM 5                                         ; chain:68
+  0027  JUMP_IF_FALSE +10 -> 0040                       ; chain:68
+  0030  LOAD_DEFINED 2                                  ; chain:68
+  0033  NOT                                             ; chain:68
+  0034  JUMP_IF_FALSE +3 -> 0040                        ; chain:68
+  0037  MOVE 1                                          ; chain:69
+  0039  RETURN                                          ; chain:69
+  0040  PARAM 5                                         ; chain:70
+  0043  JUMP_IF_FALSE +3 -> 0049                        ; chain:70
+  0046  MOVE 0                                          ; chain:71
+  0048  RETURN                                          ; chain:71
+  0049  MOVE 3                                          ; chain:73
+  0051  RETURN                                          ; chain:73

@@ -1,5 +1,5 @@
-; image of genome t_shape: 1131 bytes, source hash 0b9af3d7
-; 7 params, 14 slots (48 broadcast bits), 3 ports, 4 classes, 4 gradients, 0 relays, 0 messages, 12 functions, 309 code bytes
+; image of genome t_shape: 1124 bytes, source hash 0b9af3d7
+; 7 params, 14 slots (48 broadcast bits), 3 ports, 4 classes, 4 gradients, 0 relays, 0 messages, 12 functions, 302 code bytes
 
 f0: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; t_shape:42
@@ -63,12 +63,11 @@ f6: ; body function, stack 3, queries nested 0
   0016  LOAD 0                                          ; t_shape:79
   0019  PUSH_SMALL 0                                    ; t_shape:79
   0021  HGE                                             ; t_shape:79
-  0022  JUMP_IF_FALSE +10 -> 0035                       ; t_shape:79
+  0022  JUMP_IF_FALSE +9 -> 0034                        ; t_shape:79
   0025  LOAD 9                                          ; t_shape:79
-  0028  EQ_SMALL 0                                      ; t_shape:79
-  0030  JUMP_IF_FALSE +2 -> 0035                        ; t_shape:79
-  0033  PORT_OPEN 1                                     ; t_shape:80
-  0035  RETURN                                          ; t_shape:80
+  0028  JUMP_IF_NE_SMALL +2 -> 0034 0                   ; t_shape:79
+  0032  PORT_OPEN 1                                     ; t_shape:80
+  0034  RETURN                                          ; t_shape:80
 
 f7: ; body function, stack 3, queries nested 0
   0000  LOAD 0                                          ; t_shape:88
@@ -93,12 +92,11 @@ f8: ; body function, stack 3, queries nested 0
   0016  LOAD 2                                          ; t_shape:97
   0019  PUSH_SMALL 0                                    ; t_shape:97
   0021  HGE                                             ; t_shape:97
-  0022  JUMP_IF_FALSE +10 -> 0035                       ; t_shape:97
+  0022  JUMP_IF_FALSE +9 -> 0034                        ; t_shape:97
   0025  LOAD 11                                         ; t_shape:97
-  0028  EQ_SMALL 0                                      ; t_shape:97
-  0030  JUMP_IF_FALSE +2 -> 0035                        ; t_shape:97
-  0033  PORT_OPEN 3                                     ; t_shape:98
-  0035  RETURN                                          ; t_shape:98
+  0028  JUMP_IF_NE_SMALL +2 -> 0034 0                   ; t_shape:97
+  0032  PORT_OPEN 3                                     ; t_shape:98
+  0034  RETURN                                          ; t_shape:98
 
 f9: ; body function, stack 3, queries nested 0
   0000  LOAD 4                                          ; t_shape:103
@@ -112,32 +110,28 @@ f9: ; body function, stack 3, queries nested 0
   0016  LOAD 4                                          ; t_shape:105
   0019  PUSH_SMALL 0                                    ; t_shape:105
   0021  HGE                                             ; t_shape:105
-  0022  JUMP_IF_FALSE +10 -> 0035                       ; t_shape:105
+  0022  JUMP_IF_FALSE +9 -> 0034                        ; t_shape:105
   0025  LOAD 13                                         ; t_shape:105
-  0028  EQ_SMALL 0                                      ; t_shape:105
-  0030  JUMP_IF_FALSE +2 -> 0035                        ; t_shape:105
-  0033  PORT_OPEN 5                                     ; t_shape:106
-  0035  RETURN                                          ; t_shape:106
+  0028  JUMP_IF_NE_SMALL +2 -> 0034 0                   ; t_shape:105
+  0032  PORT_OPEN 5                                     ; t_shape:106
+  0034  RETURN                                          ; t_shape:106
 
 f10: ; body function, stack 1, queries nested 0
   0000  LOAD 8                                          ; t_shape:113
-  0003  EQ_SMALL 2                                      ; t_shape:113
-  0005  JUMP_IF_FALSE +5 -> 0013                        ; t_shape:113
-  0008  PORT_CLOSE 2                                    ; t_shape:114
-  0010  PORT_CLOSE 4                                    ; t_shape:115
-  0012  RETURN                                          ; t_shape:115
-  0013  LOAD 10                                         ; t_shape:116
-  0016  EQ_SMALL 2                                      ; t_shape:116
-  0018  JUMP_IF_FALSE +5 -> 0026                        ; t_shape:116
-  0021  PORT_CLOSE 0                                    ; t_shape:117
-  0023  PORT_CLOSE 4                                    ; t_shape:118
-  0025  RETURN                                          ; t_shape:118
-  0026  LOAD 12                                         ; t_shape:119
-  0029  EQ_SMALL 2                                      ; t_shape:119
-  0031  JUMP_IF_FALSE +4 -> 0038                        ; t_shape:119
-  0034  PORT_CLOSE 0                                    ; t_shape:120
-  0036  PORT_CLOSE 2                                    ; t_shape:121
-  0038  RETURN                                          ; t_shape:121
+  0003  JUMP_IF_NE_SMALL +5 -> 0012 2                   ; t_shape:113
+  0007  PORT_CLOSE 2                                    ; t_shape:114
+  0009  PORT_CLOSE 4                                    ; t_shape:115
+  0011  RETURN                                          ; t_shape:115
+  0012  LOAD 10                                         ; t_shape:116
+  0015  JUMP_IF_NE_SMALL +5 -> 0024 2                   ; t_shape:116
+  0019  PORT_CLOSE 0                                    ; t_shape:117
+  0021  PORT_CLOSE 4                                    ; t_shape:118
+  0023  RETURN                                          ; t_shape:118
+  0024  LOAD 12                                         ; t_shape:119
+  0027  JUMP_IF_NE_SMALL +4 -> 0035 2                   ; t_shape:119
+  0031  PORT_CLOSE 0                                    ; t_shape:120
+  0033  PORT_CLOSE 2                                    ; t_shape:121
+  0035  RETURN                                          ; t_shape:121
 
 f11: ; body function, stack 1, queries nested 0
   0000  LOAD_DEFINED 0                                  ; t_shape:127
@@ -149,18 +143,17 @@ f11: ; body function, stack 1, queries nested 0
   0018  MOVE 0                                          ; t_shape:128
   0020  RETURN                                          ; t_shape:128
   0021  QUERY count depth=0 classes=0xffffffff where=- value=-; t_shape:129
-  0032  EQ_SMALL 0                                      ; t_shape:129
-  0034  JUMP_IF_TRUE +13 -> 0050                        ; t_shape:129
-  0037  PARAM 6                                         ; t_shape:129
-  0040  JUMP_IF_FALSE +10 -> 0053                       ; t_shape:129
-  0043  LOAD_DEFINED 6                                  ; t_shape:129
-  0046  NOT                                             ; t_shape:129
-  0047  JUMP_IF_FALSE +3 -> 0053                        ; t_shape:129
-  0050  MOVE 1                                          ; t_shape:130
-  0052  RETURN                                          ; t_shape:130
-  0053  PARAM 6                                         ; t_shape:131
-  0056  JUMP_IF_FALSE +3 -> 0062                        ; t_shape:131
-  0059  MOVE 0                                          ; t_shape:132
-  0061  RETURN                                          ; t_shape:132
-  0062  MOVE 3                                          ; t_shape:134
-  0064  RETURN                                          ; t_shape:134
+  0032  JUMP_IF_EQ_SMALL +13 -> 0049 0                  ; t_shape:129
+  0036  PARAM 6                                         ; t_shape:129
+  0039  JUMP_IF_FALSE +10 -> 0052                       ; t_shape:129
+  0042  LOAD_DEFINED 6                                  ; t_shape:129
+  0045  NOT                                             ; t_shape:129
+  0046  JUMP_IF_FALSE +3 -> 0052                        ; t_shape:129
+  0049  MOVE 1                                          ; t_shape:130
+  0051  RETURN                                          ; t_shape:130
+  0052  PARAM 6                                         ; t_shape:131
+  0055  JUMP_IF_FALSE +3 -> 0061                        ; t_shape:131
+  0058  MOVE 0                                          ; t_shape:132
+  0060  RETURN                                          ; t_shape:132
+  0061  MOVE 3                                          ; t_shape:134
+  0063  RETURN                                          ; t_shape:134
