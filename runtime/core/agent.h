@@ -61,12 +61,14 @@ using AgentId = uint16_t;
 inline constexpr AgentId no_agent = 0xFFFF;
 
 // What a neighbour looks like to this agent: given by the world each step.
+// What a step reads of it comes first: the record's first bytes share a cache line with the
+// rest, and the class fills what would otherwise be padding.
 struct Neighbour {
     AgentId id;
-    int32_t angle;    // bearing in bau (1/65536 turn), relative to this agent's heading
-    int32_t distance; // thousandths of a world unit
+    uint8_t neighbour_class; // set in the sense stage; 0xFF none
+    int32_t angle;           // bearing in bau (1/65536 turn), relative to this agent's heading
+    int32_t distance;        // thousandths of a world unit
     uint8_t record[ProgramLimits::broadcast_bytes]; // its last broadcast
-    uint8_t neighbour_class;                        // set in the sense stage; 0xFF none
 };
 
 enum class MessageKind : uint8_t {
