@@ -112,7 +112,17 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
                          config_.params.data());
         commands_.push_back(agents_[i].motion());
     }
+    record_words_ = (program.broadcast_bytes() + 7) / 8;
+    records_.assign(agents_.size() * static_cast<std::size_t>(record_words_), 0);
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+        keep_record(i);
+    }
     refresh_neighbourhood();
+}
+
+void World::keep_record(std::size_t i) {
+    core::copy_record(reinterpret_cast<std::uint8_t*>(records_.data() + i * record_words_),
+                      agents_[i].record(), 8 * record_words_);
 }
 
 void World::set_phase(std::uint8_t phase) {
@@ -185,7 +195,10 @@ void World::sense() {
             n.angle = fixed::wrap_angle(edge_angle_[e] +
                                         (adjacent.reversed ? fixed::half_turn : 0) - heading);
             n.distance = edge_distance_[e];
-            core::copy_record(n.record, agents_[static_cast<std::size_t>(adjacent.agent)].record(),
+            core::copy_record(n.record,
+                              reinterpret_cast<const std::uint8_t*>(
+                                  records_.data() + static_cast<std::size_t>(adjacent.agent) *
+                                                        static_cast<std::size_t>(record_words_)),
                               record_bytes);
         }
         if (over) {
@@ -226,8 +239,9 @@ void World::run_genomes() {
         core::Agent& agent = agents_[i];
         agent.step();
         // What the world needs of the step, taken while the agent is in the cache: its motion
-        // command, and its outbox (in agent order, so the mail is sorted by sender).
+        // command, its record, and its outbox (in agent order, so the mail is sorted by sender).
         commands_[i] = agent.motion();
+        keep_record(i);
         for (int m = 0; m < agent.outbox_size(); ++m) {
             mail_.push_back(agent.outbox(m));
         }

@@ -95,6 +95,12 @@ class World {
     std::vector<core::Message> mail_;           // last step's outboxes, by sender
     std::vector<core::MotionCommand> commands_; // last step's motion commands, by agent
     std::vector<core::Neighbour> table_;        // scratch
+    // Each agent's last broadcast record, packed (record_words_ words each), taken as it steps:
+    // the sense stage reads its neighbours' records here, in one small array, rather than
+    // from each neighbour's agent, which thousands of agents spread over megabytes.
+    std::vector<std::uint64_t> records_;
+    int record_words_ = 0;
+    void keep_record(std::size_t i);
     std::uint64_t steps_ = 0;
     bool profiling_ = false;
     std::array<std::uint64_t, static_cast<int>(Stage::Count)> stage_ns_{};
