@@ -114,15 +114,14 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
     }
     record_words_ = (program.broadcast_bytes() + 7) / 8;
     records_.assign(agents_.size() * static_cast<std::size_t>(record_words_), 0);
-    next_records_ = records_;
     for (std::size_t i = 0; i < agents_.size(); ++i) {
-        keep_record(records_, i);
+        keep_record(i);
     }
     refresh_neighbourhood();
 }
 
-void World::keep_record(std::vector<std::uint64_t>& records, std::size_t i) {
-    core::copy_record(reinterpret_cast<std::uint8_t*>(records.data() + i * record_words_),
+void World::keep_record(std::size_t i) {
+    core::copy_record(reinterpret_cast<std::uint8_t*>(records_.data() + i * record_words_),
                       agents_[i].record(), 8 * record_words_);
 }
 
@@ -165,14 +164,12 @@ void World::refresh_neighbourhood() {
     edge_distance_.resize(edges_.size());
 }
 
-// The sense stage in two parts. First, for the whole world: the geometry of each edge once (its
-// length, and its direction from the first end; the second end sees the first half a turn the
-// other way), and last step's mail sorted by receiver (stably, so each inbox fills in sender
-// order). Then, agent by agent just before it steps (sense_agent), its neighbour table and
-// inbox: written while the agent is about to be in the cache anyway. Every agent still senses
-// last step's world: the records it reads are last step's (records_, while this step's go to
-// next_records_), and so is the mail.
+// Each agent's neighbour table (nearest first when over capacity, then by id) with the
+// records published last step, and the messages sent last step to agents now in contact.
 void World::sense() {
+    // mail_ holds last step's outboxes, gathered in agent order as the agents ran.
+    // The geometry of each edge once: its length, and its direction from the first end (the
+    // second end sees the first half a turn the other way).
     for (std::size_t e = 0; e < edges_.size(); ++e) {
         auto a = static_cast<std::size_t>(edges_[e].first);
         auto b = static_cast<std::size_t>(edges_[e].second);
@@ -181,65 +178,43 @@ void World::sense() {
         edge_angle_[e] = to_bau(fast_atan2(dy, dx));
         edge_distance_[e] = round_to_int(std::sqrt(dx * dx + dy * dy) * 1000.0);
     }
-    const std::size_t n = agents_.size();
-    mail_start_.assign(n + 1, 0);
-    for (const auto& m : mail_) {
-        if (m.to < n) {
-            ++mail_start_[static_cast<std::size_t>(m.to) + 1];
-        }
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-        mail_start_[i + 1] += mail_start_[i];
-    }
-    mail_order_.resize(static_cast<std::size_t>(mail_start_[n]));
-    std::vector<int>& fill = scratch_fill_;
-    fill.assign(mail_start_.begin(), mail_start_.end() - 1);
-    for (std::size_t k = 0; k < mail_.size(); ++k) {
-        if (mail_[k].to < n) {
-            mail_order_[static_cast<std::size_t>(fill[mail_[k].to]++)] = static_cast<int>(k);
-        }
-    }
-}
-
-// Agent i's neighbour table (nearest first when over capacity, then by id) with the records
-// published last step, and the messages sent to it last step by agents now in contact.
-void World::sense_agent(std::size_t i) {
     const int record_bytes = program_.broadcast_bytes();
-    const auto first = static_cast<std::size_t>(adjacency_start_[i]);
-    const auto count = static_cast<std::size_t>(adjacency_start_[i + 1]) - first;
-    const std::int32_t heading = to_bau(heading_[i]);
-    const bool over = count > static_cast<std::size_t>(core::CoreLimits::neighbours);
-    // Within capacity the table is written in place; over it, sorted here first.
-    core::Neighbour* table = over ? (table_.resize(count), table_.data())
-                                  : agents_[i].replace_neighbours(static_cast<int>(count));
-    for (std::size_t k = 0; k < count; ++k) {
-        const Adjacent& adjacent = adjacency_[first + k];
-        const auto e = static_cast<std::size_t>(adjacent.edge);
-        core::Neighbour& n = table[k]; // the core reads only the record's first bytes
-        n.id = static_cast<core::AgentId>(adjacent.agent);
-        n.angle = fixed::wrap_angle(edge_angle_[e] + (adjacent.reversed ? fixed::half_turn : 0) -
-                                    heading);
-        n.distance = edge_distance_[e];
-        core::copy_record(n.record,
-                          reinterpret_cast<const std::uint8_t*>(
-                              records_.data() + static_cast<std::size_t>(adjacent.agent) *
-                                                    static_cast<std::size_t>(record_words_)),
-                          record_bytes);
-    }
-    if (over) {
-        std::stable_sort(table_.begin(), table_.end(),
-                         [](const auto& a, const auto& b) { return a.distance < b.distance; });
-        table_.resize(core::CoreLimits::neighbours);
-        std::sort(table_.begin(), table_.end(),
-                  [](const auto& a, const auto& b) { return a.id < b.id; });
-        agents_[i].set_neighbours(table_.data(), static_cast<int>(table_.size()));
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+        const auto first = static_cast<std::size_t>(adjacency_start_[i]);
+        const auto count = static_cast<std::size_t>(adjacency_start_[i + 1]) - first;
+        const std::int32_t heading = to_bau(heading_[i]);
+        const bool over = count > static_cast<std::size_t>(core::CoreLimits::neighbours);
+        // Within capacity the table is written in place; over it, sorted here first.
+        core::Neighbour* table = over ? (table_.resize(count), table_.data())
+                                      : agents_[i].replace_neighbours(static_cast<int>(count));
+        for (std::size_t k = 0; k < count; ++k) {
+            const Adjacent& adjacent = adjacency_[first + k];
+            const auto e = static_cast<std::size_t>(adjacent.edge);
+            core::Neighbour& n = table[k]; // the core reads only the record's first bytes
+            n.id = static_cast<core::AgentId>(adjacent.agent);
+            n.angle = fixed::wrap_angle(edge_angle_[e] +
+                                        (adjacent.reversed ? fixed::half_turn : 0) - heading);
+            n.distance = edge_distance_[e];
+            core::copy_record(n.record,
+                              reinterpret_cast<const std::uint8_t*>(
+                                  records_.data() + static_cast<std::size_t>(adjacent.agent) *
+                                                        static_cast<std::size_t>(record_words_)),
+                              record_bytes);
+        }
+        if (over) {
+            std::stable_sort(table_.begin(), table_.end(),
+                             [](const auto& a, const auto& b) { return a.distance < b.distance; });
+            table_.resize(core::CoreLimits::neighbours);
+            std::sort(table_.begin(), table_.end(),
+                      [](const auto& a, const auto& b) { return a.id < b.id; });
+            agents_[i].set_neighbours(table_.data(), static_cast<int>(table_.size()));
+        }
     }
     // Genome messages and link requests need contact; link answers do not (agent.h).
-    for (int k = mail_start_[i]; k < mail_start_[i + 1]; ++k) {
-        const core::Message& m =
-            mail_[static_cast<std::size_t>(mail_order_[static_cast<std::size_t>(k)])];
-        if (core::delivered_out_of_contact(m.kind) || adjacent(m.from, m.to)) {
-            agents_[i].deliver(m);
+    for (const auto& m : mail_) {
+        bool about_a_link = core::delivered_out_of_contact(m.kind);
+        if (m.to < agents_.size() && (about_a_link || adjacent(m.from, m.to))) {
+            agents_[m.to].deliver(m);
         }
     }
 }
@@ -256,24 +231,21 @@ void World::run_genomes() {
     // A few agents ahead, their memory is asked for while this one runs (thousands of agents
     // do not fit in the cache; the order of the steps is unchanged).
     constexpr std::size_t ahead = 3;
-    next_mail_.clear();
+    mail_.clear();
     for (std::size_t i = 0; i < agents_.size(); ++i) {
         if (i + ahead < agents_.size()) {
             agents_[i + ahead].prefetch_step();
         }
-        sense_agent(i);
         core::Agent& agent = agents_[i];
         agent.step();
         // What the world needs of the step, taken while the agent is in the cache: its motion
         // command, its record, and its outbox (in agent order, so the mail is sorted by sender).
         commands_[i] = agent.motion();
-        keep_record(next_records_, i);
+        keep_record(i);
         for (int m = 0; m < agent.outbox_size(); ++m) {
-            next_mail_.push_back(agent.outbox(m));
+            mail_.push_back(agent.outbox(m));
         }
     }
-    records_.swap(next_records_);
-    mail_.swap(next_mail_);
 }
 
 // Whether a robot or a wall is within the proximity sensors' reach in the direction of the

@@ -64,7 +64,6 @@ class World {
   private:
     void refresh_neighbourhood();
     void sense();
-    void sense_agent(std::size_t i);
     void run_genomes();
     void physics();
     void move(int i);
@@ -93,21 +92,15 @@ class World {
     // Per edge, this step: direction from its first end (bau, world frame) and length.
     std::vector<std::int32_t> edge_angle_;
     std::vector<std::int32_t> edge_distance_;
-    std::vector<core::Message> mail_;      // last step's outboxes, by sender
-    std::vector<core::Message> next_mail_; // this step's, as the agents run
-    // mail_ by receiver: mail_order_[mail_start_[i] .. [i + 1]) index agent i's messages.
-    std::vector<int> mail_start_;
-    std::vector<int> mail_order_;
+    std::vector<core::Message> mail_;           // last step's outboxes, by sender
     std::vector<core::MotionCommand> commands_; // last step's motion commands, by agent
     std::vector<core::Neighbour> table_;        // scratch
-    // Each agent's broadcast record, packed (record_words_ words each): last step's, which
-    // the agents sense, and this step's, taken as each agent steps. Neighbours' records are
-    // read here, in one small array, rather than from each neighbour's agent, which thousands
-    // of agents spread over megabytes.
+    // Each agent's last broadcast record, packed (record_words_ words each), taken as it steps:
+    // the sense stage reads its neighbours' records here, in one small array, rather than
+    // from each neighbour's agent, which thousands of agents spread over megabytes.
     std::vector<std::uint64_t> records_;
-    std::vector<std::uint64_t> next_records_;
     int record_words_ = 0;
-    void keep_record(std::vector<std::uint64_t>& records, std::size_t i);
+    void keep_record(std::size_t i);
     std::uint64_t steps_ = 0;
     bool profiling_ = false;
     std::array<std::uint64_t, static_cast<int>(Stage::Count)> stage_ns_{};
