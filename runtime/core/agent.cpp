@@ -14,31 +14,95 @@ int32_t spring_value(const int32_t* params, const SpringOperand& o) {
 }
 
 #if DEVO_CLASS_MEMO
-// Whether function `f`, a class condition, reads only what the class memo is keyed by.
+// Whether function `f`, a class condition, reads only what the class memo is keyed by (this
+// agent's slots, phase and links, parameters, and neighbour n's id and record) and has no
+// effect, so that skipping it changes nothing. A whitelist: neighbour n may be used only as
+// the operand of a field read or a link test right after CURRENT 0, where no jump lands, so
+// that no other neighbour, nor n's place in the table, is ever read.
 bool memoisable(const Program& p, uint16_t f) {
+    using isa::Opcode;
     const FunctionInfo& info = p.functions[f];
-    for (uint32_t pc = info.code_offset; pc < uint32_t{info.code_offset} + info.code_bytes;) {
-        auto op = static_cast<isa::Opcode>(p.code[pc]);
+    const uint8_t* code = p.code + info.code_offset;
+    auto size_at = [&](uint32_t pc) {
+        return 1 + static_cast<uint32_t>(
+                       isa::operand_bytes(isa::info(static_cast<Opcode>(code[pc])).format));
+    };
+    auto jumped_to = [&](uint32_t at) {
+        for (uint32_t pc = 0; pc < info.code_bytes; pc += size_at(pc)) {
+            isa::Format format = isa::info(static_cast<Opcode>(code[pc])).format;
+            if ((format == isa::Format::I16 || format == isa::Format::I16I8) &&
+                pc + size_at(pc) + static_cast<uint32_t>(static_cast<int16_t>(
+                                       code[pc + 1] | code[pc + 2] << 8)) == at) {
+                return true;
+            }
+        }
+        return false;
+    };
+    for (uint32_t pc = 0; pc < info.code_bytes; pc += size_at(pc)) {
+        auto op = static_cast<Opcode>(code[pc]);
         switch (op) {
-        case isa::Opcode::NDIST:
-        case isa::Opcode::NANGLE:
-        case isa::Opcode::RANDOM:
-        case isa::Opcode::QUERY:
-        case isa::Opcode::IS_CLASS:
-        case isa::Opcode::SENDER:
-        case isa::Opcode::FIELD:
-        case isa::Opcode::LOCAL_GET: // locals outlive a call: skipping one must change nothing
-        case isa::Opcode::LOCAL_SET:
-            return false;
-        case isa::Opcode::CURRENT:
-            if (p.code[pc + 1] != 0) {
+        case Opcode::CURRENT: {
+            uint32_t next = pc + size_at(pc);
+            auto use = next < info.code_bytes ? static_cast<Opcode>(code[next]) : Opcode::RETURN;
+            if (code[pc + 1] != 0 || (use != Opcode::NFIELD && use != Opcode::LINKED) ||
+                jumped_to(next)) {
                 return false;
             }
-            break;
-        default:
+            pc = next; // the read of n goes with it
             break;
         }
-        pc += 1 + static_cast<uint32_t>(isa::operand_bytes(isa::info(op).format));
+        case Opcode::PUSH:
+        case Opcode::PUSH_SMALL:
+        case Opcode::LOAD:
+        case Opcode::LOAD_DEFINED:
+        case Opcode::PARAM:
+        case Opcode::PHASE:
+        case Opcode::NFIELD_CURRENT:
+        case Opcode::ADD:
+        case Opcode::SUB:
+        case Opcode::MUL:
+        case Opcode::DIV:
+        case Opcode::MOD:
+        case Opcode::NEG:
+        case Opcode::ABS:
+        case Opcode::MIN:
+        case Opcode::MAX:
+        case Opcode::HADD:
+        case Opcode::HSUB:
+        case Opcode::HMUL:
+        case Opcode::HDIV:
+        case Opcode::HMOD:
+        case Opcode::HNEG:
+        case Opcode::HABS:
+        case Opcode::HMIN:
+        case Opcode::HMAX:
+        case Opcode::EQ:
+        case Opcode::NE:
+        case Opcode::LT:
+        case Opcode::LE:
+        case Opcode::GT:
+        case Opcode::GE:
+        case Opcode::HLT:
+        case Opcode::HLE:
+        case Opcode::HGT:
+        case Opcode::HGE:
+        case Opcode::NOT:
+        case Opcode::DEFINED:
+        case Opcode::DEFINED_OR:
+        case Opcode::EQ_SMALL:
+        case Opcode::POP:
+        case Opcode::JUMP:
+        case Opcode::JUMP_IF_FALSE:
+        case Opcode::JUMP_IF_TRUE:
+        case Opcode::KEEP_IF_FALSE:
+        case Opcode::KEEP_IF_TRUE:
+        case Opcode::JUMP_IF_NE_SMALL:
+        case Opcode::JUMP_IF_EQ_SMALL:
+        case Opcode::RETURN_VALUE:
+            break;
+        default: // another neighbour, geometry, randomness, messages, locals, effects
+            return false;
+        }
     }
     return true;
 }

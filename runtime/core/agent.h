@@ -161,6 +161,11 @@ class Agent {
     int neighbour_count() const { return neighbour_count_; }
     const Neighbour& neighbour(int i) const { return neighbours_[i]; }
     int link_count() const { return link_count_; }
+#if DEVO_CLASS_MEMO
+    // Whether this agent remembers neighbours' classes (its engine wants it, and every class
+    // condition reads only what the memo is keyed by).
+    bool memoises_classes() const { return classes_memoisable_; }
+#endif
     const Link& link(int i) const { return links_[i]; }
     const Program& program() const { return *program_; }
     uint32_t lost_messages() const { return lost_messages_; }

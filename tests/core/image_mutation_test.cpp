@@ -1704,6 +1704,104 @@ TEST(ImageCore, CurrentOutsideItsQueryIsDeterministic) {
     EXPECT_EQ(seen[0], seen[1]) << "CURRENT 1 outside a query read uninitialised agent memory";
 }
 
+// The host's class memo keeps a neighbour's class while its id and record and this agent are
+// unchanged. The language cannot write a condition that reads anything else of the neighbours,
+// but an image can: another neighbour's field (PUSH_SMALL 0; NFIELD), or n's place in the table
+// (CURRENT 0 compared as a number). Such a condition must turn the memo off, so that every
+// class is that of an agent without the memo (as on the robot), step after step.
+class WithoutMemo final : public core::GenomeCode {
+  public:
+    explicit WithoutMemo(const core::GenomeCode& code) : code_(code) {}
+    std::int32_t call(core::Agent& agent, std::uint16_t function) const override {
+        return code_.call(agent, function);
+    }
+    bool memoise_classes() const override { return false; }
+
+  private:
+    const core::GenomeCode& code_;
+};
+
+TEST(ImageCore, ClassMemoNeverKeepsAStaleClass) {
+    struct Case {
+        const char* what;
+        std::vector<ir::Instr> condition;
+    };
+    const Case cases[] = {
+        {"the first neighbour's field",
+         {{Opcode::PUSH_SMALL, 0},
+          {Opcode::NFIELD, 0},
+          {Opcode::EQ_SMALL, 2},
+          {Opcode::RETURN_VALUE}}},
+        {"n's place in the table",
+         {{Opcode::CURRENT, 0}, {Opcode::EQ_SMALL, 1}, {Opcode::RETURN_VALUE}}},
+        {"n's own field (memoised, and right)",
+         {{Opcode::NFIELD_CURRENT, 0}, {Opcode::EQ_SMALL, 2}, {Opcode::RETURN_VALUE}}},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.what);
+        ir::Module m;
+        m.name = "memo";
+        m.phases = {"main"};
+        m.enter_phase = {isa::no_function};
+        m.slots.push_back({"s", ir::SlotKind::State, true, 0, 3, 0, 0, 2});
+        m.broadcast_bits = 2;
+        ir::Function condition{"condition", ir::FunctionKind::Value, c.condition, 0};
+        ir::Function otherwise{"otherwise",
+                               ir::FunctionKind::Value,
+                               {{Opcode::PUSH_SMALL, 1}, {Opcode::RETURN_VALUE}},
+                               0};
+        m.functions = {condition, otherwise};
+        m.classes.push_back({"picked", 0, true, false, {}, {}});
+        m.classes.push_back({"rest", 1, true, false, {}, {}});
+        std::vector<std::uint8_t> image = encode_image(m);
+        Program program;
+        VerifyError error = load(image, program);
+        ASSERT_TRUE(error.ok()) << error.reason;
+        core::Interpreter vm(program);
+        WithoutMemo plain(vm);
+        auto memoised = std::make_unique<core::Agent>();
+        auto reference = std::make_unique<core::Agent>();
+        memoised->start(program, vm, 0, 0, 1, nullptr);
+        reference->start(program, plain, 0, 0, 1, nullptr);
+        // Neighbours {10: s}, in id order; between steps one record changes, or one joins.
+        const std::vector<std::vector<std::pair<core::AgentId, std::int32_t>>> rounds = {
+            {{10, 0}, {20, 2}},
+            {{10, 2}, {20, 2}},
+            {{5, 0}, {10, 2}, {20, 2}},
+            {{5, 2}, {10, 2}, {20, 2}},
+            {{10, 0}, {20, 2}}};
+        for (std::size_t r = 0; r < rounds.size(); ++r) {
+            std::vector<core::Neighbour> table;
+            for (auto [id, value] : rounds[r]) {
+                core::Neighbour n{};
+                n.id = id;
+                core::write_record(program, n.record, 0, value);
+                table.push_back(n);
+            }
+            for (core::Agent* a : {memoised.get(), reference.get()}) {
+                a->set_neighbours(table.data(), static_cast<int>(table.size()));
+                a->step();
+            }
+            for (std::size_t k = 0; k < table.size(); ++k) {
+                EXPECT_EQ(memoised->neighbour(static_cast<int>(k)).neighbour_class,
+                          reference->neighbour(static_cast<int>(k)).neighbour_class)
+                    << "round " << r << ", neighbour " << table[k].id;
+            }
+        }
+    }
+}
+
+TEST(ImageCore, ShippedGenomesMemoiseTheirClasses) {
+    // The memo's whitelist admits what the compiler emits for every shipped genome's classes.
+    for (const char* name : {"branched", "chain", "t_shape", "body_limbs"}) {
+        const Shipped& s = genome(name);
+        core::Interpreter vm(*s.program);
+        auto agent = std::make_unique<core::Agent>();
+        agent->start(*s.program, vm, 0, 0, 1, nullptr);
+        EXPECT_TRUE(agent->memoises_classes()) << name;
+    }
+}
+
 TEST(ImageCore, SpringsWithExtremeLengthsAndStiffnesses) {
     // Spring constants are literals or parameters the verifier does not bound: at their
     // extremes the motion stage must still compute without overflow (UBSan, with
