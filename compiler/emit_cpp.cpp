@@ -398,7 +398,6 @@ std::string emit_cpp(const core::Program& program, const std::string& symbol) {
     out += fmt::format("        }}\n"
                        "        return 0;\n"
                        "    }}\n"
-                       "    bool memoise_classes() const override {{ return false; }}\n"
                        "}};\n\n"
                        "const Code code;\n\n"
                        "}} // namespace\n\n"

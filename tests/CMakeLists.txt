@@ -113,6 +113,12 @@ target_compile_options(experiment_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(experiment_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 30)
 
+# devo isa: every opcode with its format's name (the table once indexed past its names).
+add_test(NAME cli.isa_lists_every_format COMMAND devo isa)
+set_tests_properties(cli.isa_lists_every_format PROPERTIES
+                     PASS_REGULAR_EXPRESSION "JUMP_IF_NE_SMALL +i16 i8 +1 +0"
+                     FAIL_REGULAR_EXPRESSION " [?] ")
+
 # devo sim and devo test on the command line.
 add_test(NAME cli.sim_runs_an_experiment
          COMMAND devo sim ${PROJECT_SOURCE_DIR}/genomes/chain_9.experiment --seed 3 --out ${CMAKE_CURRENT_BINARY_DIR}/sim-out)

@@ -117,9 +117,10 @@ class Agent;
 class GenomeCode {
   public:
     virtual int32_t call(Agent& agent, uint16_t function) const = 0;
-    // Whether remembering neighbours' classes (DEVO_CLASS_MEMO) pays for this engine: it does
-    // for the VM, whose calls are dear; not for compiled code, whose conditions cost less than
-    // the memo's bookkeeping. The classes are the same either way.
+    // Whether this engine wants neighbours' classes remembered (DEVO_CLASS_MEMO): both the VM
+    // and the generated C++ do, since a remembered class costs a compare of the record's
+    // words, less than any condition's call. The classes are the same either way; an engine
+    // (or a test) may opt out.
     virtual bool memoise_classes() const { return true; }
 
   protected:
@@ -164,22 +165,38 @@ class Agent {
 #if DEVO_CLASS_MEMO
     // Whether this agent remembers neighbours' classes (its engine wants it, and every class
     // condition reads only what the memo is keyed by).
-    bool memoises_classes() const { return classes_memoisable_; }
+    bool memoises_classes() const {
+        return classes_memoisable_;
+    }
 #endif
-    const Link& link(int i) const { return links_[i]; }
-    const Program& program() const { return *program_; }
-    uint32_t lost_messages() const { return lost_messages_; }
+    const Link& link(int i) const {
+        return links_[i];
+    }
+    const Program& program() const {
+        return *program_;
+    }
+    uint32_t lost_messages() const {
+        return lost_messages_;
+    }
 
     // ---- what genome code reaches (the GenomeCode implementations call these)
-    int32_t load(uint16_t slot) const { return slots_[slot]; }
+    int32_t load(uint16_t slot) const {
+        return slots_[slot];
+    }
     void store(uint16_t slot, int32_t value) {
         const SlotInfo& s = program_->slots[slot];
         slots_[slot] = semantics::clamp(value, s.low, s.high);
     }
     // Stores a value the caller has already clamped to the slot's range.
-    void store_in_range(uint16_t slot, int32_t value) { slots_[slot] = value; }
-    int32_t param(uint16_t index) const { return params_[index]; }
-    int32_t& local(uint8_t index) { return locals_[index]; }
+    void store_in_range(uint16_t slot, int32_t value) {
+        slots_[slot] = value;
+    }
+    int32_t param(uint16_t index) const {
+        return params_[index];
+    }
+    int32_t& local(uint8_t index) {
+        return locals_[index];
+    }
     int32_t neighbour_field(int32_t neighbour, uint16_t slot) const;
     bool is_neighbour(int32_t neighbour) const {
         return neighbour >= 0 && neighbour < neighbour_count_;
@@ -190,10 +207,18 @@ class Agent {
         return is_neighbour(neighbour) && neighbours_[neighbour].neighbour_class == cls;
     }
     bool linked_with(int32_t neighbour, uint8_t selector) const;
-    int32_t current(uint8_t depth) const { return current_[depth]; }
-    void set_current(uint8_t depth, int32_t neighbour) { current_[depth] = neighbour; }
-    int32_t sender() const { return sender_; }
-    int32_t field(uint8_t index) const { return handled_ ? handled_->fields[index] : 0; }
+    int32_t current(uint8_t depth) const {
+        return current_[depth];
+    }
+    void set_current(uint8_t depth, int32_t neighbour) {
+        current_[depth] = neighbour;
+    }
+    int32_t sender() const {
+        return sender_;
+    }
+    int32_t field(uint8_t index) const {
+        return handled_ ? handled_->fields[index] : 0;
+    }
     int32_t random(int32_t low, int32_t high);
     void open_port(uint8_t end);
     void close_port(uint8_t end);
@@ -202,7 +227,9 @@ class Agent {
     void handover(uint8_t gradient, int32_t neighbour);
     void send(uint8_t message, int32_t neighbour, const int32_t* fields);
     void broadcast(uint8_t message, uint32_t classes, const int32_t* fields);
-    void move(uint8_t motion) { motion_.motion = static_cast<isa::Motion>(motion); }
+    void move(uint8_t motion) {
+        motion_.motion = static_cast<isa::Motion>(motion);
+    }
 
   private:
     // The stages of a step, in order.
@@ -227,7 +254,9 @@ class Agent {
     void handle_link_message(const Message& m);
     void request_links(uint8_t port);
     void queue(const Message& m);
-    bool runs_in_phase(uint8_t phase) const { return phase == 0xFF || phase == phase_; }
+    bool runs_in_phase(uint8_t phase) const {
+        return phase == 0xFF || phase == phase_;
+    }
 
     // Members in the order a step touches them, hot ones first: with thousands of agents a
     // step is bound by memory, so what every step reads shares as few cache lines as it can.

@@ -54,6 +54,31 @@ constexpr int operand_bytes(Format format) {
     return 0;
 }
 
+// How `devo isa` names a format (every format here: the switch has no default).
+constexpr const char* format_name(Format format) {
+    switch (format) {
+    case Format::None:
+        return "-";
+    case Format::U8:
+        return "u8";
+    case Format::I8:
+        return "i8";
+    case Format::U16:
+        return "u16";
+    case Format::I16:
+        return "i16";
+    case Format::I32:
+        return "i32";
+    case Format::U8U32:
+        return "u8 u32";
+    case Format::Query:
+        return "query";
+    case Format::I16I8:
+        return "i16 i8";
+    }
+    return "?";
+}
+
 // X(NAME, FORMAT, POPS, PUSHES, MEANING). POPS = -1: the message's field count (+1 for SEND).
 #define DEVO_OPCODES(X)                                                                            \
     X(PUSH, I32, 0, 1, "push the constant a")                                                      \

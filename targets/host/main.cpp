@@ -460,18 +460,16 @@ int main(int argc, char** argv) {
         return run_tests(test_paths, test_engine, test_jobs);
     }
     if (isa_command->parsed()) {
-        std::fputs(fmt::format("{:<4} {:<14} {:<7} {:>4} {:>6}  {}\n", "byte", "opcode", "format",
+        std::fputs(fmt::format("{:<4} {:<16} {:<7} {:>4} {:>6}  {}\n", "byte", "opcode", "format",
                                "pops", "pushes", "meaning")
                        .c_str(),
                    stdout);
-        static const char* formats[] = {"-", "u8", "i8", "u16", "i16", "i32", "u8 u32", "query"};
         for (int op = 0; op < devo::isa::opcode_count; ++op) {
             const auto& info = devo::isa::opcode_table[op];
             std::string pops = info.pops < 0 ? "n" : std::to_string(info.pops);
-            std::fputs(fmt::format("{:<4} {:<14} {:<7} {:>4} {:>6}  {}\n", op,
-                                   devo::isa::opcode_names[op],
-                                   formats[static_cast<int>(info.format)], pops, info.pushes,
-                                   devo::isa::opcode_meanings[op])
+            std::fputs(fmt::format("{:<4} {:<16} {:<7} {:>4} {:>6}  {}\n", op,
+                                   devo::isa::opcode_names[op], devo::isa::format_name(info.format),
+                                   pops, info.pushes, devo::isa::opcode_meanings[op])
                            .c_str(),
                        stdout);
         }
