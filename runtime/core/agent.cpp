@@ -19,10 +19,28 @@ int32_t spring_value(const int32_t* params, const SpringOperand& o) {
 // effect, so that skipping it changes nothing. A whitelist: neighbour n may be used only as
 // the operand of a field read or a link test right after CURRENT 0, where no jump lands, so
 // that no other neighbour, nor n's place in the table, is ever read.
-bool memoisable(const Program& p, uint16_t f) {
+//
+// What it reads is added to `keys`: this agent's slots (LOAD), and the bits of neighbour n's
+// record (field reads), so that the memo compares only those.
+struct MemoKeys {
+    bool own[ProgramLimits::slots];
+    uint64_t record[ProgramLimits::broadcast_bytes / 8];
+};
+
+void key_field(const Program& p, uint16_t slot, MemoKeys& keys) {
+    const SlotInfo& s = p.slots[slot];
+    for (int bit = s.bit_offset; bit < s.bit_offset + s.bit_width; ++bit) {
+        keys.record[bit / 64] |= uint64_t{1} << (bit % 64);
+    }
+}
+
+bool memoisable(const Program& p, uint16_t f, MemoKeys& keys) {
     using isa::Opcode;
     const FunctionInfo& info = p.functions[f];
     const uint8_t* code = p.code + info.code_offset;
+    auto u16_at = [&](uint32_t pc) {
+        return static_cast<uint16_t>(code[pc + 1] | code[pc + 2] << 8);
+    };
     auto size_at = [&](uint32_t pc) {
         return 1 + static_cast<uint32_t>(
                        isa::operand_bytes(isa::info(static_cast<Opcode>(code[pc])).format));
@@ -31,8 +49,10 @@ bool memoisable(const Program& p, uint16_t f) {
         for (uint32_t pc = 0; pc < info.code_bytes; pc += size_at(pc)) {
             isa::Format format = isa::info(static_cast<Opcode>(code[pc])).format;
             if ((format == isa::Format::I16 || format == isa::Format::I16I8) &&
-                pc + size_at(pc) + static_cast<uint32_t>(static_cast<int16_t>(
-                                       code[pc + 1] | code[pc + 2] << 8)) == at) {
+                pc + size_at(pc) +
+                        static_cast<uint32_t>(
+                            static_cast<int16_t>(code[pc + 1] | code[pc + 2] << 8)) ==
+                    at) {
                 return true;
             }
         }
@@ -48,16 +68,23 @@ bool memoisable(const Program& p, uint16_t f) {
                 jumped_to(next)) {
                 return false;
             }
+            if (use == Opcode::NFIELD) {
+                key_field(p, u16_at(next), keys);
+            }
             pc = next; // the read of n goes with it
             break;
         }
-        case Opcode::PUSH:
-        case Opcode::PUSH_SMALL:
+        case Opcode::NFIELD_CURRENT:
+            key_field(p, u16_at(pc), keys);
+            break;
         case Opcode::LOAD:
         case Opcode::LOAD_DEFINED:
+            keys.own[u16_at(pc)] = true;
+            break;
+        case Opcode::PUSH:
+        case Opcode::PUSH_SMALL:
         case Opcode::PARAM:
         case Opcode::PHASE:
-        case Opcode::NFIELD_CURRENT:
         case Opcode::ADD:
         case Opcode::SUB:
         case Opcode::MUL:
@@ -161,18 +188,24 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
 #if DEVO_CLASS_MEMO
     links_version_ = 0;
     classes_memoisable_ = code.memoise_classes();
+    MemoKeys keys{};
     for (int c = 0; c < program.class_count; ++c) {
         classes_memoisable_ =
-            classes_memoisable_ && memoisable(program, program.classes[c].condition);
+            classes_memoisable_ && memoisable(program, program.classes[c].condition, keys);
     }
     memo_valid_ = false;
     memo_count_ = 0;
     memo_words_ = (program.broadcast_bytes() + 7) / 8;
     memo_[0][0].id = memo_[1][0].id = no_agent; // the sentinels of the empty memo
-    const int tail_bytes = program.broadcast_bytes() % 8;
-    memo_tail_mask_ = program.broadcast_bytes() == 0 ? 0
-                      : tail_bytes == 0              ? ~uint64_t{0}
-                                                     : (uint64_t{1} << (8 * tail_bytes)) - 1;
+    for (int w = 0; w < ProgramLimits::broadcast_bytes / 8; ++w) {
+        memo_record_mask_[w] = keys.record[w];
+    }
+    memo_own_count_ = 0;
+    for (uint16_t slot = 0; slot < program.slot_count; ++slot) {
+        if (keys.own[slot]) {
+            memo_own_[memo_own_count_++] = slot;
+        }
+    }
 #endif
     random_state_ = (seed ^ (0x9E3779B9u * (static_cast<uint32_t>(id) + 1))) | 1u;
     phase_ = 0;
@@ -312,7 +345,7 @@ int Agent::remember_classes(bool self_same, uint8_t* unknown) {
     const uint64_t* last_records = memo_records_[memo_current_ ^ 1];
     uint64_t* next_records = memo_records_[memo_current_];
     const int words = Words > 0 ? Words : memo_words_;
-    const uint64_t tail_mask = memo_tail_mask_;
+    const uint64_t* mask = memo_record_mask_;
     const int last_count = memo_count_;
     const int count = neighbour_count_;
     int unknown_count = 0;
@@ -325,9 +358,8 @@ int Agent::remember_classes(bool self_same, uint8_t* unknown) {
         }
         uint64_t* record = next_records + n * words;
         for (int w = 0; w < words; ++w) {
-            record[w] = detail::load_le64(neighbour.record + 8 * w);
+            record[w] = detail::load_le64(neighbour.record + 8 * w) & mask[w];
         }
-        record[words - 1] &= tail_mask;
         next[n].id = id;
         const int at = cursor;
         const bool found = last[at].id == id && at < last_count;
@@ -350,11 +382,12 @@ int Agent::remember_classes(bool self_same, uint8_t* unknown) {
 }
 
 void Agent::sense_memoised() {
-    const Program& p = *program_;
-    const bool self_same = memo_valid_ && phase_ == memo_phase_ &&
-                           links_version_ == memo_links_version_ &&
-                           same_slots(memo_slots_, slots_, p.slot_count);
-    copy_slots(memo_slots_, slots_, p.slot_count);
+    bool self_same = memo_valid_ && phase_ == memo_phase_ && links_version_ == memo_links_version_;
+    for (int k = 0; k < memo_own_count_; ++k) { // the slots the conditions read
+        const uint16_t slot = memo_own_[k];
+        self_same = self_same && memo_slots_[slot] == slots_[slot];
+        memo_slots_[slot] = slots_[slot];
+    }
     memo_phase_ = phase_;
     memo_links_version_ = links_version_;
     memo_current_ ^= 1; // this step's memo is written over the one before last

@@ -285,8 +285,8 @@ class Agent {
     uint8_t memo_phase_ = 0;
     int memo_count_ = 0;
     int memo_current_ = 0;
-    int memo_words_ = 0;          // 8-byte words of a remembered record
-    uint64_t memo_tail_mask_ = 0; // the bytes of its last word that are broadcast_bytes
+    int memo_words_ = 0; // 8-byte words of a remembered record
+    int memo_own_count_ = 0;
     uint32_t memo_links_version_ = 0;
 #endif
     alignas(8) uint8_t record_[ProgramLimits::broadcast_bytes];
@@ -307,6 +307,10 @@ class Agent {
     };
     ClassMemo memo_[2][CoreLimits::neighbours + 1]; // + a sentinel
     uint64_t memo_records_[2][CoreLimits::neighbours * ProgramLimits::broadcast_bytes / 8];
+    // The memo's keys: the bits of a neighbour's record and this agent's slots that some
+    // class condition reads (nothing else can change a class), and their last values.
+    uint64_t memo_record_mask_[ProgramLimits::broadcast_bytes / 8];
+    uint16_t memo_own_[ProgramLimits::slots];
     int32_t memo_slots_[ProgramLimits::slots];
     void sense_memoised();
     template <int Words>

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace {
 
 using devo::testing::CompiledGenome;
@@ -279,6 +281,80 @@ rule throw { roll = random(0, 1000); }
     EXPECT_NE(draws(7), draws(8));
     auto d = draws(7);
     EXPECT_NE(d[0], d[1]) << "agents draw from their own generators";
+}
+
+// The host's class memo compares only what the class conditions read (some slots of this
+// agent, some fields of the neighbour's record); every shipped genome must run as without it,
+// as the robot runs them: the same slots and the same classes at every step, while a
+// structure grows on a clique of 13 agents (every neighbour seen by every agent).
+class WithoutMemo final : public devo::core::GenomeCode {
+  public:
+    explicit WithoutMemo(const devo::core::GenomeCode& code) : code_(code) {}
+    std::int32_t call(devo::core::Agent& agent, std::uint16_t function) const override {
+        return code_.call(agent, function);
+    }
+    bool memoise_classes() const override { return false; }
+
+  private:
+    const devo::core::GenomeCode& code_;
+};
+
+TEST(ClassMemo, ShippedGenomesRunAsWithoutIt) {
+    struct Case {
+        const char* file;
+        std::vector<std::string> roles;
+    };
+    const std::vector<Case> cases = {
+        {"branched.genome", {"seed", "free"}},
+        {"chain.genome", {"seed", "free"}},
+        {"body_limbs.genome",
+         {"north_source", "south_source", "east_source", "west_source", "body_bot", "limb_bot"}},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.file);
+        std::string path = std::string(DEVO_SOURCE_DIR) + "/genomes/" + c.file;
+        CompiledGenome remembering = devo::testing::compile_file(path);
+        CompiledGenome plain = devo::testing::compile_file(path);
+        WithoutMemo without(*plain.code);
+        plain.code = &without;
+        const int agents = 13;
+        std::vector<StaticWorld::Position> positions;
+        std::vector<std::pair<int, int>> edges;
+        std::vector<int> roles;
+        for (int i = 0; i < agents; ++i) {
+            double angle = 2 * M_PI * i / agents;
+            positions.push_back({1.5 * std::cos(angle), 1.5 * std::sin(angle)});
+            std::size_t r = static_cast<std::size_t>(i) < c.roles.size()
+                                ? static_cast<std::size_t>(i)
+                                : c.roles.size() - 1;
+            roles.push_back(remembering.role(c.roles[r]));
+            for (int j = i + 1; j < agents; ++j) {
+                edges.emplace_back(i, j);
+            }
+        }
+        StaticWorld a(remembering, positions, edges, roles);
+        StaticWorld b(plain, positions, edges, roles);
+        for (int step = 0; step < 200; ++step) {
+            a.run(1);
+            b.run(1);
+            for (int i = 0; i < agents; ++i) {
+                const devo::core::Agent& x = a.agent(i);
+                const devo::core::Agent& y = b.agent(i);
+                ASSERT_EQ(x.neighbour_count(), y.neighbour_count());
+                for (int n = 0; n < x.neighbour_count(); ++n) {
+                    ASSERT_EQ(x.neighbour(n).neighbour_class, y.neighbour(n).neighbour_class)
+                        << "step " << step << ", agent " << i << ", neighbour " << n;
+                }
+                for (int s = 0; s < remembering.program->slot_count; ++s) {
+                    ASSERT_EQ(x.slot(s), y.slot(s)) << "step " << step << ", agent " << i;
+                }
+            }
+        }
+#if DEVO_CLASS_MEMO
+        EXPECT_TRUE(a.agent(0).memoises_classes());
+        EXPECT_FALSE(b.agent(0).memoises_classes());
+#endif
+    }
 }
 
 } // namespace
