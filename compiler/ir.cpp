@@ -142,7 +142,9 @@ namespace {
 
 using isa::Opcode;
 
-bool is_jump(Opcode op) {
+// The jumps jump threading reasons about: JUMP and those that test the top for zero (the
+// compare-and-branch jumps are fused only after it).
+bool threadable(Opcode op) {
     return op == Opcode::JUMP || op == Opcode::JUMP_IF_FALSE || op == Opcode::JUMP_IF_TRUE ||
            op == Opcode::KEEP_IF_FALSE || op == Opcode::KEEP_IF_TRUE;
 }
@@ -212,7 +214,7 @@ void thread_jumps(Function& f) {
         bool changed = false;
         for (std::size_t i = 0; i < f.code.size(); ++i) {
             Instr& jump = f.code[i];
-            if (jump.is_label() || !is_jump(jump.op)) {
+            if (jump.is_label() || !threadable(jump.op)) {
                 continue;
             }
             std::size_t t = landing(jump.a);
@@ -231,7 +233,7 @@ void thread_jumps(Function& f) {
             } else if (target.op == Opcode::JUMP) {
                 jump.a = target.a; // the stack is as it arrived: on to where that one goes
                 changed = true;
-            } else if (known != Known::Nothing && is_jump(target.op)) {
+            } else if (known != Known::Nothing && threadable(target.op)) {
                 bool keeps =
                     target.op == Opcode::KEEP_IF_FALSE || target.op == Opcode::KEEP_IF_TRUE;
                 bool on_zero =
@@ -266,8 +268,7 @@ void fuse_compare_jumps(Function& f) {
     // not keep a compare from its jump.
     std::vector<bool> used(static_cast<std::size_t>(f.labels), false);
     for (const Instr& instr : f.code) {
-        if (!instr.is_label() && (isa::info(instr.op).format == isa::Format::I16 ||
-                                  isa::info(instr.op).format == isa::Format::I16I8)) {
+        if (!instr.is_label() && isa::is_jump(instr.op)) {
             used[static_cast<std::size_t>(instr.a)] = true;
         }
     }

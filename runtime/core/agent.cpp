@@ -47,12 +47,8 @@ bool memoisable(const Program& p, uint16_t f, MemoKeys& keys) {
     };
     auto jumped_to = [&](uint32_t at) {
         for (uint32_t pc = 0; pc < info.code_bytes; pc += size_at(pc)) {
-            isa::Format format = isa::info(static_cast<Opcode>(code[pc])).format;
-            if ((format == isa::Format::I16 || format == isa::Format::I16I8) &&
-                pc + size_at(pc) +
-                        static_cast<uint32_t>(
-                            static_cast<int16_t>(code[pc + 1] | code[pc + 2] << 8)) ==
-                    at) {
+            if (isa::is_jump(static_cast<Opcode>(code[pc])) &&
+                pc + size_at(pc) + static_cast<uint32_t>(static_cast<int16_t>(u16_at(pc))) == at) {
                 return true;
             }
         }
@@ -60,6 +56,9 @@ bool memoisable(const Program& p, uint16_t f, MemoKeys& keys) {
     };
     for (uint32_t pc = 0; pc < info.code_bytes; pc += size_at(pc)) {
         auto op = static_cast<Opcode>(code[pc]);
+        if (isa::is_jump(op)) {
+            continue; // control flow only
+        }
         switch (op) {
         case Opcode::CURRENT: {
             uint32_t next = pc + size_at(pc);
@@ -118,13 +117,6 @@ bool memoisable(const Program& p, uint16_t f, MemoKeys& keys) {
         case Opcode::DEFINED_OR:
         case Opcode::EQ_SMALL:
         case Opcode::POP:
-        case Opcode::JUMP:
-        case Opcode::JUMP_IF_FALSE:
-        case Opcode::JUMP_IF_TRUE:
-        case Opcode::KEEP_IF_FALSE:
-        case Opcode::KEEP_IF_TRUE:
-        case Opcode::JUMP_IF_NE_SMALL:
-        case Opcode::JUMP_IF_EQ_SMALL:
         case Opcode::RETURN_VALUE:
             break;
         default: // another neighbour, geometry, randomness, messages, locals, effects
@@ -136,8 +128,8 @@ bool memoisable(const Program& p, uint16_t f, MemoKeys& keys) {
 
 #endif
 
-#if DEVO_CLASS_MEMO || DEVO_PUBLISH_CACHE
-// The host's caches of slot values (a few dozen bytes: inline loops, two slots at a time, not
+#if DEVO_PUBLISH_CACHE
+// The publish cache's copy of the slots (a few dozen bytes: inline loops, two slots at a time, not
 // library calls).
 bool same_slots(const int32_t* a, const int32_t* b, int count) {
     uint64_t diff = count % 2 == 0 ? 0 : static_cast<uint32_t>(a[count - 1] ^ b[count - 1]);

@@ -195,6 +195,10 @@ inline constexpr int opcode_count = static_cast<int>(Opcode::Count);
 constexpr const OpcodeInfo& info(Opcode op) {
     return opcode_table[static_cast<int>(op)];
 }
+// The jumps: every opcode whose operand starts with a forward jump offset (formats I16, I16I8).
+constexpr bool is_jump(Opcode op) {
+    return info(op).format == Format::I16 || info(op).format == Format::I16I8;
+}
 constexpr const char* name(Opcode op) {
     return opcode_names[static_cast<int>(op)];
 }

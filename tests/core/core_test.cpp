@@ -287,18 +287,6 @@ rule throw { roll = random(0, 1000); }
 // agent, some fields of the neighbour's record); every shipped genome must run as without it,
 // as the robot runs them: the same slots and the same classes at every step, while a
 // structure grows on a clique of 13 agents (every neighbour seen by every agent).
-class WithoutMemo final : public devo::core::GenomeCode {
-  public:
-    explicit WithoutMemo(const devo::core::GenomeCode& code) : code_(code) {}
-    std::int32_t call(devo::core::Agent& agent, std::uint16_t function) const override {
-        return code_.call(agent, function);
-    }
-    bool memoise_classes() const override { return false; }
-
-  private:
-    const devo::core::GenomeCode& code_;
-};
-
 TEST(ClassMemo, ShippedGenomesRunAsWithoutIt) {
     struct Case {
         const char* file;
@@ -315,7 +303,7 @@ TEST(ClassMemo, ShippedGenomesRunAsWithoutIt) {
         std::string path = std::string(DEVO_SOURCE_DIR) + "/genomes/" + c.file;
         CompiledGenome remembering = devo::testing::compile_file(path);
         CompiledGenome plain = devo::testing::compile_file(path);
-        WithoutMemo without(*plain.code);
+        devo::testing::WithoutMemo without(*plain.code);
         plain.code = &without;
         const int agents = 13;
         std::vector<StaticWorld::Position> positions;

@@ -940,12 +940,6 @@ std::uint8_t op_byte(Opcode op) {
     return static_cast<std::uint8_t>(op);
 }
 
-bool is_jump(Opcode op) {
-    return op == Opcode::JUMP || op == Opcode::JUMP_IF_FALSE || op == Opcode::JUMP_IF_TRUE ||
-           op == Opcode::KEEP_IF_FALSE || op == Opcode::KEEP_IF_TRUE ||
-           op == Opcode::JUMP_IF_NE_SMALL || op == Opcode::JUMP_IF_EQ_SMALL;
-}
-
 std::int32_t jump_offset(const Found& at) {
     std::size_t b = code_at(*at.genome, at.instr.function, at.instr.pc);
     return static_cast<std::int16_t>(at.genome->image[b + 1] | at.genome->image[b + 2] << 8);
@@ -994,7 +988,7 @@ TEST(ImageVerifier, RefusesJumpIntoTheMiddleOfAnInstruction) {
             std::vector<Instruction> code = decode(s, f);
             for (std::size_t j = 0; j < code.size() && !tried; ++j) {
                 const Instruction& jump = code[j];
-                if (!is_jump(jump.op)) {
+                if (!isa::is_jump(jump.op)) {
                     continue;
                 }
                 Found found{&s, jump, code};
@@ -1704,23 +1698,12 @@ TEST(ImageCore, CurrentOutsideItsQueryIsDeterministic) {
     EXPECT_EQ(seen[0], seen[1]) << "CURRENT 1 outside a query read uninitialised agent memory";
 }
 
-// The host's class memo keeps a neighbour's class while its id and record and this agent are
-// unchanged. The language cannot write a condition that reads anything else of the neighbours,
-// but an image can: another neighbour's field (PUSH_SMALL 0; NFIELD), or n's place in the table
-// (CURRENT 0 compared as a number). Such a condition must turn the memo off, so that every
-// class is that of an agent without the memo (as on the robot), step after step.
-class WithoutMemo final : public core::GenomeCode {
-  public:
-    explicit WithoutMemo(const core::GenomeCode& code) : code_(code) {}
-    std::int32_t call(core::Agent& agent, std::uint16_t function) const override {
-        return code_.call(agent, function);
-    }
-    bool memoise_classes() const override { return false; }
-
-  private:
-    const core::GenomeCode& code_;
-};
-
+// The host's class memo keeps a neighbour's class while its id, the fields of its record that
+// the conditions read and this agent are unchanged. The language cannot write a condition that
+// reads anything else of the neighbours, but an image can: another neighbour's field (PUSH_SMALL 0;
+// NFIELD), or n's place in the table (CURRENT 0 compared as a number). Such a condition must turn
+// the memo off, so that every class is that of an agent without the memo (as on the robot), step
+// after step.
 TEST(ImageCore, ClassMemoNeverKeepsAStaleClass) {
     struct Case {
         const char* what;
@@ -1758,7 +1741,7 @@ TEST(ImageCore, ClassMemoNeverKeepsAStaleClass) {
         VerifyError error = load(image, program);
         ASSERT_TRUE(error.ok()) << error.reason;
         core::Interpreter vm(program);
-        WithoutMemo plain(vm);
+        devo::testing::WithoutMemo plain(vm);
         auto memoised = std::make_unique<core::Agent>();
         auto reference = std::make_unique<core::Agent>();
         memoised->start(program, vm, 0, 0, 1, nullptr);

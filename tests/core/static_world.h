@@ -38,6 +38,20 @@ inline Engine test_engine() {
 
 // A genome compiled to a verified program, with its interpreter and, when the tests run on
 // the generated C++, that engine; `code` is the engine the tests use.
+// An engine as `code`, but without the host's class memo: every condition runs every step,
+// as on the robot. Tests compare runs with and without the memo.
+class WithoutMemo final : public core::GenomeCode {
+  public:
+    explicit WithoutMemo(const core::GenomeCode& code) : code_(code) {}
+    std::int32_t call(core::Agent& agent, std::uint16_t function) const override {
+        return code_.call(agent, function);
+    }
+    bool memoise_classes() const override { return false; }
+
+  private:
+    const core::GenomeCode& code_;
+};
+
 struct CompiledGenome {
     std::vector<std::uint8_t> image;
     std::unique_ptr<core::Program> program = std::make_unique<core::Program>();
