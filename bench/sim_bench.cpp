@@ -40,12 +40,25 @@ void whole_step(benchmark::State& state, devo::testing::Engine engine) {
     std::int64_t steps = 0;
     world.set_profiling(true);
     auto before = world.stage_nanoseconds();
+    auto replayed = [&] {
+        std::uint64_t total = 0;
+#if DEVO_STEP_MEMO
+        for (int i = 0; i < world.size(); ++i) {
+            total += world.agent(i).replayed_steps();
+        }
+#endif
+        return total;
+    };
+    const std::uint64_t replayed_before = replayed();
     for (auto _ : state) {
         world.step();
         steps += robots;
     }
     state.counters["robot_steps_per_s"] =
         benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+    // The share of agent steps replayed at rest (DEVO_STEP_MEMO).
+    state.counters["replayed"] = static_cast<double>(replayed() - replayed_before) /
+                                 static_cast<double>(std::max<std::int64_t>(steps, 1));
     // Where the time goes: nanoseconds per robot-step in each stage of World::step.
     const auto& after = world.stage_nanoseconds();
     for (int s = 0; s < static_cast<int>(devo::sim::Stage::Count); ++s) {

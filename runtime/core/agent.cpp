@@ -128,7 +128,26 @@ bool memoisable(const Program& p, uint16_t f, MemoKeys& keys) {
 
 #endif
 
-#if DEVO_PUBLISH_CACHE
+#if DEVO_STEP_MEMO
+// Whether any function of the program reads a neighbour's distance or bearing: then the
+// geometry is an input of a step at rest, as well as the records (the springs read it anyway).
+bool reads_geometry(const Program& p) {
+    for (int f = 0; f < p.function_count; ++f) {
+        const FunctionInfo& info = p.functions[f];
+        const uint8_t* code = p.code + info.code_offset;
+        for (uint32_t pc = 0; pc < info.code_bytes;) {
+            auto op = static_cast<isa::Opcode>(code[pc]);
+            if (op == isa::Opcode::NDIST || op == isa::Opcode::NANGLE) {
+                return true;
+            }
+            pc += 1 + static_cast<uint32_t>(isa::operand_bytes(isa::info(op).format));
+        }
+    }
+    return false;
+}
+#endif
+
+#if DEVO_PUBLISH_CACHE || DEVO_STEP_MEMO
 // The publish cache's copy of the slots (a few dozen bytes: inline loops, two slots at a time, not
 // library calls).
 bool same_slots(const int32_t* a, const int32_t* b, int count) {
@@ -151,6 +170,16 @@ void copy_slots(int32_t* to, const int32_t* from, int count) {
     if (count % 2 != 0) {
         to[count - 1] = from[count - 1];
     }
+}
+#endif
+
+#if DEVO_STEP_MEMO
+bool same_link(const Link& a, const Link& b) {
+    bool same = a.peer == b.peer && a.port == b.port && a.end == b.end;
+    for (int i = 0; i < CoreLimits::link_gradients; ++i) {
+        same = same && a.carried[i] == b.carried[i];
+    }
+    return same;
 }
 #endif
 
@@ -198,6 +227,13 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
             memo_own_[memo_own_count_++] = slot;
         }
     }
+#endif
+#if DEVO_STEP_MEMO
+    steps_memoisable_ = code.memoise_steps();
+    rest_geometry_ = reads_geometry(program);
+    resting_ = false;
+    rest_words_ = (program.broadcast_bytes() + 7) / 8;
+    replayed_steps_ = 0;
 #endif
     random_state_ = (seed ^ (0x9E3779B9u * (static_cast<uint32_t>(id) + 1))) | 1u;
     phase_ = 0;
@@ -293,10 +329,40 @@ void Agent::set_phase(uint8_t phase) {
     if (phase < program_->phase_count && phase != phase_) {
         phase_ = phase;
         entered_ = false;
+#if DEVO_STEP_MEMO
+        resting_ = false; // a new phase: its `on enter` and its rules have not run
+#endif
     }
 }
 
 void Agent::step() {
+#if DEVO_STEP_MEMO
+    if (steps_memoisable_) {
+        if (resting_ && inbox_count_ == 0 && same_inputs()) {
+            // The step would repeat the last one, which changed nothing and sent nothing: the
+            // same classes, motion and record; only the springs see the geometry move.
+            for (int n = 0; n < neighbour_count_; ++n) {
+                neighbours_[n].neighbour_class = rest_classes_[n];
+            }
+            outbox_count_ = 0;
+            compute_motion();
+            ++replayed_steps_;
+            return;
+        }
+        const bool quiet = inbox_count_ == 0;
+        save_state();
+        run_step();
+        resting_ = quiet && outbox_count_ == 0 && same_state();
+        if (resting_) {
+            remember_inputs();
+        }
+        return;
+    }
+#endif
+    run_step();
+}
+
+void Agent::run_step() {
     outbox_count_ = 0;
     motion_ = {isa::Motion::Springs, 0, 0};
     sense();
@@ -308,6 +374,107 @@ void Agent::step() {
     publish();
     inbox_count_ = 0;
 }
+
+#if DEVO_STEP_MEMO
+Agent::StepState Agent::step_state() const {
+    StepState state{};
+    state.random_state = random_state_;
+    state.sender = sender_;
+    state.link_count = link_count_;
+    state.phase = phase_;
+    state.entered = entered_;
+    for (int i = 0; i < ProgramLimits::ports; ++i) {
+        state.asked[i] = asked_[i];
+        state.asked_age[i] = asked_age_[i];
+    }
+    for (int i = 0; i < ProgramLimits::query_depth; ++i) {
+        state.current[i] = current_[i];
+    }
+    return state;
+}
+
+// Everything of this agent that a step reads and may change, besides its inputs: its slots,
+// links, locals, generator, phase, port requests and query cursors. (The record, the published
+// copy and the class memo follow from these and the inputs.)
+void Agent::save_state() {
+    const Program& p = *program_;
+    rest_state_ = step_state();
+    copy_slots(rest_slots_, slots_, p.slot_count);
+    for (int l = 0; l < link_count_; ++l) {
+        rest_links_[l] = links_[l];
+    }
+    for (int i = 0; i < p.locals; ++i) {
+        rest_locals_[i] = locals_[i];
+    }
+}
+
+bool Agent::same_state() const {
+    const Program& p = *program_;
+    const StepState now = step_state();
+    const StepState& then = rest_state_;
+    bool same = now.random_state == then.random_state && now.sender == then.sender &&
+                now.link_count == then.link_count && now.phase == then.phase &&
+                now.entered == then.entered;
+    for (int i = 0; i < ProgramLimits::ports; ++i) {
+        same = same && now.asked[i] == then.asked[i] && now.asked_age[i] == then.asked_age[i];
+    }
+    for (int i = 0; i < ProgramLimits::query_depth; ++i) {
+        same = same && now.current[i] == then.current[i];
+    }
+    if (!same || !same_slots(rest_slots_, slots_, p.slot_count)) {
+        return false;
+    }
+    for (int l = 0; l < link_count_; ++l) {
+        if (!same_link(rest_links_[l], links_[l])) {
+            return false;
+        }
+    }
+    for (int i = 0; i < p.locals; ++i) {
+        if (rest_locals_[i] != locals_[i]) {
+            return false;
+        }
+    }
+    return true;
+}
+
+// The inputs of a step at rest: the neighbours' ids, classes and records (whole words of the
+// broadcast bytes, packed, so that a small record is one word; a record is zero past them),
+// and their geometry (compared only if the genome reads it).
+void Agent::remember_inputs() {
+    const int words = rest_words_;
+    rest_count_ = neighbour_count_;
+    for (int n = 0; n < neighbour_count_; ++n) {
+        rest_ids_[n] = neighbours_[n].id;
+        rest_classes_[n] = neighbours_[n].neighbour_class;
+        for (int w = 0; w < words; ++w) {
+            rest_records_[n * words + w] = detail::load_le64(neighbours_[n].record + 8 * w);
+        }
+        rest_angles_[n] = neighbours_[n].angle;
+        rest_distances_[n] = neighbours_[n].distance;
+    }
+}
+
+bool Agent::same_inputs() const {
+    if (neighbour_count_ != rest_count_) {
+        return false;
+    }
+    const int words = rest_words_;
+    uint64_t diff = 0;
+    for (int n = 0; n < neighbour_count_; ++n) {
+        diff |= static_cast<uint64_t>(neighbours_[n].id ^ rest_ids_[n]);
+        for (int w = 0; w < words; ++w) {
+            diff |= detail::load_le64(neighbours_[n].record + 8 * w) ^ rest_records_[n * words + w];
+        }
+    }
+    if (rest_geometry_) {
+        for (int n = 0; n < neighbour_count_; ++n) {
+            diff |= static_cast<uint32_t>(neighbours_[n].angle ^ rest_angles_[n]) |
+                    static_cast<uint32_t>(neighbours_[n].distance ^ rest_distances_[n]);
+        }
+    }
+    return diff == 0;
+}
+#endif
 
 // ---------------------------------------------------------------- sense
 

@@ -44,6 +44,21 @@
 #endif
 #endif
 
+// And the host skips a step that would repeat the last one: when the agent's last step changed
+// none of its state and sent nothing, and its inputs are as they were then (the same neighbours
+// with the same records, and no mail), the step is replayed instead of run: the same classes,
+// the same motion, the same record, and the springs recomputed from this step's geometry. For a
+// genome that reads distances or bearings outside the springs (checked at start), they are
+// inputs too. A grown structure and the free agents around it between neighbourhood refreshes
+// are mostly at rest. The run is the same either way; the robot has no RAM for the copies.
+#ifndef DEVO_STEP_MEMO
+#ifdef DEVO_TARGET_PSISWARM
+#define DEVO_STEP_MEMO 0
+#else
+#define DEVO_STEP_MEMO 1
+#endif
+#endif
+
 namespace devo::core {
 
 struct CoreLimits {
@@ -122,6 +137,9 @@ class GenomeCode {
     // words, less than any condition's call. The classes are the same either way; an engine
     // (or a test) may opt out.
     virtual bool memoise_classes() const { return true; }
+    // Whether this engine wants steps at rest replayed (DEVO_STEP_MEMO). The run is the same
+    // either way; an engine (or a test) may opt out.
+    virtual bool memoise_steps() const { return true; }
 
   protected:
     ~GenomeCode() = default;
@@ -167,6 +185,16 @@ class Agent {
     // condition reads only what the memo is keyed by).
     bool memoises_classes() const {
         return classes_memoisable_;
+    }
+#endif
+#if DEVO_STEP_MEMO
+    // Whether this agent replays steps at rest (its engine wants it), and how many it has
+    // replayed.
+    bool memoises_steps() const {
+        return steps_memoisable_;
+    }
+    uint64_t replayed_steps() const {
+        return replayed_steps_;
     }
 #endif
     const Link& link(int i) const {
@@ -233,6 +261,7 @@ class Agent {
 
   private:
     // The stages of a step, in order.
+    void run_step();
     void sense();
     uint8_t classify(int n);
     void fields();
@@ -315,6 +344,41 @@ class Agent {
     void sense_memoised();
     template <int Words>
     int remember_classes(bool self_same, uint8_t* unknown);
+#endif
+#if DEVO_STEP_MEMO
+    // The state a step may change, as the last step began (slots, links and the few scalars
+    // below), and the inputs of the last step if it was at rest: each neighbour's id, class
+    // and record (packed, rest_words_ words each), and its geometry if the genome reads it.
+    struct StepState {
+        uint32_t random_state;
+        int32_t sender;
+        int link_count;
+        uint8_t phase;
+        bool entered;
+        AgentId asked[ProgramLimits::ports];
+        uint8_t asked_age[ProgramLimits::ports];
+        int32_t current[ProgramLimits::query_depth];
+    };
+    bool steps_memoisable_ = false;
+    bool resting_ = false;       // the last step changed nothing and sent nothing
+    bool rest_geometry_ = false; // the genome reads distances or bearings: they are inputs
+    int rest_words_ = 0;         // 8-byte words of a remembered record
+    int rest_count_ = 0;         // neighbours of the step at rest
+    uint64_t replayed_steps_ = 0;
+    StepState rest_state_;
+    int32_t rest_slots_[ProgramLimits::slots];
+    Link rest_links_[CoreLimits::links];
+    int32_t rest_locals_[ProgramLimits::locals];
+    AgentId rest_ids_[CoreLimits::neighbours];
+    uint8_t rest_classes_[CoreLimits::neighbours];
+    int32_t rest_angles_[CoreLimits::neighbours];
+    int32_t rest_distances_[CoreLimits::neighbours];
+    uint64_t rest_records_[CoreLimits::neighbours * ProgramLimits::broadcast_bytes / 8];
+    StepState step_state() const;
+    void save_state();
+    bool same_state() const;
+    bool same_inputs() const;
+    void remember_inputs();
 #endif
     Neighbour neighbours_[CoreLimits::neighbours];
     int32_t locals_[ProgramLimits::locals];

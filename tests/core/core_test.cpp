@@ -287,23 +287,29 @@ rule throw { roll = random(0, 1000); }
 // agent, some fields of the neighbour's record); every shipped genome must run as without it,
 // as the robot runs them: the same slots and the same classes at every step, while a
 // structure grows on a clique of 13 agents (every neighbour seen by every agent).
-TEST(ClassMemo, ShippedGenomesRunAsWithoutIt) {
+// Runs three shipped genomes on a 13-agent clique for 200 steps, with the memos `off` and
+// with them on, and checks that they agree slot for slot and class for class; body_limbs
+// changes phase at step 100. Returns the steps the memoised run replayed at rest.
+std::uint64_t run_with_and_without(devo::testing::WithoutMemo::Off off) {
     struct Case {
         const char* file;
         std::vector<std::string> roles;
+        int phase_at; // the step at which phase 1 begins; -1 none
     };
     const std::vector<Case> cases = {
-        {"branched.genome", {"seed", "free"}},
-        {"chain.genome", {"seed", "free"}},
+        {"branched.genome", {"seed", "free"}, -1},
+        {"chain.genome", {"seed", "free"}, -1},
         {"body_limbs.genome",
-         {"north_source", "south_source", "east_source", "west_source", "body_bot", "limb_bot"}},
+         {"north_source", "south_source", "east_source", "west_source", "body_bot", "limb_bot"},
+         100},
     };
+    std::uint64_t replayed = 0;
     for (const Case& c : cases) {
         SCOPED_TRACE(c.file);
         std::string path = std::string(DEVO_SOURCE_DIR) + "/genomes/" + c.file;
         CompiledGenome remembering = devo::testing::compile_file(path);
         CompiledGenome plain = devo::testing::compile_file(path);
-        devo::testing::WithoutMemo without(*plain.code);
+        devo::testing::WithoutMemo without(*plain.code, off);
         plain.code = &without;
         const int agents = 13;
         std::vector<StaticWorld::Position> positions;
@@ -323,26 +329,123 @@ TEST(ClassMemo, ShippedGenomesRunAsWithoutIt) {
         StaticWorld a(remembering, positions, edges, roles);
         StaticWorld b(plain, positions, edges, roles);
         for (int step = 0; step < 200; ++step) {
+            if (step == c.phase_at) {
+                a.set_phase(1);
+                b.set_phase(1);
+            }
             a.run(1);
             b.run(1);
             for (int i = 0; i < agents; ++i) {
                 const devo::core::Agent& x = a.agent(i);
                 const devo::core::Agent& y = b.agent(i);
-                ASSERT_EQ(x.neighbour_count(), y.neighbour_count());
-                for (int n = 0; n < x.neighbour_count(); ++n) {
-                    ASSERT_EQ(x.neighbour(n).neighbour_class, y.neighbour(n).neighbour_class)
+                EXPECT_EQ(x.neighbour_count(), y.neighbour_count());
+                for (int n = 0; n < std::min(x.neighbour_count(), y.neighbour_count()); ++n) {
+                    EXPECT_EQ(x.neighbour(n).neighbour_class, y.neighbour(n).neighbour_class)
                         << "step " << step << ", agent " << i << ", neighbour " << n;
                 }
                 for (int s = 0; s < remembering.program->slot_count; ++s) {
-                    ASSERT_EQ(x.slot(s), y.slot(s)) << "step " << step << ", agent " << i;
+                    EXPECT_EQ(x.slot(s), y.slot(s)) << "step " << step << ", agent " << i;
+                }
+                EXPECT_EQ(x.motion().motion, y.motion().motion) << "step " << step;
+                EXPECT_EQ(x.motion().turn, y.motion().turn) << "step " << step;
+                EXPECT_EQ(x.motion().distance, y.motion().distance) << "step " << step;
+                if (testing::Test::HasFailure()) {
+                    return replayed;
                 }
             }
         }
+        for (int i = 0; i < agents; ++i) {
 #if DEVO_CLASS_MEMO
-        EXPECT_TRUE(a.agent(0).memoises_classes());
-        EXPECT_FALSE(b.agent(0).memoises_classes());
+            EXPECT_TRUE(a.agent(i).memoises_classes());
+            EXPECT_EQ(b.agent(i).memoises_classes(),
+                      (off & devo::testing::WithoutMemo::Classes) == 0);
 #endif
+#if DEVO_STEP_MEMO
+            EXPECT_TRUE(a.agent(i).memoises_steps());
+            EXPECT_EQ(b.agent(i).memoises_steps(), (off & devo::testing::WithoutMemo::Steps) == 0);
+            replayed += a.agent(i).replayed_steps();
+#endif
+        }
     }
+    return replayed;
+}
+
+TEST(ClassMemo, ShippedGenomesRunAsWithoutIt) {
+    run_with_and_without(devo::testing::WithoutMemo::Classes);
+}
+
+// A step at rest is replayed: the same classes, slots and motion as running it, through a
+// phase change (which wakes every agent: its `on enter` has not run).
+TEST(StepMemo, ShippedGenomesRunAsWithoutIt) {
+    std::uint64_t replayed = run_with_and_without(devo::testing::WithoutMemo::Steps);
+#if DEVO_STEP_MEMO
+    // On a static clique most agents settle within a few dozen of the 3 x 13 x 200 steps.
+    EXPECT_GT(replayed, 3u * 13u * 100u) << "steps at rest are replayed";
+#else
+    EXPECT_EQ(replayed, 0u);
+#endif
+}
+
+// A step that changes a slot is not at rest, even with the same inputs: a counter counts
+// every step until it saturates, and only then do the steps replay.
+TEST(StepMemo, AStepThatChangesAnythingRuns) {
+    CompiledGenome g = devo::testing::compile_text("counter.genome", R"(genome counter;
+role a;
+state ticks : int in 0..100 = 0;
+state flips : bool = false;
+rule tick {
+    if ticks < 10 { ticks = ticks + 1; flips = not flips; }
+}
+)");
+    StaticWorld world(g, {{0, 0}, {0.5, 0}}, {{0, 1}}, {0, 0});
+    for (int step = 1; step <= 30; ++step) {
+        world.run(1);
+        ASSERT_EQ(world.value(0, "ticks"), std::min(step, 10)) << "step " << step;
+        ASSERT_EQ(world.value(0, "flips"), std::min(step, 10) % 2) << "step " << step;
+    }
+#if DEVO_STEP_MEMO
+    // Steps 11 (the first with nothing to change) and after are at rest: 12..30 replay.
+    EXPECT_EQ(world.agent(0).replayed_steps(), 19u);
+#endif
+}
+
+// Where the genome reads distances, they are inputs of a step at rest: a neighbour that moves
+// out of the class's reach is reclassified at once, as when every step runs.
+TEST(StepMemo, GeometryIsAnInputWhereTheGenomeReadsIt) {
+    CompiledGenome g = devo::testing::compile_text("near.genome", R"(genome near;
+role a;
+state near : bool = false;
+class within(n) when n.dist < 1.0 { spring off; messages; }
+rule look {
+    if count(n in within) > 0 { near = true; } else { near = false; }
+}
+)");
+    devo::testing::WithoutMemo without(*g.code);
+    auto memoised = std::make_unique<devo::core::Agent>();
+    auto plain = std::make_unique<devo::core::Agent>();
+    memoised->start(*g.program, *g.code, 0, 0, 1, nullptr);
+    plain->start(*g.program, without, 0, 0, 1, nullptr);
+    devo::core::Neighbour other{};
+    other.id = 1;
+    other.distance = 500;
+    const int near = g.slot("near");
+    for (int step = 0; step < 40; ++step) {
+        if (step == 20) {
+            other.distance = 1500; // the neighbour moves away; its record is the same
+        }
+        for (auto* agent : {memoised.get(), plain.get()}) {
+            agent->set_neighbours(&other, 1);
+            agent->step();
+        }
+        ASSERT_EQ(memoised->slot(near), plain->slot(near)) << "step " << step;
+        ASSERT_EQ(memoised->neighbour(0).neighbour_class, plain->neighbour(0).neighbour_class)
+            << "step " << step;
+        ASSERT_EQ(memoised->slot(near), step < 20 ? 1 : 0) << "step " << step;
+    }
+#if DEVO_STEP_MEMO
+    EXPECT_GT(memoised->replayed_steps(), 30u);
+    EXPECT_EQ(plain->replayed_steps(), 0u);
+#endif
 }
 
 } // namespace

@@ -1741,7 +1741,7 @@ TEST(ImageCore, ClassMemoNeverKeepsAStaleClass) {
         VerifyError error = load(image, program);
         ASSERT_TRUE(error.ok()) << error.reason;
         core::Interpreter vm(program);
-        devo::testing::WithoutMemo plain(vm);
+        devo::testing::WithoutMemo plain(vm, devo::testing::WithoutMemo::Classes);
         auto memoised = std::make_unique<core::Agent>();
         auto reference = std::make_unique<core::Agent>();
         memoised->start(program, vm, 0, 0, 1, nullptr);

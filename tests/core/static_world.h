@@ -38,18 +38,24 @@ inline Engine test_engine() {
 
 // A genome compiled to a verified program, with its interpreter and, when the tests run on
 // the generated C++, that engine; `code` is the engine the tests use.
-// An engine as `code`, but without the host's class memo: every condition runs every step,
-// as on the robot. Tests compare runs with and without the memo.
+// An engine as `code`, but without the host's memos (the class memo, the replay of steps at
+// rest, or both): every condition and every step runs, as on the robot. Tests compare runs
+// with and without them.
 class WithoutMemo final : public core::GenomeCode {
   public:
-    explicit WithoutMemo(const core::GenomeCode& code) : code_(code) {}
+    enum Off { Classes = 1, Steps = 2, Both = 3 };
+    explicit WithoutMemo(const core::GenomeCode& code, Off off = Both) : code_(code), off_(off) {}
     std::int32_t call(core::Agent& agent, std::uint16_t function) const override {
         return code_.call(agent, function);
     }
-    bool memoise_classes() const override { return false; }
+    bool memoise_classes() const override {
+        return (off_ & Classes) == 0 && code_.memoise_classes();
+    }
+    bool memoise_steps() const override { return (off_ & Steps) == 0 && code_.memoise_steps(); }
 
   private:
     const core::GenomeCode& code_;
+    Off off_;
 };
 
 struct CompiledGenome {

@@ -1,9 +1,11 @@
 // The engines agree: every shipped experiment, run on the VM and on the generated C++, gives
 // the same world (positions, headings, every slot of every agent, links) step after step.
 #include "runtime/sim/run.h"
+#include "tests/core/static_world.h"
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 namespace {
@@ -49,6 +51,47 @@ TEST_P(EnginesAgree, SameWorldEveryFiftySteps) {
         EXPECT_EQ(hashes[0], hashes[1]) << GetParam() << " seed " << seed;
     }
 }
+
+// The host's memos (remembered classes, replayed steps at rest) change no run: every shipped
+// experiment gives the same world with them as without them, while robots move.
+class MemosAgree : public testing::TestWithParam<std::string> {};
+
+TEST_P(MemosAgree, SameWorldEveryFiftySteps) {
+    auto load = devo::sim::load_experiment_file(
+        (fs::path(DEVO_SOURCE_DIR) / "genomes" / (GetParam() + ".experiment")).string());
+    ASSERT_TRUE(load.ok()) << devo::render(*load.diagnostics);
+    load.experiment->steps = 600;
+    std::string report;
+    auto prepared = devo::sim::prepare_experiment(*load.experiment, {}, *load.diagnostics, report);
+    ASSERT_TRUE(prepared) << devo::render(*load.diagnostics) << report;
+    const devo::core::GenomeCode* engine = prepared->code;
+    devo::testing::WithoutMemo without(*engine);
+    std::vector<std::uint64_t> hashes[2];
+    std::uint64_t replayed = 0;
+    for (int memo = 0; memo < 2; ++memo) {
+        prepared->code = memo == 0 ? &without : engine;
+        devo::sim::RunObserver observer{50, [&](const devo::sim::World& world, std::int64_t) {
+                                            hashes[memo].push_back(world.hash());
+                                        }};
+        std::unique_ptr<devo::sim::World> world;
+        devo::sim::run_experiment(*prepared, 1, world, observer);
+        for (int i = 0; memo == 1 && i < world->size(); ++i) {
+#if DEVO_STEP_MEMO
+            replayed += world->agent(i).replayed_steps();
+#endif
+        }
+    }
+    ASSERT_EQ(hashes[0].size(), 12u);
+    EXPECT_EQ(hashes[0], hashes[1]) << GetParam();
+#if DEVO_STEP_MEMO
+    EXPECT_GT(replayed, 0u) << "some steps were at rest";
+#endif
+    std::printf("%s: %llu steps replayed\n", GetParam().c_str(),
+                static_cast<unsigned long long>(replayed));
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, MemosAgree, testing::ValuesIn(shipped_experiments()),
+                         [](const auto& param_info) { return param_info.param; });
 
 INSTANTIATE_TEST_SUITE_P(Shipped, EnginesAgree, testing::ValuesIn(shipped_experiments()),
                          [](const auto& param_info) { return param_info.param; });
