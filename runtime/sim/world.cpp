@@ -248,25 +248,38 @@ void World::run_genomes() {
     }
 }
 
-// Whether a robot or a wall is within the proximity sensors' reach in the direction of the
-// unit vector (hx, hy) (the eight side sensors cover about +-22.5 degrees each).
-bool World::obstacle_at(int i, double hx, double hy) const {
+// Which of `count` directions (unit vectors hx[k], hy[k]) has a robot or a wall within the
+// proximity sensors' reach (the eight side sensors cover about +-22.5 degrees each): bit k.
+// One pass over the neighbours for all directions.
+template <int count>
+unsigned World::obstacles_at(int i, const double (&hx)[count], const double (&hy)[count]) const {
     const auto idx = static_cast<std::size_t>(i);
     const RobotModel& r = config_.robot;
     const double reach = r.radius + r.sensor_range;
+    const double width = r.radius * 1.5;
+    unsigned seen = 0; // branch-free: which neighbour is where is data
     for (int k = adjacency_start_[idx]; k < adjacency_start_[idx + 1]; ++k) {
         const auto j = adjacency_[static_cast<std::size_t>(k)].agent;
         double dx = x_[static_cast<std::size_t>(j)] - x_[idx];
         double dy = y_[static_cast<std::size_t>(j)] - y_[idx];
-        double along = dx * hx + dy * hy;
-        double across = std::abs(-dx * hy + dy * hx);
-        if (along > 0 && across < r.radius * 1.5 && along - r.radius < reach) {
-            return true;
+#pragma GCC unroll 4
+        for (int d = 0; d < count; ++d) {
+            double along = dx * hx[d] + dy * hy[d];
+            double across = std::abs(-dx * hy[d] + dy * hx[d]);
+            seen |=
+                static_cast<unsigned>((along > 0) & (across < width) & (along - r.radius < reach))
+                << d;
         }
     }
-    double px = x_[idx] + hx * reach;
-    double py = y_[idx] + hy * reach;
-    return std::abs(px) > config_.arena_width / 2 || std::abs(py) > config_.arena_height / 2;
+    unsigned out = seen;
+    for (int d = 0; d < count; ++d) {
+        double px = x_[idx] + hx[d] * reach;
+        double py = y_[idx] + hy[d] * reach;
+        bool wall =
+            std::abs(px) > config_.arena_width / 2 || std::abs(py) > config_.arena_height / 2;
+        out |= wall ? 1u << d : 0u;
+    }
+    return out;
 }
 
 // Turns toward the commanded direction, then drives, within the robot's limits for one step.
@@ -305,10 +318,13 @@ void World::move(int i) {
             double c = std::cos(heading_[idx]);
             double s = std::sin(heading_[idx]);
             constexpr double half_sqrt2 = 0.70710678118654752;
-            if (obstacle_at(i, c, s)) {
+            // Ahead, right, ahead-right.
+            const double hx[3] = {c, s, (c + s) * half_sqrt2};
+            const double hy[3] = {s, -c, (s - c) * half_sqrt2};
+            const unsigned seen = obstacles_at(i, hx, hy);
+            if ((seen & 1u) != 0) {
                 turn = max_turn;
-            } else if (obstacle_at(i, s, -c) ||
-                       obstacle_at(i, (c + s) * half_sqrt2, (s - c) * half_sqrt2)) {
+            } else if ((seen & 6u) != 0) {
                 drive = max_drive;
             } else {
                 turn = -max_turn / 8;

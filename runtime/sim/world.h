@@ -68,7 +68,8 @@ class World {
     void physics();
     void move(int i);
     void resolve_collisions();
-    bool obstacle_at(int i, double hx, double hy) const;
+    template <int count>
+    unsigned obstacles_at(int i, const double (&hx)[count], const double (&hy)[count]) const;
 
     const core::Program& program_;
     WorldConfig config_;
