@@ -305,6 +305,20 @@ void Agent::prefetch_step() const {
 #if DEVO_PUBLISH_CACHE
     lines(published_, 4 * p.slot_count);
 #endif
+#if DEVO_STEP_MEMO
+    if (steps_memoisable_) {
+        // What deciding whether the step is at rest reads, and a step run saves.
+        lines(rest_ids_, static_cast<int>(sizeof(AgentId)) * neighbour_count_);
+        lines(rest_classes_, neighbour_count_);
+        lines(rest_records_, 8 * rest_words_ * neighbour_count_);
+        if (rest_geometry_) {
+            lines(rest_angles_, 4 * neighbour_count_);
+            lines(rest_distances_, 4 * neighbour_count_);
+        }
+        lines(&rest_state_, static_cast<int>(sizeof(rest_state_)));
+        lines(rest_slots_, 4 * p.slot_count);
+    }
+#endif
 #if DEVO_CLASS_MEMO
     if (classes_memoisable_) {
         lines(memo_slots_, 4 * p.slot_count);
