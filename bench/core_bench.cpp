@@ -12,15 +12,23 @@ using devo::testing::Engine;
 using devo::testing::StaticWorld;
 
 // A clique of neighbours + 1 agents on a circle (so each sees `neighbours` others), grown for
-// 150 steps from one seed so that the benchmark times steady-state work.
+// 150 steps from one seed so that the benchmark times steady-state work. On a static clique a
+// grown structure is at rest, so unless `replay`, every step runs (the host's step memo off):
+// that times the engine; with `replay` it times the replay of steps at rest.
 struct Setup {
     CompiledGenome genome;
+    std::unique_ptr<devo::testing::WithoutMemo> without;
     std::unique_ptr<StaticWorld> world;
 
     Setup(const std::string& file, Engine engine, int neighbours,
-          const std::vector<std::string>& roles) {
+          const std::vector<std::string>& roles, bool replay) {
         genome =
             devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/" + file, engine);
+        if (!replay) {
+            without = std::make_unique<devo::testing::WithoutMemo>(
+                *genome.code, devo::testing::WithoutMemo::Steps);
+            genome.code = without.get();
+        }
         int agents = neighbours + 1;
         std::vector<StaticWorld::Position> positions;
         std::vector<std::pair<int, int>> edges;
@@ -39,8 +47,8 @@ struct Setup {
 };
 
 void agent_steps(benchmark::State& state, const std::string& file, Engine engine,
-                 const std::vector<std::string>& roles, int phase) {
-    Setup setup(file, engine, static_cast<int>(state.range(0)), roles);
+                 const std::vector<std::string>& roles, int phase, bool replay) {
+    Setup setup(file, engine, static_cast<int>(state.range(0)), roles, replay);
     if (phase > 0) {
         setup.world->set_phase(static_cast<std::uint8_t>(phase));
         setup.world->run(50);
@@ -79,7 +87,8 @@ const std::vector<std::string> body_limbs_roles = {
     "body_bot",     "limb_bot",     "body_bot",    "body_bot",    "limb_bot",
     "body_bot",     "body_bot",     "limb_bot"};
 
-// Names: Branched/ENGINE/NEIGHBOURS, BodyLimbsPhaseBody/..., BodyLimbsPhaseLimbs/...
+// Names: Branched/ENGINE/NEIGHBOURS, BodyLimbsPhaseBody/..., BodyLimbsPhaseLimbs/...; ENGINE is
+// vm or cpp (every step runs), or vm_at_rest, cpp_at_rest (steps at rest replay).
 void register_all() {
     struct Case {
         const char* name;
@@ -91,13 +100,18 @@ void register_all() {
                           {"BodyLimbsPhaseBody", "body_limbs.genome", &body_limbs_roles, 0},
                           {"BodyLimbsPhaseLimbs", "body_limbs.genome", &body_limbs_roles, 1}};
     for (const Case& c : cases) {
-        for (auto [engine, engine_name] : {std::pair{Engine::Vm, "vm"}, {Engine::Cpp, "cpp"}}) {
-            benchmark::RegisterBenchmark((std::string(c.name) + "/" + engine_name).c_str(),
-                                         [c, engine = engine](benchmark::State& state) {
-                                             agent_steps(state, c.file, engine, *c.roles, c.phase);
-                                         })
-                ->Arg(6)
-                ->Arg(12);
+        for (bool replay : {false, true}) {
+            for (auto [engine, engine_name] : {std::pair{Engine::Vm, "vm"}, {Engine::Cpp, "cpp"}}) {
+                std::string name =
+                    std::string(c.name) + "/" + engine_name + (replay ? "_at_rest" : "");
+                benchmark::RegisterBenchmark(name.c_str(),
+                                             [c, engine = engine, replay](benchmark::State& state) {
+                                                 agent_steps(state, c.file, engine, *c.roles,
+                                                             c.phase, replay);
+                                             })
+                    ->Arg(6)
+                    ->Arg(12);
+            }
         }
     }
 }

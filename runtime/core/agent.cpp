@@ -432,7 +432,8 @@ bool Agent::same_state() const {
     for (int i = 0; i < ProgramLimits::ports; ++i) {
         same = same && now.asked[i] == then.asked[i] && now.asked_age[i] == then.asked_age[i];
     }
-    for (int i = 0; i < ProgramLimits::query_depth; ++i) {
+    // Not depth 0: the sense stage sets it from this step's neighbours before anything reads it.
+    for (int i = 1; i < ProgramLimits::query_depth; ++i) {
         same = same && now.current[i] == then.current[i];
     }
     if (!same || !same_slots(rest_slots_, slots_, p.slot_count)) {
@@ -594,6 +595,8 @@ void Agent::sense_memoised() {
 #endif
 
 void Agent::sense() {
+    // The query cursor of depth 0 is this step's: the last neighbour classified, or nobody.
+    current_[0] = isa::nobody;
 #if DEVO_CLASS_MEMO
     if (classes_memoisable_) {
         sense_memoised();
