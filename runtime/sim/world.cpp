@@ -1,6 +1,7 @@
 // The host simulator's step: neighbourhood, sense, genome (every agent core), physics.
 #include "runtime/sim/world.h"
 
+#include "runtime/sim/geometry.h"
 #include "runtime/sim/neighbourhood.h"
 
 #include <algorithm>
@@ -11,69 +12,17 @@ namespace devo::sim {
 
 namespace {
 
-constexpr double two_pi = 6.283185307179586;
-
-double wrap(double angle) {
-    if (angle >= -two_pi / 2 && angle < two_pi / 2) {
-        return angle; // the common case: no division
-    }
-    angle = std::fmod(angle, two_pi);
-    if (angle >= two_pi / 2) {
-        angle -= two_pi;
-    } else if (angle < -two_pi / 2) {
-        angle += two_pi;
-    }
-    return angle;
-}
-
-// atan2 to about 2e-8 radians (a bau is 9.6e-5), several times faster than libm's: the octant
-// reduction brings the argument to |t| <= tan(pi/8), where atan's series to t^15 suffices.
-double fast_atan2(double y, double x) {
-    double ax = std::abs(x), ay = std::abs(y);
-    double big = ax > ay ? ax : ay;
-    double small = ax > ay ? ay : ax;
-    if (big == 0) {
-        return 0;
-    }
-    // atan(small / big) in 0..pi/4; above tan(pi/8) as pi/4 + atan((small - big) / (small + big)).
-    constexpr double tan_pi_8 = 0.41421356237309503;
-    bool upper = small > tan_pi_8 * big;
-    double z = upper ? (small - big) / (small + big) : small / big;
-    double z2 = z * z;
-    double series =
-        z * (1 + z2 * (-1.0 / 3 +
-                       z2 * (1.0 / 5 +
-                             z2 * (-1.0 / 7 +
-                                   z2 * (1.0 / 9 +
-                                         z2 * (-1.0 / 11 + z2 * (1.0 / 13 + z2 * (-1.0 / 15))))))));
-    double angle = (upper ? two_pi / 8 : 0) + series;
-    if (ay > ax) {
-        angle = two_pi / 4 - angle;
-    }
-    if (x < 0) {
-        angle = two_pi / 2 - angle;
-    }
-    return y < 0 ? -angle : angle;
-}
-
-// Rounds to the nearest integer, halves away from zero (as std::lround), without the libm call.
-std::int32_t round_to_int(double value) {
-    return static_cast<std::int32_t>(value < 0 ? value - 0.5 : value + 0.5);
-}
+using geometry::fast_atan2;
+using geometry::from_bau;
+using geometry::to_bau;
+using geometry::two_pi;
+using geometry::wrap;
 
 std::uint32_t next_random(std::uint32_t& state) {
     state ^= state << 13;
     state ^= state >> 17;
     state ^= state << 5;
     return state;
-}
-
-std::int32_t to_bau(double radians) {
-    return round_to_int(wrap(radians) / two_pi * 65536.0);
-}
-
-double from_bau(std::int32_t bau) {
-    return bau / 65536.0 * two_pi;
 }
 
 } // namespace
@@ -170,13 +119,28 @@ void World::sense() {
     // mail_ holds last step's outboxes, gathered in agent order as the agents ran.
     // The geometry of each edge once: its length, and its direction from the first end (the
     // second end sees the first half a turn the other way).
-    for (std::size_t e = 0; e < edges_.size(); ++e) {
-        auto a = static_cast<std::size_t>(edges_[e].first);
-        auto b = static_cast<std::size_t>(edges_[e].second);
-        double dx = x_[b] - x_[a];
-        double dy = y_[b] - y_[a];
-        edge_angle_[e] = to_bau(fast_atan2(dy, dx));
-        edge_distance_[e] = round_to_int(std::sqrt(dx * dx + dy * dy) * 1000.0);
+    std::size_t at = 0;
+    for (; at + geometry::lanes <= edges_.size(); at += geometry::lanes) {
+        geometry::Doubles dx, dy;
+        for (int k = 0; k < geometry::lanes; ++k) {
+            const auto& [a, b] = edges_[at + static_cast<std::size_t>(k)];
+            dx[k] = x_[static_cast<std::size_t>(b)] - x_[static_cast<std::size_t>(a)];
+            dy[k] = y_[static_cast<std::size_t>(b)] - y_[static_cast<std::size_t>(a)];
+        }
+        geometry::Edge out[geometry::lanes];
+        geometry::edges(dx, dy, out);
+        for (int k = 0; k < geometry::lanes; ++k) {
+            edge_angle_[at + static_cast<std::size_t>(k)] = out[k].angle;
+            edge_distance_[at + static_cast<std::size_t>(k)] = out[k].distance;
+        }
+    }
+    for (; at < edges_.size(); ++at) {
+        const auto& [a, b] = edges_[at];
+        const geometry::Edge out =
+            geometry::edge(x_[static_cast<std::size_t>(b)] - x_[static_cast<std::size_t>(a)],
+                           y_[static_cast<std::size_t>(b)] - y_[static_cast<std::size_t>(a)]);
+        edge_angle_[at] = out.angle;
+        edge_distance_[at] = out.distance;
     }
     const int record_bytes = program_.broadcast_bytes();
     for (std::size_t i = 0; i < agents_.size(); ++i) {

@@ -1,4 +1,5 @@
 // The simulator: neighbourhood graphs, collisions, and deterministic runs of shipped genomes.
+#include "runtime/sim/geometry.h"
 #include "runtime/sim/neighbourhood.h"
 #include "runtime/sim/run.h"
 #include "runtime/sim/world.h"
@@ -74,6 +75,46 @@ std::vector<devo::sim::AgentSetup> scattered(int agents, std::uint32_t seed, dou
                        coordinate(random), angle(random)});
     }
     return out;
+}
+
+// The edge geometry two at a time is the scalar code's, bit for bit: on the axes and
+// diagonals (where the scalar code branches), at zero and -0, at +-pi (which wraps), at the
+// octant boundary tan(pi/8), and on 200,000 random vectors from 1e-6 to 100 world units.
+TEST(Geometry, EdgesTwoAtATimeAreTheScalarCodeBitForBit) {
+    namespace g = devo::sim::geometry;
+    std::vector<std::pair<double, double>> vectors;
+    const double special[] = {0.0,    -0.0,    1.0, -1.0, 0.41421356237309503, -0.41421356237309503,
+                              1e-300, -1e-300, 2.5, -2.5};
+    for (double dx : special) {
+        for (double dy : special) {
+            vectors.emplace_back(dx, dy);
+        }
+    }
+    std::mt19937_64 random(7);
+    std::uniform_real_distribution<double> exponent(-6, 2), unit(-1, 1);
+    for (int i = 0; i < 200000; ++i) {
+        vectors.emplace_back(unit(random) * std::pow(10, exponent(random)),
+                             unit(random) * std::pow(10, exponent(random)));
+    }
+    int wrapped = 0;
+    for (std::size_t i = 0; i + 1 < vectors.size(); i += 2) {
+        g::Doubles dx = {vectors[i].first, vectors[i + 1].first};
+        g::Doubles dy = {vectors[i].second, vectors[i + 1].second};
+        g::Edge two[g::lanes];
+        g::edges(dx, dy, two);
+        for (int k = 0; k < g::lanes; ++k) {
+            const auto [x, y] = vectors[i + static_cast<std::size_t>(k)];
+            const g::Edge one = g::edge(x, y);
+            ASSERT_EQ(two[k].angle, one.angle) << "dx " << x << " dy " << y;
+            ASSERT_EQ(two[k].distance, one.distance) << "dx " << x << " dy " << y;
+            wrapped += one.angle == -32768 ? 1 : 0;
+        }
+    }
+    EXPECT_GT(wrapped, 0) << "the cases at +-pi were covered";
+    // And the scalar code's own units: a quarter turn is 16384 bau; 1 MU is 1000 thousandths.
+    EXPECT_EQ(g::edge(0, 1).angle, 16384);
+    EXPECT_EQ(g::edge(-1, 0).angle, -32768);
+    EXPECT_EQ(g::edge(3, 4).distance, 5000);
 }
 
 TEST(World, RobotsNeverOverlapAndStayInTheArena) {
