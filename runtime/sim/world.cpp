@@ -55,6 +55,9 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
         x_.push_back(agents[i].x);
         y_.push_back(agents[i].y);
         heading_.push_back(agents[i].heading);
+        trig_heading_.push_back(agents[i].heading);
+        cos_.push_back(std::cos(agents[i].heading));
+        sin_.push_back(std::sin(agents[i].heading));
         random_.push_back(
             ((config_.seed * 2654435761u) ^ (static_cast<std::uint32_t>(i) * 40503u)) | 1u);
         agents_[i].start(program, code, static_cast<core::AgentId>(i), agents[i].role, config_.seed,
@@ -246,6 +249,17 @@ unsigned World::obstacles_at(int i, const double (&hx)[count], const double (&hy
     return out;
 }
 
+// cos and sin of robot idx's heading, kept for the heading they were computed for: an
+// exploring robot drives along its new heading and senses along it the next step.
+std::pair<double, double> World::heading_vector(std::size_t idx) {
+    if (heading_[idx] != trig_heading_[idx]) {
+        trig_heading_[idx] = heading_[idx];
+        cos_[idx] = std::cos(heading_[idx]);
+        sin_[idx] = std::sin(heading_[idx]);
+    }
+    return {cos_[idx], sin_[idx]};
+}
+
 // Turns toward the commanded direction, then drives, within the robot's limits for one step.
 void World::move(int i) {
     const auto idx = static_cast<std::size_t>(i);
@@ -279,8 +293,7 @@ void World::move(int i) {
         // clockwise, passing every open port on its edge.
         {
             // The sensors ahead, to the right (-90 degrees) and ahead-right (-45 degrees).
-            double c = std::cos(heading_[idx]);
-            double s = std::sin(heading_[idx]);
+            const auto [c, s] = heading_vector(idx);
             constexpr double half_sqrt2 = 0.70710678118654752;
             // Ahead, right, ahead-right.
             const double hx[3] = {c, s, (c + s) * half_sqrt2};
@@ -307,8 +320,9 @@ void World::move(int i) {
                   std::abs(wrap(from_bau(command.turn))) <= max_turn;
     drive = facing ? std::clamp(drive, 0.0, max_drive) : 0;
     if (drive > 0) {
-        x_[idx] += drive * std::cos(heading_[idx]);
-        y_[idx] += drive * std::sin(heading_[idx]);
+        const auto [c, s] = heading_vector(idx);
+        x_[idx] += drive * c;
+        y_[idx] += drive * s;
     }
 }
 
