@@ -1,22 +1,38 @@
 // Robot-steps per second of the whole simulator step (neighbourhood, genome, motion,
-// collisions) on the branched genome, at N = 100 .. 100,000 robots, with the neighbourhood
-// refreshed every step and every 10 steps. Robots at the thesis's density (a 13-robot flock in
-// 4 x 4 MU), so structures form as in the experiments.
+// collisions) on the branched genome (and on Kilombo's hop-count gradient), at N = 100 .. 100,000
+// robots, with the neighbourhood refreshed every step and every 10 steps. Robots at the thesis's
+// density (a 13-robot flock in 4 x 4 MU), so structures form as in the experiments.
 #include "runtime/sim/world.h"
 #include "tests/core/static_world.h"
 
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <random>
 
 namespace {
 
-void whole_step(benchmark::State& state, devo::testing::Engine engine) {
-    static auto vm_genome = devo::testing::compile_file(
-        std::string(DEVO_SOURCE_DIR) + "/genomes/branched.genome", devo::testing::Engine::Vm);
-    static auto cpp_genome = devo::testing::compile_file(
-        std::string(DEVO_SOURCE_DIR) + "/genomes/branched.genome", devo::testing::Engine::Cpp);
-    const auto& genome = engine == devo::testing::Engine::Vm ? vm_genome : cpp_genome;
+// The genomes timed: the branched genome (the workload), and Kilombo's gradient
+// example (a hop count from one source per 13 robots, every robot random-walking) for a
+// comparison with that simulator on its own workload.
+enum class Workload { Branched, HopCount };
+
+const devo::testing::CompiledGenome& compiled(Workload workload, devo::testing::Engine engine) {
+    static std::map<std::pair<Workload, devo::testing::Engine>, devo::testing::CompiledGenome>
+        cache;
+    auto key = std::pair{workload, engine};
+    auto it = cache.find(key);
+    if (it == cache.end()) {
+        std::string path = workload == Workload::Branched
+                               ? std::string(DEVO_SOURCE_DIR) + "/genomes/branched.genome"
+                               : std::string(DEVO_SOURCE_DIR) + "/bench/hop_count.genome";
+        it = cache.emplace(key, devo::testing::compile_file(path, engine)).first;
+    }
+    return it->second;
+}
+
+void whole_step(benchmark::State& state, Workload workload, devo::testing::Engine engine) {
+    const auto& genome = compiled(workload, engine);
     const int robots = static_cast<int>(state.range(0));
     const int refresh = static_cast<int>(state.range(1));
     double half = std::sqrt(robots / 13.0) * 2.0;
@@ -70,21 +86,26 @@ void whole_step(benchmark::State& state, devo::testing::Engine engine) {
     }
 }
 
-// Names: whole_step/ENGINE/robots:N/refresh:K.
+// Names: whole_step/ENGINE/robots:N/refresh:K (branched), hop_count/ENGINE/robots:N/refresh:K.
 void register_all() {
-    for (auto [engine, name] :
-         {std::pair{devo::testing::Engine::Vm, "vm"}, {devo::testing::Engine::Cpp, "cpp"}}) {
-        auto run = [engine = engine](benchmark::State& state) { whole_step(state, engine); };
-        std::string base = std::string("whole_step/") + name;
-        benchmark::RegisterBenchmark(base.c_str(), run)
-            ->ArgNames({"robots", "refresh"})
-            ->ArgsProduct({{100, 1000, 10000}, {1, 10}})
-            ->Unit(benchmark::kMillisecond);
-        benchmark::RegisterBenchmark(base.c_str(), run)
-            ->ArgNames({"robots", "refresh"})
-            ->ArgsProduct({{100000}, {1, 10}})
-            ->Iterations(10)
-            ->Unit(benchmark::kMillisecond);
+    for (auto [workload, workload_name] :
+         {std::pair{Workload::Branched, "whole_step"}, {Workload::HopCount, "hop_count"}}) {
+        for (auto [engine, name] :
+             {std::pair{devo::testing::Engine::Vm, "vm"}, {devo::testing::Engine::Cpp, "cpp"}}) {
+            auto run = [workload = workload, engine = engine](benchmark::State& state) {
+                whole_step(state, workload, engine);
+            };
+            std::string base = std::string(workload_name) + "/" + name;
+            benchmark::RegisterBenchmark(base.c_str(), run)
+                ->ArgNames({"robots", "refresh"})
+                ->ArgsProduct({{100, 1000, 10000}, {1, 10}})
+                ->Unit(benchmark::kMillisecond);
+            benchmark::RegisterBenchmark(base.c_str(), run)
+                ->ArgNames({"robots", "refresh"})
+                ->ArgsProduct({{100000}, {1, 10}})
+                ->Iterations(10)
+                ->Unit(benchmark::kMillisecond);
+        }
     }
 }
 
