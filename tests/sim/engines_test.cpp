@@ -90,6 +90,43 @@ TEST_P(MemosAgree, SameWorldEveryFiftySteps) {
                 static_cast<unsigned long long>(replayed));
 }
 
+// The whole body-and-limbs run, through the overseer's phase change (which wakes every agent at
+// rest) to its end timer: the same steps, phase change, world and phenotype with the memos as
+// without them.
+TEST(MemosAgreeWholeRun, BodyLimbsThroughItsPhaseChange) {
+    auto load = devo::sim::load_experiment_file(
+        (fs::path(DEVO_SOURCE_DIR) / "genomes" / "body_limbs.experiment").string());
+    ASSERT_TRUE(load.ok()) << devo::render(*load.diagnostics);
+    std::string report;
+    auto prepared = devo::sim::prepare_experiment(*load.experiment, {}, *load.diagnostics, report);
+    ASSERT_TRUE(prepared) << devo::render(*load.diagnostics) << report;
+    std::string why;
+    ASSERT_TRUE(devo::sim::use_engine(*prepared,
+                                      devo::testing::test_engine() == devo::testing::Engine::Cpp
+                                          ? devo::sim::Engine::Cpp
+                                          : devo::sim::Engine::Vm,
+                                      why))
+        << why;
+    const devo::core::GenomeCode* engine = prepared->code;
+    devo::testing::WithoutMemo without(*engine);
+    std::vector<std::uint64_t> hashes[2];
+    devo::sim::RunResult results[2];
+    for (int memo = 0; memo < 2; ++memo) {
+        prepared->code = memo == 0 ? &without : engine;
+        devo::sim::RunObserver observer{1000, [&](const devo::sim::World& world, std::int64_t) {
+                                            hashes[memo].push_back(world.hash());
+                                        }};
+        std::unique_ptr<devo::sim::World> world;
+        results[memo] = devo::sim::run_experiment(*prepared, 1, world, observer);
+    }
+    EXPECT_EQ(results[0].steps, results[1].steps);
+    ASSERT_EQ(results[0].overseer.phase_changes.size(), 1u) << "the run enters phase limbs";
+    EXPECT_EQ(results[0].overseer.phase_changes, results[1].overseer.phase_changes);
+    EXPECT_EQ(results[0].passed, results[1].passed);
+    EXPECT_EQ(hashes[0], hashes[1]);
+    EXPECT_GT(results[0].steps, results[0].overseer.phase_changes[0].second + 1000);
+}
+
 INSTANTIATE_TEST_SUITE_P(Shipped, MemosAgree, testing::ValuesIn(shipped_experiments()),
                          [](const auto& param_info) { return param_info.param; });
 
