@@ -25,27 +25,134 @@ std::pair<int, int> ordered(int a, int b) {
 
 } // namespace
 
-void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
-                      std::vector<std::pair<int, int>>& edges) {
-    DelaunayOrder fresh;
-    trimmed_delaunay(x, y, cutoff, edges, fresh);
+struct KeptTriangulation {
+    Delaunay triangulation;
+    std::vector<Delaunay::Vertex_handle> vertex_of; // per point; null if it coincided
+    bool every_point_a_vertex = false;
+};
+
+void KeptTriangulationDeleter::operator()(KeptTriangulation* kept) const {
+    delete kept;
 }
 
-void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
-                      std::vector<std::pair<int, int>>& edges, DelaunayOrder& state) {
-    edges.clear();
+namespace {
+
+// Moves every vertex of `kept` to its point's new position and restores the Delaunay property.
+// Where a face would turn clockwise or a hull corner reflex, its vertices stay where they were
+// for now (until what is left is a triangulation: at worst the last one, all unmoved); Lawson's
+// flips make that Delaunay, and CGAL then moves the vertices left behind one by one. False
+// (for a rebuild) if a point coincides with another or too many are left behind to pay.
+bool repair(KeptTriangulation& kept, const std::vector<double>& x, const std::vector<double>& y) {
+    Delaunay& t = kept.triangulation;
+    if (!kept.every_point_a_vertex || kept.vertex_of.size() != x.size() || t.dimension() != 2) {
+        return false;
+    }
+    thread_local std::vector<Kernel::Point_2> before; // scratch, per thread
+    thread_local std::vector<char> behind;
+    before.resize(x.size());
+    behind.assign(x.size(), 0);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        before[i] = kept.vertex_of[i]->point();
+        kept.vertex_of[i]->set_point(Kernel::Point_2(x[i], y[i]));
+    }
+    const auto orientation = t.geom_traits().orientation_2_object();
+    std::size_t left_behind = 0;
+    auto leave_behind = [&](const Delaunay::Vertex_handle& v) {
+        const auto i = static_cast<std::size_t>(v->info());
+        if (behind[i] == 0) {
+            behind[i] = 1;
+            v->set_point(before[i]);
+            ++left_behind;
+            return true;
+        }
+        return false;
+    };
+    const Delaunay::Vertex_handle infinite = t.infinite_vertex();
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (auto f = t.finite_faces_begin(); f != t.finite_faces_end(); ++f) {
+            if (orientation(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()) !=
+                CGAL::LEFT_TURN) {
+                for (int k = 0; k < 3; ++k) {
+                    changed = leave_behind(f->vertex(k)) || changed;
+                }
+            }
+        }
+        // Each hull edge a -> b (the finite side of an infinite face) with the next, b -> c: the
+        // hull runs clockwise, so a left turn is a reflex corner.
+        auto face = t.incident_faces(infinite);
+        const auto first = face;
+        do {
+            const int i = face->index(infinite);
+            const Delaunay::Face_handle next = face->neighbor(Delaunay::ccw(i));
+            const int j = next->index(infinite);
+            const Delaunay::Vertex_handle a = face->vertex(Delaunay::ccw(i));
+            const Delaunay::Vertex_handle b = face->vertex(Delaunay::cw(i));
+            const Delaunay::Vertex_handle c = next->vertex(Delaunay::cw(j));
+            if (orientation(a->point(), b->point(), c->point()) == CGAL::LEFT_TURN) {
+                changed = leave_behind(a) || changed;
+                changed = leave_behind(b) || changed;
+                changed = leave_behind(c) || changed;
+            }
+        } while (++face != first);
+        if (left_behind > x.size() / 8) {
+            return false; // moving so many one by one costs more than a rebuild
+        }
+    }
+    // Lawson's flips: an edge whose far vertex is inside the circle of the face across it is
+    // flipped, and the edges of both new faces are checked again. CGAL's in-circle test with
+    // its symbolic perturbation, as its insertion uses: the result is the one Delaunay
+    // triangulation CGAL builds.
+    thread_local std::vector<std::pair<Delaunay::Face_handle, int>> stack;
+    stack.clear();
+    for (auto f = t.finite_faces_begin(); f != t.finite_faces_end(); ++f) {
+        for (int i = 0; i < 3; ++i) {
+            stack.emplace_back(f, i);
+        }
+    }
+    while (!stack.empty()) {
+        auto [f, i] = stack.back();
+        stack.pop_back();
+        const Delaunay::Face_handle n = f->neighbor(i);
+        if (t.is_infinite(f) || t.is_infinite(n) ||
+            t.side_of_oriented_circle(n, f->vertex(i)->point(), true) != CGAL::ON_POSITIVE_SIDE) {
+            continue;
+        }
+        t.flip(f, i);
+        for (int k = 0; k < 3; ++k) {
+            stack.emplace_back(f, k);
+            stack.emplace_back(n, k);
+        }
+    }
+    for (std::size_t i = 0; i < x.size() && left_behind > 0; ++i) {
+        if (behind[i] != 0) {
+            const Delaunay::Vertex_handle v = kept.vertex_of[i];
+            if (t.move_if_no_collision(v, Kernel::Point_2(x[i], y[i])) != v) {
+                return false; // it coincides with another point
+            }
+        }
+    }
+    return true;
+}
+
+} // namespace
+
+namespace {
+
+// Builds `kept` anew from the points, inserting them in `state`'s spatial order.
+void build(KeptTriangulation& kept, const std::vector<double>& x, const std::vector<double>& y,
+           DelaunayOrder& state) {
     // Kept between calls (one per thread): the simulator rebuilds the graph every step.
     thread_local std::vector<Kernel::Point_2> points;
     std::vector<std::size_t>& order = state.order;
-    thread_local std::vector<Delaunay::Vertex_handle> vertex_of;
     points.clear();
     for (std::size_t i = 0; i < x.size(); ++i) {
         points.emplace_back(x[i], y[i]);
     }
-    // Robots move little from one step to the next, so the order sorted a few steps ago is
+    // Robots move little from one step to the next, so the order sorted a few builds ago is
     // still nearly spatial: inserting in it, each point located from the last one's face,
-    // saves sorting every time. Re-sorted every 32 calls and whenever the count changes.
-    // (The scratch buffers are per thread; they do not affect the result.)
+    // saves sorting every time. Re-sorted every 32 builds and whenever the count changes.
+    // (The scratch buffer is per thread; it does not affect the result.)
     if (order.size() != points.size() || ++state.age >= 32) {
         order.resize(points.size());
         for (std::size_t i = 0; i < order.size(); ++i) {
@@ -57,8 +164,10 @@ void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y
         CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(sorted_by)));
         state.age = 0;
     }
-    Delaunay triangulation;
-    vertex_of.assign(x.size(), Delaunay::Vertex_handle());
+    Delaunay& triangulation = kept.triangulation;
+    triangulation.clear();
+    kept.vertex_of.assign(x.size(), Delaunay::Vertex_handle());
+    kept.every_point_a_vertex = true;
     Delaunay::Face_handle hint;
     for (std::size_t i : order) {
         std::size_t before = triangulation.number_of_vertices();
@@ -66,9 +175,36 @@ void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y
         hint = v->face();
         if (triangulation.number_of_vertices() > before) { // else it coincides with a vertex
             v->info() = static_cast<int>(i);
-            vertex_of[i] = v;
+            kept.vertex_of[i] = v;
+        } else {
+            kept.every_point_a_vertex = false;
         }
     }
+}
+
+} // namespace
+
+void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
+                      std::vector<std::pair<int, int>>& edges) {
+    DelaunayOrder fresh;
+    trimmed_delaunay(x, y, cutoff, edges, fresh);
+}
+
+void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
+                      std::vector<std::pair<int, int>>& edges, DelaunayOrder& state) {
+    edges.clear();
+    if (!state.kept) {
+        state.kept.reset(new KeptTriangulation);
+    }
+    KeptTriangulation& kept = *state.kept;
+    if (repair(kept, x, y)) {
+        ++state.repairs;
+    } else {
+        ++state.rebuilds;
+        build(kept, x, y, state);
+    }
+    const Delaunay& triangulation = kept.triangulation;
+    const std::vector<Delaunay::Vertex_handle>& vertex_of = kept.vertex_of;
     const double limit = cutoff * cutoff;
     // Each finite edge once, in the triangulation's own memory order (the spatial insertion
     // order, so that neighbouring vertices are near in memory), then put in sorted order by

@@ -3,25 +3,38 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <utility>
 #include <vector>
 
 namespace devo::sim {
 
-// What a caller that rebuilds the graph often keeps between calls: the spatial order in which
+// What a caller that recomputes the graph often keeps between calls: the last triangulation
+// (to be repaired rather than rebuilt when the points have moved) and the spatial order in which
 // the points were last inserted. Each world keeps its own, so that nothing of one run (not even
 // its speed) depends on what ran before it on the same thread.
+struct KeptTriangulation; // CGAL's, in neighbourhood.cpp
+struct KeptTriangulationDeleter {
+    void operator()(KeptTriangulation* kept) const;
+};
 struct DelaunayOrder {
     std::vector<std::size_t> order;
     int age = 0;
+    std::unique_ptr<KeptTriangulation, KeptTriangulationDeleter> kept;
+    long repairs = 0;  // calls that repaired the kept triangulation
+    long rebuilds = 0; // calls that built it anew
 };
 
 // Edges (i < j) of the Delaunay triangulation of the points whose length is at most `cutoff`,
 // sorted. Coincident points are joined to the point they coincide with.
 void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
                       std::vector<std::pair<int, int>>& edges);
-// The same, inserting in `order`'s spatial order (re-sorted every 32 calls): robots move little
-// between steps, so each point is located quickly from the last one.
+// The same, for points that moved since the last call with `order`. Robots move little between
+// steps, so the last triangulation, its points moved, is most often still a triangulation (every
+// face counterclockwise, the hull convex): then edge flips make it Delaunay again (Lawson's
+// algorithm, with CGAL's in-circle test and its symbolic perturbation, so the result is the very
+// triangulation CGAL builds from scratch). Otherwise it is built anew, inserting in `order`'s
+// spatial order (re-sorted every 32 builds), each point located from the last one's face.
 void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
                       std::vector<std::pair<int, int>>& edges, DelaunayOrder& order);
 

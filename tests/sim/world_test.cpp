@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 namespace {
@@ -75,6 +76,77 @@ std::vector<devo::sim::AgentSetup> scattered(int agents, std::uint32_t seed, dou
                        coordinate(random), angle(random)});
     }
     return out;
+}
+
+// The kept triangulation, repaired after the points move, gives the very graph a fresh build
+// does: random robots drifting and jumping, a square grid (four points on every circle, where
+// only CGAL's symbolic perturbation decides) with some points moving, and points clamped onto
+// a wall (a straight hull edge). Over these runs both repairs and rebuilds happen.
+TEST(Neighbourhood, RepairedDelaunayIsTheRebuiltOne) {
+    struct Scene {
+        const char* name;
+        std::vector<double> x, y;
+        double step;      // largest move per call
+        double jump_odds; // chance that a point jumps anywhere
+        bool grid;        // only every 7th point moves, the others keep their grid position
+        double wall;      // points are clamped to x <= wall
+    };
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> unit(0, 1);
+    std::vector<Scene> scenes;
+    {
+        Scene drift{"drift", {}, {}, 0.05, 0.0, false, 1e9};
+        Scene jumps{"jumps", {}, {}, 0.05, 0.01, false, 1e9};
+        Scene wall{"wall", {}, {}, 0.1, 0.0, false, 3.0};
+        for (int i = 0; i < 300; ++i) {
+            double px = unit(random) * 10, py = unit(random) * 10;
+            for (Scene* scene : {&drift, &jumps, &wall}) {
+                scene->x.push_back(std::min(px, scene->wall));
+                scene->y.push_back(py);
+            }
+        }
+        scenes.push_back(drift);
+        scenes.push_back(jumps);
+        scenes.push_back(wall);
+        Scene grid{"grid", {}, {}, 0.2, 0.0, true, 1e9};
+        for (int i = 0; i < 15; ++i) {
+            for (int j = 0; j < 15; ++j) {
+                grid.x.push_back(i * 0.5);
+                grid.y.push_back(j * 0.5);
+            }
+        }
+        scenes.push_back(grid);
+    }
+    long repairs = 0, rebuilds = 0;
+    for (Scene& scene : scenes) {
+        SCOPED_TRACE(scene.name);
+        devo::sim::DelaunayOrder state;
+        std::uniform_real_distribution<double> move(-scene.step, scene.step);
+        for (int call = 0; call < 200; ++call) {
+            Edges kept, fresh;
+            devo::sim::trimmed_delaunay(scene.x, scene.y, 1.5, kept, state);
+            devo::sim::trimmed_delaunay(scene.x, scene.y, 1.5, fresh);
+            ASSERT_EQ(kept, fresh) << "call " << call;
+            for (std::size_t i = 0; i < scene.x.size(); ++i) {
+                if (scene.grid && i % 7 != 0) {
+                    continue;
+                }
+                if (unit(random) < scene.jump_odds) {
+                    scene.x[i] = unit(random) * 10;
+                    scene.y[i] = unit(random) * 10;
+                } else {
+                    scene.x[i] += move(random);
+                    scene.y[i] += move(random);
+                }
+                scene.x[i] = std::min(scene.x[i], scene.wall);
+            }
+        }
+        repairs += state.repairs;
+        rebuilds += state.rebuilds;
+    }
+    EXPECT_GT(repairs, 400) << "most calls repair";
+    EXPECT_GT(rebuilds, 4) << "and some rebuild";
+    std::printf("repairs %ld, rebuilds %ld\n", repairs, rebuilds);
 }
 
 // The edge geometry two at a time is the scalar code's, bit for bit: on the axes and
