@@ -173,16 +173,6 @@ void copy_slots(int32_t* to, const int32_t* from, int count) {
 }
 #endif
 
-#if DEVO_STEP_MEMO
-bool same_link(const Link& a, const Link& b) {
-    bool same = a.peer == b.peer && a.port == b.port && a.end == b.end;
-    for (int i = 0; i < CoreLimits::link_gradients; ++i) {
-        same = same && a.carried[i] == b.carried[i];
-    }
-    return same;
-}
-#endif
-
 // k * stretch / 1000, truncated toward zero (k in 0..100000 thousandths). On the robot in 32
 // bits, since 64-bit division is a library routine there; the host's 64-bit product gives the
 // same number (q*k*1000 + r*k over 1000 is q*k + r*k/1000 when r*k has the sign of q).
@@ -401,8 +391,8 @@ Agent::StepState Agent::step_state() const {
         state.asked[i] = asked_[i];
         state.asked_age[i] = asked_age_[i];
     }
-    for (int i = 0; i < ProgramLimits::query_depth; ++i) {
-        state.current[i] = current_[i];
+    for (int i = 1; i < ProgramLimits::query_depth; ++i) {
+        state.nested[i - 1] = current_[i];
     }
     return state;
 }
@@ -424,23 +414,11 @@ void Agent::save_state() {
 
 bool Agent::same_state() const {
     const Program& p = *program_;
-    const StepState now = step_state();
-    const StepState& then = rest_state_;
-    bool same = now.random_state == then.random_state && now.sender == then.sender &&
-                now.link_count == then.link_count && now.phase == then.phase &&
-                now.entered == then.entered;
-    for (int i = 0; i < ProgramLimits::ports; ++i) {
-        same = same && now.asked[i] == then.asked[i] && now.asked_age[i] == then.asked_age[i];
-    }
-    // Not depth 0: the sense stage sets it from this step's neighbours before anything reads it.
-    for (int i = 1; i < ProgramLimits::query_depth; ++i) {
-        same = same && now.current[i] == then.current[i];
-    }
-    if (!same || !same_slots(rest_slots_, slots_, p.slot_count)) {
+    if (step_state() != rest_state_ || !same_slots(rest_slots_, slots_, p.slot_count)) {
         return false;
     }
     for (int l = 0; l < link_count_; ++l) {
-        if (!same_link(rest_links_[l], links_[l])) {
+        if (rest_links_[l] != links_[l]) {
             return false;
         }
     }

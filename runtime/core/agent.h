@@ -113,6 +113,7 @@ struct Link {
     uint8_t port;
     uint8_t end; // 0: on my P.in (the peer is my parent), 1: on my P.out
     int32_t carried[CoreLimits::link_gradients]; // last values received over it (parent side)
+    bool operator==(const Link&) const = default;
 };
 
 // One step's motion: what the robot is asked to do.
@@ -357,7 +358,10 @@ class Agent {
         bool entered;
         AgentId asked[ProgramLimits::ports];
         uint8_t asked_age[ProgramLimits::ports];
-        int32_t current[ProgramLimits::query_depth];
+        // The cursors of nested queries; not depth 0, which the sense stage sets from this
+        // step's neighbours before anything reads it.
+        int32_t nested[ProgramLimits::query_depth - 1];
+        bool operator==(const StepState&) const = default;
     };
     bool steps_memoisable_ = false;
     bool resting_ = false;       // the last step changed nothing and sent nothing

@@ -141,7 +141,7 @@ namespace {
 
 // Builds `kept` anew from the points, inserting them in `state`'s spatial order.
 void build(KeptTriangulation& kept, const std::vector<double>& x, const std::vector<double>& y,
-           DelaunayOrder& state) {
+           DelaunayState& state) {
     // Kept between calls (one per thread): the simulator rebuilds the graph every step.
     thread_local std::vector<Kernel::Point_2> points;
     std::vector<std::size_t>& order = state.order;
@@ -186,12 +186,12 @@ void build(KeptTriangulation& kept, const std::vector<double>& x, const std::vec
 
 void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
                       std::vector<std::pair<int, int>>& edges) {
-    DelaunayOrder fresh;
+    DelaunayState fresh;
     trimmed_delaunay(x, y, cutoff, edges, fresh);
 }
 
 void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
-                      std::vector<std::pair<int, int>>& edges, DelaunayOrder& state) {
+                      std::vector<std::pair<int, int>>& edges, DelaunayState& state) {
     edges.clear();
     if (!state.kept) {
         state.kept.reset(new KeptTriangulation);

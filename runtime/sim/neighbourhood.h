@@ -17,7 +17,7 @@ struct KeptTriangulation; // CGAL's, in neighbourhood.cpp
 struct KeptTriangulationDeleter {
     void operator()(KeptTriangulation* kept) const;
 };
-struct DelaunayOrder {
+struct DelaunayState {
     std::vector<std::size_t> order;
     int age = 0;
     std::unique_ptr<KeptTriangulation, KeptTriangulationDeleter> kept;
@@ -29,14 +29,15 @@ struct DelaunayOrder {
 // sorted. Coincident points are joined to the point they coincide with.
 void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
                       std::vector<std::pair<int, int>>& edges);
-// The same, for points that moved since the last call with `order`. Robots move little between
-// steps, so the last triangulation, its points moved, is most often still a triangulation (every
-// face counterclockwise, the hull convex): then edge flips make it Delaunay again (Lawson's
-// algorithm, with CGAL's in-circle test and its symbolic perturbation, so the result is the very
-// triangulation CGAL builds from scratch). Otherwise it is built anew, inserting in `order`'s
-// spatial order (re-sorted every 32 builds), each point located from the last one's face.
+// The same, for points that moved since the last call with `state`. Robots move little between
+// steps, so the last triangulation is repaired: its vertices moved (those whose faces would fold
+// over, or whose hull corner would turn reflex, left behind), Lawson's edge flips with CGAL's
+// in-circle test and its symbolic perturbation, then CGAL's own moves for those left behind. The
+// result is the very triangulation CGAL builds from scratch. If too many would be left behind it
+// is built anew, inserting in `state`'s spatial order (re-sorted every 32 builds), each point
+// located from the last one's face.
 void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
-                      std::vector<std::pair<int, int>>& edges, DelaunayOrder& order);
+                      std::vector<std::pair<int, int>>& edges, DelaunayState& state);
 
 // Edges (i < j) between every two points at most `cutoff` apart, sorted (a uniform grid).
 void unit_disk(const std::vector<double>& x, const std::vector<double>& y, double cutoff,

@@ -85,7 +85,7 @@ void World::set_phase(std::uint8_t phase) {
 
 void World::refresh_neighbourhood() {
     if (config_.neighbourhood == NeighbourhoodModel::TrimmedDelaunay) {
-        trimmed_delaunay(x_, y_, config_.cutoff, edges_, delaunay_order_);
+        trimmed_delaunay(x_, y_, config_.cutoff, edges_, delaunay_state_);
     } else {
         unit_disk(x_, y_, config_.cutoff, edges_);
     }

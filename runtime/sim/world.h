@@ -81,7 +81,7 @@ class World {
     std::vector<std::uint32_t> random_;      // per-agent generator for motion primitives
     double centre_x_ = 0, centre_y_ = 0;     // the flock's centre of mass this step
     std::vector<std::pair<int, int>> edges_; // the current neighbourhood, i < j, sorted
-    DelaunayOrder delaunay_order_;
+    DelaunayState delaunay_state_;
     struct Adjacent {
         int agent;
         int edge;      // index into edges_

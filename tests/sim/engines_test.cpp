@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
+#include <optional>
 
 namespace {
 
@@ -23,33 +23,76 @@ std::vector<std::string> shipped_experiments() {
     return names;
 }
 
+// Shipped experiment `name`, prepared, with its run cut to `steps` (0: as the file says);
+// nothing and a reason if it does not load.
+std::optional<devo::sim::PreparedExperiment>
+prepare_shipped(const std::string& name, std::int64_t steps, std::string& error) {
+    auto load = devo::sim::load_experiment_file(
+        (fs::path(DEVO_SOURCE_DIR) / "genomes" / (name + ".experiment")).string());
+    if (!load.ok()) {
+        error = devo::render(*load.diagnostics);
+        return std::nullopt;
+    }
+    if (steps > 0) {
+        load.experiment->steps = steps;
+    }
+    std::string report;
+    auto prepared = devo::sim::prepare_experiment(*load.experiment, {}, *load.diagnostics, report);
+    if (!prepared) {
+        error = devo::render(*load.diagnostics) + report;
+    }
+    return prepared;
+}
+
+// Runs seed `seed` of `prepared`, hashing the world every `every` steps.
+std::vector<std::uint64_t> hashes_of_run(const devo::sim::PreparedExperiment& prepared,
+                                         std::uint64_t seed, std::int64_t every,
+                                         devo::sim::RunResult* result = nullptr,
+                                         std::uint64_t* replayed = nullptr) {
+    std::vector<std::uint64_t> hashes;
+    devo::sim::RunObserver observer{every, [&](const devo::sim::World& world, std::int64_t) {
+                                        hashes.push_back(world.hash());
+                                    }};
+    std::unique_ptr<devo::sim::World> world;
+    devo::sim::RunResult run = devo::sim::run_experiment(prepared, seed, world, observer);
+    if (result != nullptr) {
+        *result = run;
+    }
+    for (int i = 0; replayed != nullptr && i < world->size(); ++i) {
+#if DEVO_STEP_MEMO
+        *replayed += world->agent(i).replayed_steps();
+#endif
+    }
+    return hashes;
+}
+
 class EnginesAgree : public testing::TestWithParam<std::string> {};
 
 TEST_P(EnginesAgree, SameWorldEveryFiftySteps) {
-    auto load = devo::sim::load_experiment_file(
-        (fs::path(DEVO_SOURCE_DIR) / "genomes" / (GetParam() + ".experiment")).string());
-    ASSERT_TRUE(load.ok()) << devo::render(*load.diagnostics);
+    std::string error;
     // 600 steps: past the growth of the chapter 5 shapes, and into body_limbs' first phase.
-    load.experiment->steps = 600;
-    std::string report;
-    auto prepared = devo::sim::prepare_experiment(*load.experiment, {}, *load.diagnostics, report);
-    ASSERT_TRUE(prepared) << devo::render(*load.diagnostics) << report;
+    auto prepared = prepare_shipped(GetParam(), 600, error);
+    ASSERT_TRUE(prepared) << error;
     for (std::uint64_t seed : {1, 2}) {
         std::vector<std::uint64_t> hashes[2];
         for (int engine = 0; engine < 2; ++engine) {
-            std::string why;
             ASSERT_TRUE(devo::sim::use_engine(
-                *prepared, engine == 0 ? devo::sim::Engine::Vm : devo::sim::Engine::Cpp, why))
-                << why;
-            devo::sim::RunObserver observer{50, [&](const devo::sim::World& world, std::int64_t) {
-                                                hashes[engine].push_back(world.hash());
-                                            }};
-            std::unique_ptr<devo::sim::World> world;
-            devo::sim::run_experiment(*prepared, seed, world, observer);
+                *prepared, engine == 0 ? devo::sim::Engine::Vm : devo::sim::Engine::Cpp, error))
+                << error;
+            hashes[engine] = hashes_of_run(*prepared, seed, 50);
         }
         ASSERT_EQ(hashes[0].size(), 12u);
         EXPECT_EQ(hashes[0], hashes[1]) << GetParam() << " seed " << seed;
     }
+}
+
+// Switches `prepared` to the engine the tests run on (DEVO_TEST_ENGINE).
+bool use_test_engine(devo::sim::PreparedExperiment& prepared, std::string& error) {
+    return devo::sim::use_engine(prepared,
+                                 devo::testing::test_engine() == devo::testing::Engine::Cpp
+                                     ? devo::sim::Engine::Cpp
+                                     : devo::sim::Engine::Vm,
+                                 error);
 }
 
 // The host's memos (remembered classes, replayed steps at rest) change no run: every shipped
@@ -57,73 +100,44 @@ TEST_P(EnginesAgree, SameWorldEveryFiftySteps) {
 class MemosAgree : public testing::TestWithParam<std::string> {};
 
 TEST_P(MemosAgree, SameWorldEveryFiftySteps) {
-    auto load = devo::sim::load_experiment_file(
-        (fs::path(DEVO_SOURCE_DIR) / "genomes" / (GetParam() + ".experiment")).string());
-    ASSERT_TRUE(load.ok()) << devo::render(*load.diagnostics);
-    load.experiment->steps = 600;
-    std::string report;
-    auto prepared = devo::sim::prepare_experiment(*load.experiment, {}, *load.diagnostics, report);
-    ASSERT_TRUE(prepared) << devo::render(*load.diagnostics) << report;
+    std::string error;
+    auto prepared = prepare_shipped(GetParam(), 600, error);
+    ASSERT_TRUE(prepared) << error;
+    ASSERT_TRUE(use_test_engine(*prepared, error)) << error;
     const devo::core::GenomeCode* engine = prepared->code;
     devo::testing::WithoutMemo without(*engine);
-    std::vector<std::uint64_t> hashes[2];
+    prepared->code = &without;
+    std::vector<std::uint64_t> plain = hashes_of_run(*prepared, 1, 50);
+    prepared->code = engine;
     std::uint64_t replayed = 0;
-    for (int memo = 0; memo < 2; ++memo) {
-        prepared->code = memo == 0 ? &without : engine;
-        devo::sim::RunObserver observer{50, [&](const devo::sim::World& world, std::int64_t) {
-                                            hashes[memo].push_back(world.hash());
-                                        }};
-        std::unique_ptr<devo::sim::World> world;
-        devo::sim::run_experiment(*prepared, 1, world, observer);
-        for (int i = 0; memo == 1 && i < world->size(); ++i) {
-#if DEVO_STEP_MEMO
-            replayed += world->agent(i).replayed_steps();
-#endif
-        }
-    }
-    ASSERT_EQ(hashes[0].size(), 12u);
-    EXPECT_EQ(hashes[0], hashes[1]) << GetParam();
+    std::vector<std::uint64_t> memoised = hashes_of_run(*prepared, 1, 50, nullptr, &replayed);
+    ASSERT_EQ(plain.size(), 12u);
+    EXPECT_EQ(plain, memoised) << GetParam();
 #if DEVO_STEP_MEMO
     EXPECT_GT(replayed, 0u) << "some steps were at rest";
 #endif
-    std::printf("%s: %llu steps replayed\n", GetParam().c_str(),
-                static_cast<unsigned long long>(replayed));
 }
 
 // The whole body-and-limbs run, through the overseer's phase change (which wakes every agent at
 // rest) to its end timer: the same steps, phase change, world and phenotype with the memos as
 // without them.
 TEST(MemosAgreeWholeRun, BodyLimbsThroughItsPhaseChange) {
-    auto load = devo::sim::load_experiment_file(
-        (fs::path(DEVO_SOURCE_DIR) / "genomes" / "body_limbs.experiment").string());
-    ASSERT_TRUE(load.ok()) << devo::render(*load.diagnostics);
-    std::string report;
-    auto prepared = devo::sim::prepare_experiment(*load.experiment, {}, *load.diagnostics, report);
-    ASSERT_TRUE(prepared) << devo::render(*load.diagnostics) << report;
-    std::string why;
-    ASSERT_TRUE(devo::sim::use_engine(*prepared,
-                                      devo::testing::test_engine() == devo::testing::Engine::Cpp
-                                          ? devo::sim::Engine::Cpp
-                                          : devo::sim::Engine::Vm,
-                                      why))
-        << why;
+    std::string error;
+    auto prepared = prepare_shipped("body_limbs", 0, error);
+    ASSERT_TRUE(prepared) << error;
+    ASSERT_TRUE(use_test_engine(*prepared, error)) << error;
     const devo::core::GenomeCode* engine = prepared->code;
     devo::testing::WithoutMemo without(*engine);
-    std::vector<std::uint64_t> hashes[2];
     devo::sim::RunResult results[2];
-    for (int memo = 0; memo < 2; ++memo) {
-        prepared->code = memo == 0 ? &without : engine;
-        devo::sim::RunObserver observer{1000, [&](const devo::sim::World& world, std::int64_t) {
-                                            hashes[memo].push_back(world.hash());
-                                        }};
-        std::unique_ptr<devo::sim::World> world;
-        results[memo] = devo::sim::run_experiment(*prepared, 1, world, observer);
-    }
+    prepared->code = &without;
+    std::vector<std::uint64_t> plain = hashes_of_run(*prepared, 1, 1000, &results[0]);
+    prepared->code = engine;
+    std::vector<std::uint64_t> memoised = hashes_of_run(*prepared, 1, 1000, &results[1]);
     EXPECT_EQ(results[0].steps, results[1].steps);
     ASSERT_EQ(results[0].overseer.phase_changes.size(), 1u) << "the run enters phase limbs";
     EXPECT_EQ(results[0].overseer.phase_changes, results[1].overseer.phase_changes);
     EXPECT_EQ(results[0].passed, results[1].passed);
-    EXPECT_EQ(hashes[0], hashes[1]);
+    EXPECT_EQ(plain, memoised);
     EXPECT_GT(results[0].steps, results[0].overseer.phase_changes[0].second + 1000);
 }
 

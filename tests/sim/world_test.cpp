@@ -120,7 +120,7 @@ TEST(Neighbourhood, RepairedDelaunayIsTheRebuiltOne) {
     long repairs = 0, rebuilds = 0;
     for (Scene& scene : scenes) {
         SCOPED_TRACE(scene.name);
-        devo::sim::DelaunayOrder state;
+        devo::sim::DelaunayState state;
         std::uniform_real_distribution<double> move(-scene.step, scene.step);
         for (int call = 0; call < 200; ++call) {
             Edges kept, fresh;
