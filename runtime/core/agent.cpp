@@ -128,25 +128,6 @@ bool memoisable(const Program& p, uint16_t f, MemoKeys& keys) {
 
 #endif
 
-#if DEVO_STEP_MEMO
-// Whether any function of the program reads a neighbour's distance or bearing: then the
-// geometry is an input of a step at rest, as well as the records (the springs read it anyway).
-bool reads_geometry(const Program& p) {
-    for (int f = 0; f < p.function_count; ++f) {
-        const FunctionInfo& info = p.functions[f];
-        const uint8_t* code = p.code + info.code_offset;
-        for (uint32_t pc = 0; pc < info.code_bytes;) {
-            auto op = static_cast<isa::Opcode>(code[pc]);
-            if (op == isa::Opcode::NDIST || op == isa::Opcode::NANGLE) {
-                return true;
-            }
-            pc += 1 + static_cast<uint32_t>(isa::operand_bytes(isa::info(op).format));
-        }
-    }
-    return false;
-}
-#endif
-
 #if DEVO_PUBLISH_CACHE || DEVO_STEP_MEMO
 // The publish cache's copy of the slots (a few dozen bytes: inline loops, two slots at a time, not
 // library calls).
@@ -186,6 +167,30 @@ int32_t spring_force(int32_t stretch, int32_t k) {
 
 } // namespace
 
+bool reads_neighbour_geometry(const Program& p) {
+    for (int f = 0; f < p.function_count; ++f) {
+        const FunctionInfo& info = p.functions[f];
+        const uint8_t* code = p.code + info.code_offset;
+        for (uint32_t pc = 0; pc < info.code_bytes;) {
+            auto op = static_cast<isa::Opcode>(code[pc]);
+            if (op == isa::Opcode::NDIST || op == isa::Opcode::NANGLE) {
+                return true;
+            }
+            pc += 1 + static_cast<uint32_t>(isa::operand_bytes(isa::info(op).format));
+        }
+    }
+    return false;
+}
+
+bool needs_neighbour_geometry(const Program& p) {
+    for (int c = 0; c < p.class_count; ++c) {
+        if (p.classes[c].spring) {
+            return true;
+        }
+    }
+    return reads_neighbour_geometry(p);
+}
+
 // ---------------------------------------------------------------- set-up and the world
 
 void Agent::start(const Program& program, const GenomeCode& code, AgentId id, uint8_t role,
@@ -220,7 +225,7 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
 #endif
 #if DEVO_STEP_MEMO
     steps_memoisable_ = code.memoise_steps();
-    rest_geometry_ = reads_geometry(program);
+    rest_geometry_ = reads_neighbour_geometry(program);
     resting_ = false;
     rest_words_ = (program.broadcast_bytes() + 7) / 8;
     replayed_steps_ = 0;

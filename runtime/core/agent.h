@@ -127,6 +127,14 @@ enum class PortState : int32_t { Closed = 0, Open = 1, Busy = 2 };
 
 class Agent;
 
+// Whether any function of the program reads a neighbour's distance or bearing (`n.dist`,
+// `n.angle`).
+bool reads_neighbour_geometry(const Program& program);
+// Whether a step may read a neighbour's distance or bearing at all: the genome reads them, or a
+// neighbour class has a spring. A world may leave both zero in the tables of a program that
+// does not (computing them is much of a simulator's sense stage).
+bool needs_neighbour_geometry(const Program& program);
+
 // The one narrow interface through which genome code runs: the VM, the generated C++ and
 // the JIT each implement it. `call` runs function `function` of the program for `agent`
 // and returns its value (0 for body functions).

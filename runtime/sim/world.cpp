@@ -64,6 +64,7 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
                          config_.params.data());
         commands_.push_back(agents_[i].motion());
     }
+    geometry_ = core::needs_neighbour_geometry(program);
     record_words_ = (program.broadcast_bytes() + 7) / 8;
     records_.assign(agents_.size() * static_cast<std::size_t>(record_words_), 0);
     for (std::size_t i = 0; i < agents_.size(); ++i) {
@@ -122,7 +123,8 @@ void World::sense() {
     // mail_ holds last step's outboxes, gathered in agent order as the agents ran.
     // The geometry of each edge once: its length, and its direction from the first end (the
     // second end sees the first half a turn the other way).
-    std::size_t at = 0;
+    // A program that reads no geometry (no spring, no n.dist or n.angle) is given none.
+    std::size_t at = geometry_ ? 0 : edges_.size();
     for (; at + geometry::lanes <= edges_.size(); at += geometry::lanes) {
         geometry::Doubles dx, dy;
         for (int k = 0; k < geometry::lanes; ++k) {
@@ -138,10 +140,7 @@ void World::sense() {
         }
     }
     for (; at < edges_.size(); ++at) {
-        const auto& [a, b] = edges_[at];
-        const geometry::Edge out =
-            geometry::edge(x_[static_cast<std::size_t>(b)] - x_[static_cast<std::size_t>(a)],
-                           y_[static_cast<std::size_t>(b)] - y_[static_cast<std::size_t>(a)]);
+        const geometry::Edge out = edge_geometry(at);
         edge_angle_[at] = out.angle;
         edge_distance_[at] = out.distance;
     }
@@ -159,9 +158,14 @@ void World::sense() {
             const auto e = static_cast<std::size_t>(adjacent.edge);
             core::Neighbour& n = table[k]; // the core reads only the record's first bytes
             n.id = static_cast<core::AgentId>(adjacent.agent);
-            n.angle = fixed::wrap_angle(edge_angle_[e] +
-                                        (adjacent.reversed ? fixed::half_turn : 0) - heading);
-            n.distance = edge_distance_[e];
+            if (geometry_) {
+                n.angle = fixed::wrap_angle(edge_angle_[e] +
+                                            (adjacent.reversed ? fixed::half_turn : 0) - heading);
+                n.distance = edge_distance_[e];
+            } else { // nothing reads them; over capacity, the nearest are kept all the same
+                n.angle = 0;
+                n.distance = over ? edge_geometry(e).distance : 0;
+            }
             core::copy_record(n.record,
                               reinterpret_cast<const std::uint8_t*>(
                                   records_.data() + static_cast<std::size_t>(adjacent.agent) *
@@ -184,6 +188,12 @@ void World::sense() {
             agents_[m.to].deliver(m);
         }
     }
+}
+
+geometry::Edge World::edge_geometry(std::size_t e) const {
+    const auto a = static_cast<std::size_t>(edges_[e].first);
+    const auto b = static_cast<std::size_t>(edges_[e].second);
+    return geometry::edge(x_[b] - x_[a], y_[b] - y_[a]);
 }
 
 bool World::adjacent(int a, int b) const {
@@ -252,10 +262,11 @@ unsigned World::obstacles_at(int i, const double (&hx)[count], const double (&hy
 // cos and sin of robot idx's heading, kept for the heading they were computed for: an
 // exploring robot drives along its new heading and senses along it the next step.
 std::pair<double, double> World::heading_vector(std::size_t idx) {
-    if (heading_[idx] != trig_heading_[idx]) {
-        trig_heading_[idx] = heading_[idx];
-        cos_[idx] = std::cos(heading_[idx]);
-        sin_[idx] = std::sin(heading_[idx]);
+    const double heading = heading_[idx];
+    if (heading != trig_heading_[idx]) {
+        trig_heading_[idx] = heading;
+        cos_[idx] = std::cos(heading); // one call to sincos
+        sin_[idx] = std::sin(heading);
     }
     return {cos_[idx], sin_[idx]};
 }

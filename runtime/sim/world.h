@@ -3,6 +3,7 @@
 #pragma once
 
 #include "runtime/core/agent.h"
+#include "runtime/sim/geometry.h"
 #include "runtime/sim/neighbourhood.h"
 #include "runtime/sim/robot_model.h"
 
@@ -95,6 +96,8 @@ class World {
     // Per edge, this step: direction from its first end (bau, world frame) and length.
     std::vector<std::int32_t> edge_angle_;
     std::vector<std::int32_t> edge_distance_;
+    bool geometry_ = true; // whether the program reads any (core::needs_neighbour_geometry)
+    geometry::Edge edge_geometry(std::size_t e) const;
     std::vector<core::Message> mail_;           // last step's outboxes, by sender
     std::vector<core::MotionCommand> commands_; // last step's motion commands, by agent
     std::vector<core::Neighbour> table_;        // scratch

@@ -208,6 +208,42 @@ TEST(World, RobotsNeverOverlapAndStayInTheArena) {
     EXPECT_GT(worst, 0.5 * 0.9) << "collision resolution keeps robots (nearly) apart";
 }
 
+// Programs that read no geometry (no spring, no n.dist or n.angle) are given none; any that
+// reads some is given all of it, by every path it can read it.
+TEST(World, NeighbourGeometryIsGivenToProgramsThatReadIt) {
+    const std::string head = "genome g; role plain;\n"
+                             "state near : bool = false; state ahead : bool = false;\n";
+    const std::string no_spring = "class anyone(n) when true { spring off; messages; }\n";
+    const std::string spring = "class anyone(n) when true { spring 1.0, 0.6; messages; }\n";
+    const std::string reads = "rule look { near = exists(m where m.dist < 0.9);\n"
+                              "  ahead = exists(m where abs(m.angle) < 20); }\n";
+    const std::string halts = "rule stay { move halt; }\n";
+    // Two robots 0.8 apart along x, the first facing the second.
+    const std::vector<devo::sim::AgentSetup> pair{{0, -0.4, 0, 0}, {0, 0.4, 0, 0}};
+    struct Case {
+        std::string text;
+        bool needs;
+        bool reads;
+    };
+    for (const Case& c :
+         {Case{head + no_spring + halts, false, false}, Case{head + spring + halts, true, false},
+          Case{head + no_spring + reads + halts, true, true}}) {
+        SCOPED_TRACE(c.text);
+        auto genome = devo::testing::compile_text("g.genome", c.text);
+        EXPECT_EQ(devo::core::needs_neighbour_geometry(*genome.program), c.needs);
+        EXPECT_EQ(devo::core::reads_neighbour_geometry(*genome.program), c.reads);
+        devo::sim::World world(*genome.program, *genome.code, thesis_world(1, {}), pair);
+        world.step();
+        const auto& first = world.agent(0);
+        ASSERT_EQ(first.neighbour_count(), 1);
+        EXPECT_EQ(first.neighbour(0).distance, c.needs ? 800 : 0);
+        EXPECT_EQ(first.neighbour(0).angle, 0); // dead ahead, or not given
+        EXPECT_EQ(world.agent(1).neighbour(0).angle, c.needs ? -32768 : 0);
+        EXPECT_EQ(first.slot(0), c.reads ? 1 : 0) << "near";
+        EXPECT_EQ(first.slot(1), c.reads ? 1 : 0) << "ahead";
+    }
+}
+
 TEST(World, SameSeedSameWorldHash) {
     auto genome =
         devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/branched.genome");
