@@ -244,6 +244,32 @@ TEST(World, NeighbourGeometryIsGivenToProgramsThatReadIt) {
     }
 }
 
+// Over the core's capacity a table keeps the nearest neighbours (in id order), whether or not
+// the program reads their geometry.
+TEST(World, OverCapacityTheNearestNeighboursAreKept) {
+    const std::string head = "genome g; role plain;\nrule stay { move halt; }\n";
+    std::vector<devo::sim::AgentSetup> robots{{0, 0, 0, 0}};
+    for (int i = 1; i < 20; ++i) { // further for lower ids: the nearest are the highest ids
+        const double r = 3.0 - 0.1 * i;
+        robots.push_back({0, r * std::cos(0.7 * i), r * std::sin(0.7 * i), 0});
+    }
+    auto config = thesis_world(1, {});
+    config.neighbourhood = devo::sim::NeighbourhoodModel::UnitDisk;
+    config.cutoff = 10;
+    for (const char* spring : {"spring off;", "spring 1.0, 0.6;"}) {
+        SCOPED_TRACE(spring);
+        auto genome = devo::testing::compile_text(
+            "g.genome", head + "class anyone(n) when true { " + spring + " messages; }\n");
+        devo::sim::World world(*genome.program, *genome.code, config, robots);
+        world.step();
+        const auto& centre = world.agent(0);
+        ASSERT_EQ(centre.neighbour_count(), devo::core::CoreLimits::neighbours);
+        for (int k = 0; k < centre.neighbour_count(); ++k) {
+            EXPECT_EQ(centre.neighbour(k).id, 20 - devo::core::CoreLimits::neighbours + k);
+        }
+    }
+}
+
 TEST(World, SameSeedSameWorldHash) {
     auto genome =
         devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/branched.genome");
