@@ -1,6 +1,6 @@
 # The host simulator: a world of agent cores. CGAL is confined to neighbourhood.cpp.
 find_package(CGAL REQUIRED)
-add_library(devo_neighbourhood STATIC neighbourhood.cpp)
+add_library(devo_neighbourhood STATIC neighbourhood.cpp grid.cpp)
 target_include_directories(devo_neighbourhood PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(devo_neighbourhood PRIVATE CGAL::CGAL)
 target_compile_options(devo_neighbourhood PRIVATE ${DEVO_WARNINGS})

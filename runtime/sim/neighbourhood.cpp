@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 namespace devo::sim {
 
@@ -250,46 +249,6 @@ void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y
         }
         std::sort(edges.begin(), edges.end());
     }
-}
-
-void unit_disk(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
-               std::vector<std::pair<int, int>>& edges) {
-    edges.clear();
-    if (x.empty() || cutoff <= 0) {
-        return;
-    }
-    // A uniform grid of cutoff-sized cells: each point checks its own and the 8 around it.
-    std::unordered_map<std::int64_t, std::vector<int>> cells;
-    auto cell_of = [&](double v) { return static_cast<std::int64_t>(std::floor(v / cutoff)); };
-    auto key = [](std::int64_t cx, std::int64_t cy) { return cx * 73856093LL ^ cy * 19349663LL; };
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        cells[key(cell_of(x[i]), cell_of(y[i]))].push_back(static_cast<int>(i));
-    }
-    double limit = cutoff * cutoff;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        std::int64_t cx = cell_of(x[i]);
-        std::int64_t cy = cell_of(y[i]);
-        for (std::int64_t dx = -1; dx <= 1; ++dx) {
-            for (std::int64_t dy = -1; dy <= 1; ++dy) {
-                auto it = cells.find(key(cx + dx, cy + dy));
-                if (it == cells.end()) {
-                    continue;
-                }
-                for (int j : it->second) {
-                    if (j <= static_cast<int>(i)) {
-                        continue;
-                    }
-                    double ex = x[static_cast<std::size_t>(j)] - x[i];
-                    double ey = y[static_cast<std::size_t>(j)] - y[i];
-                    if (ex * ex + ey * ey <= limit) {
-                        edges.emplace_back(static_cast<int>(i), j);
-                    }
-                }
-            }
-        }
-    }
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
 }
 
 } // namespace devo::sim

@@ -39,7 +39,8 @@ void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y
 void trimmed_delaunay(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
                       std::vector<std::pair<int, int>>& edges, DelaunayState& state);
 
-// Edges (i < j) between every two points at most `cutoff` apart, sorted (a uniform grid).
+// Edges (i < j) between every two points at most `cutoff` apart, sorted (a uniform grid,
+// grid.h).
 void unit_disk(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
                std::vector<std::pair<int, int>>& edges);
 

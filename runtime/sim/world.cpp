@@ -65,6 +65,15 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
         commands_.push_back(agents_[i].motion());
     }
     geometry_ = core::needs_neighbour_geometry(program);
+    {
+        // A robot ahead within the sensors' reach (and their width across) after it drove one
+        // step; and a pair that may touch after both drove. (A pair that the collision rounds'
+        // pushes bring together from further is pushed apart the next step.)
+        const RobotModel& r = config_.robot;
+        const double drive = r.speed * r.step_seconds;
+        sensed_range_ = std::hypot(2 * r.radius + r.sensor_range, 1.5 * r.radius) + drive;
+        touch_range_ = 2 * r.radius + 2 * drive;
+    }
     record_words_ = (program.broadcast_bytes() + 7) / 8;
     records_.assign(agents_.size() * static_cast<std::size_t>(record_words_), 0);
     for (std::size_t i = 0; i < agents_.size(); ++i) {
@@ -90,11 +99,11 @@ void World::refresh_neighbourhood() {
     } else {
         unit_disk(x_, y_, config_.cutoff, edges_);
     }
-    // Adjacency in one flat array (CSR). With the edges sorted, each agent's neighbours come
-    // out in id order: first those below it (edges (x, i)), then those above (edges (i, y)).
     if (!std::is_sorted(edges_.begin(), edges_.end())) {
         std::sort(edges_.begin(), edges_.end());
     }
+    // Adjacency in one flat array (CSR). With the edges sorted, each agent's neighbours come
+    // out in id order: first those below it (edges (x, i)), then those above (edges (i, y)).
     const std::size_t n = agents_.size();
     adjacency_start_.assign(n + 1, 0);
     for (auto [a, b] : edges_) {
@@ -235,8 +244,7 @@ unsigned World::obstacles_at(int i, const double (&hx)[count], const double (&hy
     const double reach = r.radius + r.sensor_range;
     const double width = r.radius * 1.5;
     unsigned seen = 0; // branch-free: which neighbour is where is data
-    for (int k = adjacency_start_[idx]; k < adjacency_start_[idx + 1]; ++k) {
-        const auto j = adjacency_[static_cast<std::size_t>(k)].agent;
+    bodies_.around(idx, sensed_cells_, [&](int j) {
         double dx = x_[static_cast<std::size_t>(j)] - x_[idx];
         double dy = y_[static_cast<std::size_t>(j)] - y_[idx];
 #pragma GCC unroll 4
@@ -247,7 +255,7 @@ unsigned World::obstacles_at(int i, const double (&hx)[count], const double (&hy
                 static_cast<unsigned>((along > 0) & (across < width) & (along - r.radius < reach))
                 << d;
         }
-    }
+    });
     unsigned out = seen;
     for (int d = 0; d < count; ++d) {
         double px = x_[idx] + hx[d] * reach;
@@ -338,14 +346,14 @@ void World::move(int i) {
 }
 
 // No overlap: every overlapping pair is pushed apart along its axis, in a few relaxation
-// rounds over the neighbourhood graph, and robots stay inside the walls.
+// rounds over the pairs near enough to touch, and robots stay inside the walls.
 void World::resolve_collisions() {
     const double diameter = config_.robot.radius * 2;
     const double half_w = config_.arena_width / 2 - config_.robot.radius;
     const double half_h = config_.arena_height / 2 - config_.robot.radius;
     for (int round = 0; round < 4; ++round) {
         bool moved = false;
-        for (auto [a, b] : edges_) {
+        for (auto [a, b] : contacts_) {
             auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
             double dx = x_[ib] - x_[ia];
             double dy = y_[ib] - y_[ia];
@@ -382,6 +390,13 @@ void World::physics() {
     }
     centre_x_ = x_.empty() ? 0 : cx / static_cast<double>(x_.size());
     centre_y_ = y_.empty() ? 0 : cy / static_cast<double>(y_.size());
+    // The pairs the proximity sensors and the bodies can reach this step, whatever the
+    // neighbourhood model and however long ago it was refreshed: a camera's slow refresh
+    // changes what the robots are told, not what they bump into.
+    bodies_.build(x_, y_, touch_range_);
+    bodies_.pairs_within(touch_range_, contacts_);
+    const double seen = sensed_range_ / bodies_.cell();
+    sensed_cells_ = static_cast<std::size_t>(std::ceil(seen));
     for (int i = 0; i < size(); ++i) {
         move(i);
     }

@@ -4,6 +4,7 @@
 
 #include "runtime/core/agent.h"
 #include "runtime/sim/geometry.h"
+#include "runtime/sim/grid.h"
 #include "runtime/sim/neighbourhood.h"
 #include "runtime/sim/robot_model.h"
 
@@ -93,6 +94,14 @@ class World {
     std::vector<int> adjacency_start_;
     std::vector<Adjacent> adjacency_;
     std::vector<int> scratch_fill_;
+    // The robots as the physics of this step begins, in cells: the pairs near enough to touch
+    // (i < j, sorted), and for the proximity sensors the robots around each one. Found anew
+    // every step, whatever the neighbourhood model and its refresh.
+    UniformGrid bodies_;
+    double touch_range_ = 0;       // two robots that may touch after both drove
+    double sensed_range_ = 0;      // a robot that a proximity sensor may see
+    std::size_t sensed_cells_ = 0; // cells around a robot that hold every robot it may sense
+    std::vector<std::pair<int, int>> contacts_;
     // Per edge, this step: direction from its first end (bau, world frame) and length.
     std::vector<std::int32_t> edge_angle_;
     std::vector<std::int32_t> edge_distance_;

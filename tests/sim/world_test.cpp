@@ -1,5 +1,6 @@
 // The simulator: neighbourhood graphs, collisions, and deterministic runs of shipped genomes.
 #include "runtime/sim/geometry.h"
+#include "runtime/sim/grid.h"
 #include "runtime/sim/neighbourhood.h"
 #include "runtime/sim/run.h"
 #include "runtime/sim/world.h"
@@ -33,6 +34,63 @@ TEST(Neighbourhood, UnitDiskKeepsEveryPairWithinTheCutoff) {
     EXPECT_EQ(edges, (Edges{{0, 1}, {0, 3}, {0, 4}, {1, 2}, {1, 4}, {2, 3}, {2, 4}, {3, 4}}));
     devo::sim::unit_disk(x, y, 1.5, edges);
     EXPECT_EQ(edges.size(), 10u) << "the diagonals (1.41) join too";
+}
+
+// The grid finds exactly the pairs a test of every pair finds: clustered and spread points, a
+// line of them (a grid one cell high), coincident ones, a range far below the spacing (cells
+// wider than the range) and one wider than the whole set; with its memory kept between calls.
+// And around() visits every point nearer than its cells reach, once.
+TEST(Neighbourhood, TheGridFindsEveryPairWithinTheRange) {
+    std::mt19937 random(11);
+    devo::sim::UniformGrid grid;
+    auto every_pair = [](const std::vector<double>& x, const std::vector<double>& y, double c) {
+        Edges out;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            for (std::size_t j = i + 1; j < x.size(); ++j) {
+                if ((x[j] - x[i]) * (x[j] - x[i]) + (y[j] - y[i]) * (y[j] - y[i]) <= c * c) {
+                    out.emplace_back(static_cast<int>(i), static_cast<int>(j));
+                }
+            }
+        }
+        return out;
+    };
+    int pairs = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+        const double spread = trial % 4 == 0 ? 0.5 : trial % 4 == 1 ? 5 : 40;
+        std::uniform_real_distribution<double> coordinate(-spread, spread);
+        std::vector<double> x, y;
+        for (int i = 0; i < 400; ++i) {
+            x.push_back(coordinate(random));
+            y.push_back(trial % 10 == 3 ? 2.0 : coordinate(random));
+        }
+        x.push_back(x[7]);
+        y.push_back(y[7]);
+        for (double range : {0.001, 0.3, 1.0, 2.5, 100.0}) {
+            const Edges expected = every_pair(x, y, range);
+            Edges found;
+            grid.build(x, y, range);
+            grid.pairs_within(range, found);
+            ASSERT_EQ(found, expected) << "trial " << trial << ", range " << range;
+            devo::sim::unit_disk(x, y, range, found);
+            ASSERT_EQ(found, expected) << "unit_disk, trial " << trial << ", range " << range;
+            pairs += static_cast<int>(expected.size());
+            // Two cells around: every point within two cell widths, each once, never itself.
+            const std::size_t i = static_cast<std::size_t>(trial) % x.size();
+            std::vector<int> seen(x.size(), 0);
+            grid.around(i, 2, [&](int j) { ++seen[static_cast<std::size_t>(j)]; });
+            EXPECT_EQ(seen[i], 0);
+            for (std::size_t j = 0; j < x.size(); ++j) {
+                ASSERT_LE(seen[j], 1);
+                if (j != i && std::hypot(x[j] - x[i], y[j] - y[i]) < 2 * grid.cell()) {
+                    ASSERT_EQ(seen[j], 1) << "trial " << trial << ", point " << j;
+                }
+            }
+        }
+    }
+    EXPECT_GT(pairs, 100000) << "the cases had pairs to find";
+    Edges none;
+    devo::sim::unit_disk({}, {}, 1.0, none);
+    EXPECT_TRUE(none.empty());
 }
 
 TEST(Neighbourhood, DelaunayEdgesAreASubsetOfTheUnitDiskAndCoincidentPointsJoin) {
@@ -267,6 +325,41 @@ TEST(World, OverCapacityTheNearestNeighboursAreKept) {
         for (int k = 0; k < centre.neighbour_count(); ++k) {
             EXPECT_EQ(centre.neighbour(k).id, 20 - devo::core::CoreLimits::neighbours + k);
         }
+    }
+}
+
+// Bodies collide whatever the neighbourhood: robots told of their neighbours only every 25 steps
+// (a slow camera), or never (a unit-disk cutoff below their diameter), still push each other
+// rather than pass through.
+TEST(World, RobotsCollideBetweenNeighbourhoodRefreshes) {
+    auto genome = devo::testing::compile_text(
+        "wander.genome", "genome wander; role plain;\nrule go { move random_walk; }\n");
+    for (auto model : {devo::sim::NeighbourhoodModel::TrimmedDelaunay,
+                       devo::sim::NeighbourhoodModel::UnitDisk}) {
+        auto config = thesis_world(3, {});
+        config.arena_width = config.arena_height = 10;
+        config.neighbourhood = model;
+        config.cutoff = model == devo::sim::NeighbourhoodModel::UnitDisk ? 0.3 : 1.78;
+        config.refresh_period = 25;
+        auto robots = scattered(60, 3, 4.5);
+        for (auto& robot : robots) {
+            robot.role = 0;
+        }
+        devo::sim::World world(*genome.program, *genome.code, config, robots);
+        double worst = 1e9;
+        for (int step = 1; step <= 400; ++step) {
+            world.step();
+            for (int a = 0; step % 10 == 0 && a < world.size(); ++a) {
+                for (int b = a + 1; b < world.size(); ++b) {
+                    worst = std::min(worst,
+                                     std::hypot(world.x(a) - world.x(b), world.y(a) - world.y(b)));
+                }
+            }
+        }
+        // Random walkers drive into each other every step, and four relaxation rounds leave
+        // some overlap in a crowd (passing through would leave pairs nearly on top of each
+        // other: the neighbourhood alone found none here).
+        EXPECT_GT(worst, 0.5 * 0.75) << "model " << static_cast<int>(model);
     }
 }
 
