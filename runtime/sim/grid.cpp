@@ -13,7 +13,6 @@ void UniformGrid::build(const std::vector<double>& x, const std::vector<double>&
     cell_of_.resize(n);
     column_of_.resize(n);
     row_of_.resize(n);
-    sorted_at_.resize(n);
     points_.resize(n);
     x_.resize(n);
     y_.resize(n);
@@ -31,16 +30,20 @@ void UniformGrid::build(const std::vector<double>& x, const std::vector<double>&
     const double height = *high_y - low_y_;
     // A few cells per point at most, even for points along a line.
     const double points = static_cast<double>(n);
+    // A hair wider than asked: points a cell apart, multiplied by the rounded reciprocal,
+    // still land at most one column or row apart.
     cell_ = std::max({cell, std::sqrt(width * height / (4.0 * points)),
-                      std::max(width, height) / (4.0 * points)});
-    columns_ = static_cast<std::size_t>(width / cell_) + 1;
-    rows_ = static_cast<std::size_t>(height / cell_) + 1;
+                      std::max(width, height) / (4.0 * points)}) *
+            (1 + 1e-9);
+    const double per_cell = 1 / cell_;
+    columns_ = static_cast<std::size_t>(width * per_cell) + 1;
+    rows_ = static_cast<std::size_t>(height * per_cell) + 1;
     start_.assign(columns_ * rows_ + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t column =
-            std::min(static_cast<std::size_t>((x[i] - low_x_) / cell_), columns_ - 1);
+            std::min(static_cast<std::size_t>((x[i] - low_x_) * per_cell), columns_ - 1);
         const std::size_t row =
-            std::min(static_cast<std::size_t>((y[i] - low_y_) / cell_), rows_ - 1);
+            std::min(static_cast<std::size_t>((y[i] - low_y_) * per_cell), rows_ - 1);
         cell_of_[i] = static_cast<std::uint32_t>(row * columns_ + column);
         column_of_[i] = static_cast<std::uint32_t>(column);
         row_of_[i] = static_cast<std::uint32_t>(row);
@@ -52,54 +55,67 @@ void UniformGrid::build(const std::vector<double>& x, const std::vector<double>&
     fill_.assign(start_.begin(), start_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t at = fill_[cell_of_[i]]++;
-        sorted_at_[i] = at;
         points_[at] = static_cast<int>(i);
         x_[at] = x[i];
         y_[at] = y[i];
     }
 }
 
-void UniformGrid::pairs_within(double range, std::vector<std::pair<int, int>>& edges) const {
+void UniformGrid::pairs_within(double range, std::vector<std::pair<int, int>>& edges) {
     const double limit = range * range;
-    const std::size_t n = cell_of_.size();
-    // Each point's pairs with the points of higher id around it, appended without a branch (the
-    // tests are data: whether a point is above or below is a coin toss), then put in order.
+    const std::size_t n = points_.size();
+    // Each pair once, from its end that comes first in cell order: with the rest of that end's
+    // cell and the next cell of its row (one run of the sorted points), and with the three
+    // cells below (another run). Appended without a branch (whether a pair is near enough is
+    // data), then sorted.
     std::size_t count = 0;
-    edges.clear();
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t first = count;
-        const std::size_t column = column_of_[i];
-        const std::size_t row = row_of_[i];
-        const std::size_t c0 = column == 0 ? 0 : column - 1;
-        const std::size_t c1 = std::min(column + 1, columns_ - 1);
-        const double xi = x_[sorted_at_[i]];
-        const double yi = y_[sorted_at_[i]];
-        for (std::size_t r = row == 0 ? 0 : row - 1; r <= row + 1 && r < rows_; ++r) {
-            const std::size_t begin = start_[r * columns_ + c0];
-            const std::size_t end = start_[r * columns_ + c1 + 1];
-            if (edges.size() < count + (end - begin)) {
-                edges.resize(2 * (count + (end - begin)));
-            }
-            for (std::size_t k = begin; k < end; ++k) {
-                const int j = points_[k];
-                const double dx = x_[k] - xi;
-                const double dy = y_[k] - yi;
-                edges[count] = {static_cast<int>(i), j};
-                count += static_cast<std::size_t>((j > static_cast<int>(i)) &
-                                                  (dx * dx + dy * dy <= limit));
-            }
+    auto search = [&](std::size_t p, std::size_t begin, std::size_t end) {
+        if (found_.size() < count + (end - begin)) {
+            found_.resize(2 * (count + (end - begin)));
         }
-        // A few pairs at most, as a rule: an insertion sort of their second ends.
-        for (std::size_t k = first + 1; k < count; ++k) {
-            const auto pair = edges[k];
-            std::size_t to = k;
-            for (; to > first && edges[to - 1].second > pair.second; --to) {
-                edges[to] = edges[to - 1];
-            }
-            edges[to] = pair;
+        const int i = points_[p];
+        const double xi = x_[p];
+        const double yi = y_[p];
+        for (std::size_t k = begin; k < end; ++k) {
+            const int j = points_[k];
+            const double dx = x_[k] - xi;
+            const double dy = y_[k] - yi;
+            found_[count] = i < j ? std::pair{i, j} : std::pair{j, i};
+            count += static_cast<std::size_t>(dx * dx + dy * dy <= limit);
+        }
+    };
+    for (std::size_t p = 0; p < n; ++p) {
+        const auto id = static_cast<std::size_t>(points_[p]);
+        const std::size_t column = column_of_[id];
+        const std::size_t row = row_of_[id];
+        const std::size_t cell = row * columns_ + column;
+        search(p, p + 1, start_[column + 1 < columns_ ? cell + 2 : cell + 1]);
+        if (row + 1 < rows_) {
+            const std::size_t below = cell + columns_;
+            search(p, start_[column == 0 ? below : below - 1],
+                   start_[column + 1 < columns_ ? below + 2 : below + 1]);
         }
     }
+    // In order: a counting sort by first end, then an insertion sort of each end's few pairs.
+    fill_.assign(n + 1, 0);
+    for (std::size_t k = 0; k < count; ++k) {
+        ++fill_[static_cast<std::size_t>(found_[k].first) + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        fill_[i + 1] += fill_[i];
+    }
     edges.resize(count);
+    for (std::size_t k = 0; k < count; ++k) {
+        edges[fill_[static_cast<std::size_t>(found_[k].first)]++] = found_[k];
+    }
+    for (std::size_t k = 1; k < count; ++k) {
+        const auto pair = edges[k];
+        std::size_t to = k;
+        for (; to > 0 && edges[to - 1] > pair; --to) {
+            edges[to] = edges[to - 1];
+        }
+        edges[to] = pair;
+    }
 }
 
 void unit_disk(const std::vector<double>& x, const std::vector<double>& y, double cutoff,

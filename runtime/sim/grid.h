@@ -19,7 +19,7 @@ class UniformGrid {
 
     // Edges (i < j) between the points at most `range` apart (`range` at most the cell width),
     // sorted.
-    void pairs_within(double range, std::vector<std::pair<int, int>>& edges) const;
+    void pairs_within(double range, std::vector<std::pair<int, int>>& edges);
 
     // Calls visit(j) for every point j (j != i) in the cells within `cells` cells of point i's:
     // every point nearer to it than `cells` cell widths, and some further.
@@ -50,11 +50,11 @@ class UniformGrid {
     std::size_t columns_ = 1, rows_ = 1;
     std::vector<std::uint32_t> cell_of_; // per point, and its column and row
     std::vector<std::uint32_t> column_of_, row_of_;
-    std::vector<std::uint32_t> sorted_at_; // per point, its place in points_
-    std::vector<std::uint32_t> start_;     // per cell, into points_; one more at the end
-    std::vector<std::uint32_t> fill_;      // scratch
-    std::vector<int> points_;              // by cell, in id order within a cell
-    std::vector<double> x_, y_;            // their coordinates, in the same order
+    std::vector<std::uint32_t> start_;       // per cell, into points_; one more at the end
+    std::vector<std::uint32_t> fill_;        // scratch
+    std::vector<int> points_;                // by cell, in id order within a cell
+    std::vector<std::pair<int, int>> found_; // scratch of pairs_within
+    std::vector<double> x_, y_;              // their coordinates, in the same order
 };
 
 } // namespace devo::sim

@@ -345,20 +345,37 @@ void World::move(int i) {
     }
 }
 
-// No overlap: every overlapping pair is pushed apart along its axis, in a few relaxation
-// rounds over the pairs near enough to touch, and robots stay inside the walls.
+// No overlap: every overlapping pair is pushed apart along its axis, in relaxation rounds over
+// the pairs near enough to touch, and robots stay inside the walls. After the first round only
+// pairs with an end that moved since are looked at again. The rounds end when no pair overlaps
+// by more than `slack` of the diameter (against a wall or in a jam each round halves what is
+// left), or after `most_rounds` in a crowd still settling: the next step goes on from there.
 void World::resolve_collisions() {
+    constexpr int most_rounds = 16;
+    constexpr double slack = 1e-4;
     const double diameter = config_.robot.radius * 2;
+    const double overlap = (diameter * (1 - slack)) * (diameter * (1 - slack));
     const double half_w = config_.arena_width / 2 - config_.robot.radius;
     const double half_h = config_.arena_height / 2 - config_.robot.radius;
-    for (int round = 0; round < 4; ++round) {
-        bool moved = false;
+    auto inside = [&](std::size_t i) {
+        x_[i] = std::clamp(x_[i], -half_w, half_w);
+        y_[i] = std::clamp(y_[i], -half_h, half_h);
+    };
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+        inside(i);
+    }
+    pushed_in_.assign(x_.size(), 0); // the last round that pushed each robot
+    for (int round = 1; round <= most_rounds; ++round) {
+        bool pushed = false;
         for (auto [a, b] : contacts_) {
             auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
+            if (round > 1 && pushed_in_[ia] < round - 1 && pushed_in_[ib] < round - 1) {
+                continue; // neither moved since this pair was last found apart
+            }
             double dx = x_[ib] - x_[ia];
             double dy = y_[ib] - y_[ia];
             double d2 = dx * dx + dy * dy;
-            if (d2 >= diameter * diameter) {
+            if (d2 >= overlap) {
                 continue;
             }
             double d = std::sqrt(d2);
@@ -369,13 +386,12 @@ void World::resolve_collisions() {
             y_[ia] -= uy * push;
             x_[ib] += ux * push;
             y_[ib] += uy * push;
-            moved = true;
+            inside(ia);
+            inside(ib);
+            pushed_in_[ia] = pushed_in_[ib] = round;
+            pushed = true;
         }
-        for (std::size_t i = 0; i < x_.size(); ++i) {
-            x_[i] = std::clamp(x_[i], -half_w, half_w);
-            y_[i] = std::clamp(y_[i], -half_h, half_h);
-        }
-        if (!moved) {
+        if (!pushed) {
             break;
         }
     }

@@ -102,6 +102,7 @@ class World {
     double sensed_range_ = 0;      // a robot that a proximity sensor may see
     std::size_t sensed_cells_ = 0; // cells around a robot that hold every robot it may sense
     std::vector<std::pair<int, int>> contacts_;
+    std::vector<int> pushed_in_; // per robot, scratch of resolve_collisions
     // Per edge, this step: direction from its first end (bau, world frame) and length.
     std::vector<std::int32_t> edge_angle_;
     std::vector<std::int32_t> edge_distance_;

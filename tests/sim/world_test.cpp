@@ -263,7 +263,7 @@ TEST(World, RobotsNeverOverlapAndStayInTheArena) {
             worst = std::min(worst, std::hypot(world.x(a) - world.x(b), world.y(a) - world.y(b)));
         }
     }
-    EXPECT_GT(worst, 0.5 * 0.9) << "collision resolution keeps robots (nearly) apart";
+    EXPECT_GT(worst, 0.5 * 0.999) << "collision resolution keeps robots apart";
 }
 
 // Programs that read no geometry (no spring, no n.dist or n.angle) are given none; any that
@@ -356,10 +356,10 @@ TEST(World, RobotsCollideBetweenNeighbourhoodRefreshes) {
                 }
             }
         }
-        // Random walkers drive into each other every step, and four relaxation rounds leave
-        // some overlap in a crowd (passing through would leave pairs nearly on top of each
-        // other: the neighbourhood alone found none here).
-        EXPECT_GT(worst, 0.5 * 0.75) << "model " << static_cast<int>(model);
+        // Random walkers drive into each other every step; what the relaxation's rounds leave
+        // in a crowd is a few percent at most (passing through would leave pairs nearly on
+        // top of each other: the neighbourhood alone found none here).
+        EXPECT_GT(worst, 0.5 * 0.97) << "model " << static_cast<int>(model);
     }
 }
 
@@ -379,7 +379,7 @@ TEST(World, SameSeedSameWorldHash) {
     EXPECT_NE(first, run(43));
     // Pinned: a change to the core, the genome or the physics that alters a run changes this
     // constant, and the reviewer decides whether it should (Box2D's determinism test).
-    EXPECT_EQ(first, 0x9966128683ddc4cfull) << std::hex << "hash 0x" << first;
+    EXPECT_EQ(first, 0x388926c7b96d4e9eull) << std::hex << "hash 0x" << first;
 }
 
 } // namespace
