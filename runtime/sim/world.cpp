@@ -409,7 +409,12 @@ void World::physics() {
     // The pairs the proximity sensors and the bodies can reach this step, whatever the
     // neighbourhood model and however long ago it was refreshed: a camera's slow refresh
     // changes what the robots are told, not what they bump into.
-    bodies_.build(x_, y_, touch_range_);
+    // Cells as wide as the sensors reach when some robot explores (one cell around it holds all
+    // it may sense), else as wide as two robots that may touch.
+    const bool exploring =
+        std::any_of(commands_.begin(), commands_.end(),
+                    [](const core::MotionCommand& c) { return c.motion == isa::Motion::Explore; });
+    bodies_.build(x_, y_, exploring ? std::max(touch_range_, sensed_range_) : touch_range_);
     bodies_.pairs_within(touch_range_, contacts_);
     const double seen = sensed_range_ / bodies_.cell();
     sensed_cells_ = static_cast<std::size_t>(std::ceil(seen));
