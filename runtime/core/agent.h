@@ -94,10 +94,13 @@ enum class MessageKind : uint8_t {
     Handover,    // `code` is the gradient
 };
 
-// Accepts and breaks concern a link, and links outlive contact: a world delivers them to their
-// addressee wherever it is (the lab's station relays them); other messages need contact.
+// Accepts and breaks concern a link, and links outlive contact; a handover has already stopped
+// its sender being a source. A world delivers them to their addressee wherever it is (the
+// lab's station relays them): a lost one would leave a half-made link, or a gradient with no
+// source at all. Other messages need contact.
 constexpr bool delivered_out_of_contact(MessageKind kind) {
-    return kind == MessageKind::LinkAccept || kind == MessageKind::LinkBreak;
+    return kind == MessageKind::LinkAccept || kind == MessageKind::LinkBreak ||
+           kind == MessageKind::Handover;
 }
 
 struct Message {

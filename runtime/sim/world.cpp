@@ -190,10 +190,11 @@ void World::sense() {
             agents_[i].set_neighbours(table_.data(), static_cast<int>(table_.size()));
         }
     }
-    // Genome messages and link requests need contact; link answers do not (agent.h).
+    // Genome messages and link requests need contact; link answers and handovers do not
+    // (agent.h).
     for (const auto& m : mail_) {
-        bool about_a_link = core::delivered_out_of_contact(m.kind);
-        if (m.to < agents_.size() && (about_a_link || adjacent(m.from, m.to))) {
+        bool relayed = core::delivered_out_of_contact(m.kind);
+        if (m.to < agents_.size() && (relayed || adjacent(m.from, m.to))) {
             agents_[m.to].deliver(m);
         }
     }

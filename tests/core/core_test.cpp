@@ -169,6 +169,26 @@ rule climb {
     EXPECT_EQ(values(world, "g"), (std::vector<std::int32_t>{1, 0, 1}));
 }
 
+// A source handed over to a neighbour that is out of contact by the time the request arrives
+// still reaches it (the world relays it, as it does link answers): the gradient keeps a source.
+TEST(Handover, ReachesANeighbourThatLostContact) {
+    CompiledGenome g = devo::testing::compile_text("hop.genome", R"(genome hop;
+role start, plain;
+class any(n) when true { spring off; messages; }
+gradient g over any max 8;
+init start { become source g; }
+rule pass { if is_source(g) { handover g to argmin(m : 1); } }
+)");
+    StaticWorld world(g, on_a_line(2), {{0, 1}}, {g.role("start"), g.role("plain")});
+    world.run(1); // agent 0 hands g over to agent 1
+    ASSERT_EQ(world.value(0, "source g"), 0);
+    world.cut(0, 1);
+    world.run(1); // the request arrives: agent 1 has no neighbour to hand it on to
+    EXPECT_EQ(world.value(1, "source g"), 1);
+    world.run(20);
+    EXPECT_EQ(values(world, "g"), (std::vector<std::int32_t>{undefined, 0}));
+}
+
 const char* message_genome(const char* messages) {
     static std::string text;
     text = std::string(R"(genome msg;

@@ -208,10 +208,11 @@ class StaticWorld {
             agents_[i].set_neighbours(table.data(), static_cast<int>(table.size()));
         }
         for (const auto& m : mail) {
-            // As in the simulator: link answers reach their addressee wherever it is.
-            bool about_a_link = core::delivered_out_of_contact(m.kind);
+            // As in the simulator: link answers and handovers reach their addressee wherever
+            // it is.
+            bool relayed = core::delivered_out_of_contact(m.kind);
             bool in_contact = adjacent_[m.from].count(m.to) != 0;
-            if (m.to < agents_.size() && (in_contact || about_a_link)) {
+            if (m.to < agents_.size() && (in_contact || relayed)) {
                 agents_[m.to].deliver(m);
             }
         }
