@@ -407,11 +407,10 @@ void World::physics() {
     }
     centre_x_ = x_.empty() ? 0 : cx / static_cast<double>(x_.size());
     centre_y_ = y_.empty() ? 0 : cy / static_cast<double>(y_.size());
-    // The pairs the proximity sensors and the bodies can reach this step, whatever the
-    // neighbourhood model and however long ago it was refreshed: a camera's slow refresh
-    // changes what the robots are told, not what they bump into.
-    // Cells as wide as the sensors reach when some robot explores (one cell around it holds all
-    // it may sense), else as wide as two robots that may touch.
+    // The bodies near each robot this step, whatever the neighbourhood model and however long
+    // ago it was refreshed: a camera's slow refresh changes what the robots are told, not what
+    // they bump into. Cells as wide as the sensors reach when some robot explores (one cell
+    // around it holds all it may sense), else as wide as two robots that may touch.
     const bool exploring =
         std::any_of(commands_.begin(), commands_.end(),
                     [](const core::MotionCommand& c) { return c.motion == isa::Motion::Explore; });
