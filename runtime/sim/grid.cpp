@@ -10,7 +10,6 @@ namespace devo::sim {
 
 void UniformGrid::build(const std::vector<double>& x, const std::vector<double>& y, double cell) {
     const std::size_t n = x.size();
-    cell_of_.resize(n);
     column_of_.resize(n);
     row_of_.resize(n);
     points_.resize(n);
@@ -24,10 +23,8 @@ void UniformGrid::build(const std::vector<double>& x, const std::vector<double>&
     }
     const auto [low_x, high_x] = std::minmax_element(x.begin(), x.end());
     const auto [low_y, high_y] = std::minmax_element(y.begin(), y.end());
-    low_x_ = *low_x;
-    low_y_ = *low_y;
-    const double width = *high_x - low_x_;
-    const double height = *high_y - low_y_;
+    const double width = *high_x - *low_x;
+    const double height = *high_y - *low_y;
     // A few cells per point at most, even for points along a line.
     const double points = static_cast<double>(n);
     // A hair wider than asked: points a cell apart, multiplied by the rounded reciprocal,
@@ -41,20 +38,19 @@ void UniformGrid::build(const std::vector<double>& x, const std::vector<double>&
     start_.assign(columns_ * rows_ + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t column =
-            std::min(static_cast<std::size_t>((x[i] - low_x_) * per_cell), columns_ - 1);
+            std::min(static_cast<std::size_t>((x[i] - *low_x) * per_cell), columns_ - 1);
         const std::size_t row =
-            std::min(static_cast<std::size_t>((y[i] - low_y_) * per_cell), rows_ - 1);
-        cell_of_[i] = static_cast<std::uint32_t>(row * columns_ + column);
+            std::min(static_cast<std::size_t>((y[i] - *low_y) * per_cell), rows_ - 1);
         column_of_[i] = static_cast<std::uint32_t>(column);
         row_of_[i] = static_cast<std::uint32_t>(row);
-        ++start_[cell_of_[i] + 1];
+        ++start_[cell_of(i) + 1];
     }
     for (std::size_t c = 0; c < columns_ * rows_; ++c) {
         start_[c + 1] += start_[c];
     }
     fill_.assign(start_.begin(), start_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) {
-        const std::uint32_t at = fill_[cell_of_[i]]++;
+        const std::uint32_t at = fill_[cell_of(i)]++;
         points_[at] = static_cast<int>(i);
         x_[at] = x[i];
         y_[at] = y[i];
@@ -88,7 +84,7 @@ void UniformGrid::pairs_within(double range, std::vector<std::pair<int, int>>& e
         const auto id = static_cast<std::size_t>(points_[p]);
         const std::size_t column = column_of_[id];
         const std::size_t row = row_of_[id];
-        const std::size_t cell = row * columns_ + column;
+        const std::size_t cell = cell_of(id);
         search(p, p + 1, start_[column + 1 < columns_ ? cell + 2 : cell + 1]);
         if (row + 1 < rows_) {
             const std::size_t below = cell + columns_;

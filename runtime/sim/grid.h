@@ -46,10 +46,9 @@ class UniformGrid {
 
   private:
     double cell_ = 1;
-    double low_x_ = 0, low_y_ = 0;
     std::size_t columns_ = 1, rows_ = 1;
-    std::vector<std::uint32_t> cell_of_; // per point, and its column and row
-    std::vector<std::uint32_t> column_of_, row_of_;
+    std::vector<std::uint32_t> column_of_, row_of_; // per point, its cell's
+    std::size_t cell_of(std::size_t i) const { return row_of_[i] * columns_ + column_of_[i]; }
     std::vector<std::uint32_t> start_;       // per cell, into points_; one more at the end
     std::vector<std::uint32_t> fill_;        // scratch
     std::vector<int> points_;                // by cell, in id order within a cell

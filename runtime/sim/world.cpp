@@ -66,12 +66,16 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
     }
     geometry_ = core::needs_neighbour_geometry(program);
     {
-        // A robot ahead within the sensors' reach (and their width across) after it drove one
-        // step; and a pair that may touch after both drove. (A pair that the collision rounds'
-        // pushes bring together from further is pushed apart the next step.)
+        // The proximity sensors see a body whose near edge is within `sensor_reach_` of this
+        // robot's centre along a direction, and within `sensor_width_` across it (the eight side
+        // sensors cover about +-22.5 degrees each). The grid must hold every such robot after it
+        // drove one step, and every pair that may touch after both drove. (A pair that the
+        // collision rounds' pushes bring together from further is pushed apart the next step.)
         const RobotModel& r = config_.robot;
         const double drive = r.speed * r.step_seconds;
-        sensed_range_ = std::hypot(2 * r.radius + r.sensor_range, 1.5 * r.radius) + drive;
+        sensor_reach_ = r.radius + r.sensor_range;
+        sensor_width_ = r.radius * 1.5;
+        sensed_range_ = std::hypot(sensor_reach_ + r.radius, sensor_width_) + drive;
         touch_range_ = 2 * r.radius + 2 * drive;
     }
     record_words_ = (program.broadcast_bytes() + 7) / 8;
@@ -236,14 +240,13 @@ void World::run_genomes() {
 }
 
 // Which of `count` directions (unit vectors hx[k], hy[k]) has a robot or a wall within the
-// proximity sensors' reach (the eight side sensors cover about +-22.5 degrees each): bit k.
-// One pass over the neighbours for all directions.
+// proximity sensors' reach: bit k. One pass over the robots around it for all directions.
 template <int count>
 unsigned World::obstacles_at(int i, const double (&hx)[count], const double (&hy)[count]) const {
     const auto idx = static_cast<std::size_t>(i);
     const RobotModel& r = config_.robot;
-    const double reach = r.radius + r.sensor_range;
-    const double width = r.radius * 1.5;
+    const double reach = sensor_reach_;
+    const double width = sensor_width_;
     unsigned seen = 0; // branch-free: which neighbour is where is data
     bodies_.around(idx, sensed_cells_, [&](int j) {
         double dx = x_[static_cast<std::size_t>(j)] - x_[idx];

@@ -100,6 +100,8 @@ class World {
     UniformGrid bodies_;
     double touch_range_ = 0;       // two robots that may touch after both drove
     double sensed_range_ = 0;      // a robot that a proximity sensor may see
+    double sensor_reach_ = 0;      // along a direction, from the centre to a body's near edge
+    double sensor_width_ = 0;      // across it
     std::size_t sensed_cells_ = 0; // cells around a robot that hold every robot it may sense
     std::vector<std::pair<int, int>> contacts_;
     std::vector<int> pushed_in_; // per robot, scratch of resolve_collisions
