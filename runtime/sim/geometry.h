@@ -54,6 +54,35 @@ inline double fast_atan2(double y, double x) {
     return y < 0 ? -angle : angle;
 }
 
+// sin and cos of a turn of at most half a radian (a robot's turn in one step) by their series,
+// to t^13 and t^14: the first term left out is below half an ulp of the result. Larger turns
+// (a robot model that turns faster) take libm's.
+struct SineCosine {
+    double sin;
+    double cos;
+};
+inline SineCosine turn_sin_cos(double t) {
+    if (!(std::abs(t) <= 0.5)) {
+        return {std::sin(t), std::cos(t)};
+    }
+    const double t2 = t * t;
+    // Horner's rule in t^2, with the factorials' reciprocals folded at compile time.
+    const double sine =
+        t + t * t2 *
+                (-1.0 / 6 +
+                 t2 * (1.0 / 120 + t2 * (-1.0 / 5040 +
+                                         t2 * (1.0 / 362880 + t2 * (-1.0 / 39916800 +
+                                                                    t2 * (1.0 / 6227020800.0))))));
+    const double cosine =
+        1 + t2 * (-1.0 / 2 +
+                  t2 * (1.0 / 24 +
+                        t2 * (-1.0 / 720 +
+                              t2 * (1.0 / 40320 +
+                                    t2 * (-1.0 / 3628800 +
+                                          t2 * (1.0 / 479001600 + t2 * (-1.0 / 87178291200.0)))))));
+    return {sine, cosine};
+}
+
 // Rounds to the nearest integer, halves away from zero (as std::lround), without the libm call.
 inline std::int32_t round_to_int(double value) {
     return static_cast<std::int32_t>(value < 0 ? value - 0.5 : value + 0.5);

@@ -55,7 +55,6 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
         x_.push_back(agents[i].x);
         y_.push_back(agents[i].y);
         heading_.push_back(agents[i].heading);
-        trig_heading_.push_back(agents[i].heading);
         cos_.push_back(std::cos(agents[i].heading));
         sin_.push_back(std::sin(agents[i].heading));
         random_.push_back(
@@ -271,16 +270,17 @@ unsigned World::obstacles_at(int i, const double (&hx)[count], const double (&hy
     return out;
 }
 
-// cos and sin of robot idx's heading, kept for the heading they were computed for: an
-// exploring robot drives along its new heading and senses along it the next step.
-std::pair<double, double> World::heading_vector(std::size_t idx) {
-    const double heading = heading_[idx];
-    if (heading != trig_heading_[idx]) {
-        trig_heading_[idx] = heading;
-        cos_[idx] = std::cos(heading); // one call to sincos
-        sin_[idx] = std::sin(heading);
-    }
-    return {cos_[idx], sin_[idx]};
+// Turns robot idx by `angle` (radians, at most a step's turn): its heading, and the heading's
+// unit vector by a rotation, brought back to unit length (one Newton step, so that rounding
+// does not accumulate over a run).
+void World::rotate_heading(std::size_t idx, double angle) {
+    heading_[idx] = wrap(heading_[idx] + angle);
+    const geometry::SineCosine r = geometry::turn_sin_cos(angle);
+    const double c = cos_[idx] * r.cos - sin_[idx] * r.sin;
+    const double s = sin_[idx] * r.cos + cos_[idx] * r.sin;
+    const double unit = 1.5 - 0.5 * (c * c + s * s);
+    cos_[idx] = c * unit;
+    sin_[idx] = s * unit;
 }
 
 // Turns toward the commanded direction, then drives, within the robot's limits for one step.
@@ -316,7 +316,7 @@ void World::move(int i) {
         // clockwise, passing every open port on its edge.
         {
             // The sensors ahead, to the right (-90 degrees) and ahead-right (-45 degrees).
-            const auto [c, s] = heading_vector(idx);
+            const double c = cos_[idx], s = sin_[idx];
             constexpr double half_sqrt2 = 0.70710678118654752;
             // Ahead, right, ahead-right.
             const double hx[3] = {c, s, (c + s) * half_sqrt2};
@@ -336,16 +336,17 @@ void World::move(int i) {
         break;
     }
     turn = std::clamp(wrap(turn), -max_turn, max_turn);
-    heading_[idx] = wrap(heading_[idx] + turn);
+    if (turn != 0) {
+        rotate_heading(idx, turn);
+    }
     // Drive only once facing the target direction (within the step's turn), as the thesis's
     // robots turn first, then drive.
     bool facing = command.motion != isa::Motion::Springs ||
                   std::abs(wrap(from_bau(command.turn))) <= max_turn;
     drive = facing ? std::clamp(drive, 0.0, max_drive) : 0;
     if (drive > 0) {
-        const auto [c, s] = heading_vector(idx);
-        x_[idx] += drive * c;
-        y_[idx] += drive * s;
+        x_[idx] += drive * cos_[idx];
+        y_[idx] += drive * sin_[idx];
     }
 }
 

@@ -78,8 +78,10 @@ class World {
     std::vector<core::Agent> agents_;
     // Hot per-agent data, indexed by agent id.
     std::vector<double> x_, y_, heading_;
-    std::vector<double> trig_heading_, cos_, sin_; // cos, sin of trig_heading_
-    std::pair<double, double> heading_vector(std::size_t idx);
+    // The unit vector of each heading, turned with it (no sine or cosine of the heading itself
+    // on the step path).
+    std::vector<double> cos_, sin_;
+    void rotate_heading(std::size_t idx, double angle);
     std::vector<std::uint32_t> random_;      // per-agent generator for motion primitives
     double centre_x_ = 0, centre_y_ = 0;     // the flock's centre of mass this step
     std::vector<std::pair<int, int>> edges_; // the current neighbourhood, i < j, sorted

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
 #include <random>
 
 namespace {
@@ -245,6 +246,55 @@ TEST(Geometry, EdgesTwoAtATimeAreTheScalarCodeBitForBit) {
     EXPECT_EQ(g::edge(0, 1).angle, 16384);
     EXPECT_EQ(g::edge(-1, 0).angle, -32768);
     EXPECT_EQ(g::edge(3, 4).distance, 5000);
+}
+
+// A robot's turn in one step: sine and cosine by series within half a radian, within an ulp
+// or so of libm's (on a fine grid and on random turns); beyond it, libm's own.
+TEST(Geometry, TurnSineAndCosineAreLibms) {
+    namespace g = devo::sim::geometry;
+    auto ulps = [](double a, double b) {
+        return std::abs(a - b) / std::max(std::numeric_limits<double>::denorm_min(),
+                                          std::abs(std::nextafter(b, 2 * b) - b));
+    };
+    std::vector<double> turns;
+    for (int k = -50000; k <= 50000; ++k) {
+        turns.push_back(k * 1e-5);
+    }
+    std::mt19937_64 random(11);
+    std::uniform_real_distribution<double> unit(-0.5, 0.5);
+    for (int i = 0; i < 100000; ++i) {
+        turns.push_back(unit(random));
+    }
+    double worst = 0;
+    for (double t : turns) {
+        const g::SineCosine r = g::turn_sin_cos(t);
+        worst = std::max({worst, ulps(r.sin, std::sin(t)), ulps(r.cos, std::cos(t))});
+    }
+    EXPECT_LE(worst, 2.0);
+    for (double t : {0.5000001, -0.7, 2.9, -3.1}) {
+        EXPECT_EQ(g::turn_sin_cos(t).sin, std::sin(t));
+        EXPECT_EQ(g::turn_sin_cos(t).cos, std::cos(t));
+    }
+}
+
+// The heading's unit vector is turned with the heading rather than computed from it: over
+// 20,000 steps of a random walk, every step's drive is along the heading the robot then has.
+TEST(World, ARandomWalkerDrivesAlongItsHeading) {
+    auto genome = devo::testing::compile_text(
+        "wander.genome", "genome wander; role plain;\nrule go { move random_walk; }\n");
+    auto config = thesis_world(3, {});
+    config.arena_width = config.arena_height = 4000;
+    devo::sim::World world(*genome.program, *genome.code, config, {{0, 0.0, 0.0, 2.0}});
+    const double drive = config.robot.speed * config.robot.step_seconds;
+    double worst = 0;
+    for (int step = 0; step < 20000; ++step) {
+        const double x = world.x(0), y = world.y(0);
+        world.step();
+        worst = std::max({worst, std::abs((world.x(0) - x) / drive - std::cos(world.heading(0))),
+                          std::abs((world.y(0) - y) / drive - std::sin(world.heading(0)))});
+    }
+    EXPECT_LT(worst, 1e-12);
+    EXPECT_GT(std::hypot(world.x(0), world.y(0)), 1.0) << "it went somewhere";
 }
 
 TEST(World, RobotsNeverOverlapAndStayInTheArena) {
