@@ -92,26 +92,33 @@ void UniformGrid::pairs_within(double range, std::vector<std::pair<int, int>>& e
                    start_[column + 1 < columns_ ? below + 2 : below + 1]);
         }
     }
-    // In order: a counting sort by first end, then an insertion sort of each end's few pairs.
+    edges.assign(found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(count));
+}
+
+void UniformGrid::sort_pairs(std::vector<std::pair<int, int>>& edges) {
+    // A counting sort by first end, then an insertion sort of each end's few pairs.
+    const std::size_t n = points_.size();
+    const std::size_t count = edges.size();
     fill_.assign(n + 1, 0);
-    for (std::size_t k = 0; k < count; ++k) {
-        ++fill_[static_cast<std::size_t>(found_[k].first) + 1];
+    for (const auto& edge : edges) {
+        ++fill_[static_cast<std::size_t>(edge.first) + 1];
     }
     for (std::size_t i = 0; i < n; ++i) {
         fill_[i + 1] += fill_[i];
     }
-    edges.resize(count);
-    for (std::size_t k = 0; k < count; ++k) {
-        edges[fill_[static_cast<std::size_t>(found_[k].first)]++] = found_[k];
+    found_.resize(std::max(found_.size(), count));
+    for (const auto& edge : edges) {
+        found_[fill_[static_cast<std::size_t>(edge.first)]++] = edge;
     }
     for (std::size_t k = 1; k < count; ++k) {
-        const auto pair = edges[k];
+        const auto pair = found_[k];
         std::size_t to = k;
-        for (; to > 0 && edges[to - 1] > pair; --to) {
-            edges[to] = edges[to - 1];
+        for (; to > 0 && found_[to - 1] > pair; --to) {
+            found_[to] = found_[to - 1];
         }
-        edges[to] = pair;
+        found_[to] = pair;
     }
+    std::copy(found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(count), edges.begin());
 }
 
 void unit_disk(const std::vector<double>& x, const std::vector<double>& y, double cutoff,
@@ -123,6 +130,7 @@ void unit_disk(const std::vector<double>& x, const std::vector<double>& y, doubl
     UniformGrid grid;
     grid.build(x, y, cutoff);
     grid.pairs_within(cutoff, edges);
+    grid.sort_pairs(edges);
 }
 
 } // namespace devo::sim

@@ -18,8 +18,10 @@ class UniformGrid {
     void build(const std::vector<double>& x, const std::vector<double>& y, double cell);
 
     // Edges (i < j) between the points at most `range` apart (`range` at most the cell width),
-    // sorted.
+    // each once, in the grid's order (which depends on the points alone).
     void pairs_within(double range, std::vector<std::pair<int, int>>& edges);
+    // Sorts edges between this grid's points.
+    void sort_pairs(std::vector<std::pair<int, int>>& edges);
 
     // Calls visit(j) for every point j (j != i) in the cells within `cells` cells of point i's:
     // every point nearer to it than `cells` cell widths, and some further.

@@ -97,8 +97,8 @@ class World {
     std::vector<Adjacent> adjacency_;
     std::vector<int> scratch_fill_;
     // The robots as the physics of this step begins, in cells: the pairs near enough to touch
-    // (i < j, sorted), and for the proximity sensors the robots around each one. Found anew
-    // every step, whatever the neighbourhood model and its refresh.
+    // (i < j, in the grid's order), and for the proximity sensors the robots around each one. Found
+    // anew every step, whatever the neighbourhood model and its refresh.
     UniformGrid bodies_;
     double touch_range_ = 0;       // two robots that may touch after both drove
     double sensed_range_ = 0;      // a robot that a proximity sensor may see

@@ -71,6 +71,10 @@ TEST(Neighbourhood, TheGridFindsEveryPairWithinTheRange) {
             Edges found;
             grid.build(x, y, range);
             grid.pairs_within(range, found);
+            for (const auto& [a, b] : found) {
+                ASSERT_LT(a, b);
+            }
+            grid.sort_pairs(found);
             ASSERT_EQ(found, expected) << "trial " << trial << ", range " << range;
             devo::sim::unit_disk(x, y, range, found);
             ASSERT_EQ(found, expected) << "unit_disk, trial " << trial << ", range " << range;
@@ -429,7 +433,7 @@ TEST(World, SameSeedSameWorldHash) {
     EXPECT_NE(first, run(43));
     // Pinned: a change to the core, the genome or the physics that alters a run changes this
     // constant, and the reviewer decides whether it should (Box2D's determinism test).
-    EXPECT_EQ(first, 0x388926c7b96d4e9eull) << std::hex << "hash 0x" << first;
+    EXPECT_EQ(first, 0x60dc3f8dfa232a09ull) << std::hex << "hash 0x" << first;
 }
 
 } // namespace
