@@ -14,8 +14,9 @@ namespace {
 
 // The genomes timed: the branched genome (the workload), and Kilombo's gradient
 // example (a hop count from one source per 13 robots, every robot random-walking) for a
-// comparison with that simulator on its own workload.
-enum class Workload { Branched, HopCount };
+// comparison with that simulator on its own workload: on the trimmed Delaunay graph, and on
+// Kilombo's own neighbourhood model, a disc (the Kilobot's infrared range) of the same cutoff.
+enum class Workload { Branched, HopCount, HopCountDisk };
 
 const devo::testing::CompiledGenome& compiled(Workload workload, devo::testing::Engine engine) {
     static std::map<std::pair<Workload, devo::testing::Engine>, devo::testing::CompiledGenome>
@@ -41,6 +42,9 @@ void whole_step(benchmark::State& state, Workload workload, devo::testing::Engin
     config.arena_width = config.arena_height = 2 * half + 4;
     config.cutoff = 1.78;
     config.refresh_period = refresh;
+    if (workload == Workload::HopCountDisk) {
+        config.neighbourhood = devo::sim::NeighbourhoodModel::UnitDisk;
+    }
     std::mt19937 random(1);
     std::uniform_real_distribution<double> coordinate(-half, half), angle(-3.14159, 3.14159);
     std::vector<devo::sim::AgentSetup> agents;
@@ -86,10 +90,12 @@ void whole_step(benchmark::State& state, Workload workload, devo::testing::Engin
     }
 }
 
-// Names: whole_step/ENGINE/robots:N/refresh:K (branched), hop_count/ENGINE/robots:N/refresh:K.
+// Names: whole_step/ENGINE/robots:N/refresh:K (branched), hop_count/ENGINE/robots:N/refresh:K,
+// hop_count_disk/ENGINE/robots:N/refresh:K.
 void register_all() {
     for (auto [workload, workload_name] :
-         {std::pair{Workload::Branched, "whole_step"}, {Workload::HopCount, "hop_count"}}) {
+         {std::pair{Workload::Branched, "whole_step"}, {Workload::HopCount, "hop_count"},
+          {Workload::HopCountDisk, "hop_count_disk"}}) {
         for (auto [engine, name] :
              {std::pair{devo::testing::Engine::Vm, "vm"}, {devo::testing::Engine::Cpp, "cpp"}}) {
             auto run = [workload = workload, engine = engine](benchmark::State& state) {
