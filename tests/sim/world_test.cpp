@@ -433,7 +433,7 @@ TEST(World, SameSeedSameWorldHash) {
     EXPECT_NE(first, run(43));
     // Pinned: a change to the core, the genome or the physics that alters a run changes this
     // constant, and the reviewer decides whether it should (Box2D's determinism test).
-    EXPECT_EQ(first, 0x60dc3f8dfa232a09ull) << std::hex << "hash 0x" << first;
+    EXPECT_EQ(first, 0x1d7fb9602eaaece2ull) << std::hex << "hash 0x" << first;
 }
 
 } // namespace

@@ -1,5 +1,5 @@
-; image of genome branched: 1052 bytes, source hash 9b36de17
-; 7 params, 12 slots (44 broadcast bits), 2 ports, 5 classes, 4 gradients, 0 relays, 0 messages, 12 functions, 280 code bytes
+; image of genome branched: 1105 bytes, source hash 75702070
+; 7 params, 12 slots (44 broadcast bits), 2 ports, 5 classes, 4 gradients, 0 relays, 0 messages, 13 functions, 310 code bytes
 
 f0: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; branched:28
@@ -122,25 +122,38 @@ f10: ; body function, stack 1, queries nested 0
   0017  PORT_CLOSE 0                                    ; branched:103
   0019  RETURN                                          ; branched:103
 
-f11: ; body function, stack 1, queries nested 0
-  0000  LOAD_DEFINED 0                                  ; branched:109
-  0003  JUMP_IF_TRUE +6 -> 0012                         ; branched:109
-  0006  LOAD_DEFINED 2                                  ; branched:109
-  0009  JUMP_IF_FALSE +3 -> 0015                        ; branched:109
-  0012  MOVE 0                                          ; branched:110
-  0014  RETURN                                          ; branched:110
-  0015  QUERY count depth=0 classes=0xffffffff where=- value=-; branched:111
-  0026  JUMP_IF_EQ_SMALL +13 -> 0043 0                  ; branched:111
-  0030  PARAM 6                                         ; branched:111
-  0033  JUMP_IF_FALSE +10 -> 0046                       ; branched:111
-  0036  LOAD_DEFINED 4                                  ; branched:111
-  0039  NOT                                             ; branched:111
-  0040  JUMP_IF_FALSE +3 -> 0046                        ; branched:111
-  0043  MOVE 1                                          ; branched:112
-  0045  RETURN                                          ; branched:112
-  0046  PARAM 6                                         ; branched:113
-  0049  JUMP_IF_FALSE +3 -> 0055                        ; branched:113
-  0052  MOVE 0                                          ; branched:114
-  0054  RETURN                                          ; branched:114
-  0055  MOVE 3                                          ; branched:116
-  0057  RETURN                                          ; branched:116
+f11: ; value function, stack 1, queries nested 0
+  0000  NFIELD_CURRENT 0                                ; branched:113
+  0003  DEFINED                                         ; branched:113
+  0004  KEEP_IF_TRUE +4 -> 0011                         ; branched:113
+  0007  NFIELD_CURRENT 2                                ; branched:113
+  0010  DEFINED                                         ; branched:113
+  0011  RETURN_VALUE                                    ; branched:113
+
+f12: ; body function, stack 1, queries nested 1
+  0000  QUERY count depth=0 classes=0xffffffff where=- value=-; branched:109
+  0011  JUMP_IF_NE_SMALL +3 -> 0018 0                   ; branched:109
+  0015  MOVE 1                                          ; branched:110
+  0017  RETURN                                          ; branched:110
+  0018  LOAD_DEFINED 0                                  ; branched:111
+  0021  JUMP_IF_TRUE +6 -> 0030                         ; branched:111
+  0024  LOAD_DEFINED 2                                  ; branched:111
+  0027  JUMP_IF_FALSE +3 -> 0033                        ; branched:111
+  0030  MOVE 0                                          ; branched:112
+  0032  RETURN                                          ; branched:112
+  0033  LOAD_DEFINED 4                                  ; branched:113
+  0036  NOT                                             ; branched:113
+  0037  JUMP_IF_FALSE +24 -> 0064                       ; branched:113
+  0040  PARAM 6                                         ; branched:113
+  0043  JUMP_IF_TRUE +15 -> 0061                        ; branched:113
+  0046  QUERY exists depth=0 classes=0xffffffff where=f11 value=-; branched:113
+  0057  NOT                                             ; branched:113
+  0058  JUMP_IF_FALSE +3 -> 0064                        ; branched:113
+  0061  MOVE 1                                          ; branched:114
+  0063  RETURN                                          ; branched:114
+  0064  PARAM 6                                         ; branched:118
+  0067  JUMP_IF_FALSE +3 -> 0073                        ; branched:118
+  0070  MOVE 0                                          ; branched:119
+  0072  RETURN                                          ; branched:119
+  0073  MOVE 3                                          ; branched:121
+  0075  RETURN                                          ; branched:121

@@ -1,5 +1,5 @@
-; image of genome chain: 609 bytes, source hash d7b081b3
-; 6 params, 6 slots (22 broadcast bits), 1 ports, 4 classes, 2 gradients, 0 relays, 0 messages, 8 functions, 124 code bytes
+; image of genome chain: 655 bytes, source hash ed1a23d4
+; 6 params, 6 slots (22 broadcast bits), 1 ports, 4 classes, 2 gradients, 0 relays, 0 messages, 9 functions, 147 code bytes
 
 f0: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; chain:25
@@ -51,23 +51,33 @@ f6: ; body function, stack 3, queries nested 0
   0032  PORT_OPEN 1                                     ; chain:60
   0034  RETURN                                          ; chain:60
 
-f7: ; body function, stack 1, queries nested 0
-  0000  LOAD_DEFINED 0                                  ; chain:66
-  0003  JUMP_IF_FALSE +3 -> 0009                        ; chain:66
-  0006  MOVE 0                                          ; chain:67
-  0008  RETURN                                          ; chain:67
-  0009  QUERY count depth=0 classes=0xffffffff where=- value=-; chain:68
-  0020  JUMP_IF_EQ_SMALL +13 -> 0037 0                  ; chain:68
-  0024  PARAM 5                                         ; chain:68
-  0027  JUMP_IF_FALSE +10 -> 0040                       ; chain:68
-  0030  LOAD_DEFINED 2                                  ; chain:68
-  0033  NOT                                             ; chain:68
-  0034  JUMP_IF_FALSE +3 -> 0040                        ; chain:68
-  0037  MOVE 1                                          ; chain:69
-  0039  RETURN                                          ; chain:69
-  0040  PARAM 5                                         ; chain:70
-  0043  JUMP_IF_FALSE +3 -> 0049                        ; chain:70
-  0046  MOVE 0                                          ; chain:71
-  0048  RETURN                                          ; chain:71
-  0049  MOVE 3                                          ; chain:73
-  0051  RETURN                                          ; chain:73
+f7: ; value function, stack 1, queries nested 0
+  0000  NFIELD_CURRENT 0                                ; chain:70
+  0003  DEFINED                                         ; chain:70
+  0004  RETURN_VALUE                                    ; chain:70
+
+f8: ; body function, stack 1, queries nested 1
+  0000  QUERY count depth=0 classes=0xffffffff where=- value=-; chain:66
+  0011  JUMP_IF_NE_SMALL +3 -> 0018 0                   ; chain:66
+  0015  MOVE 1                                          ; chain:67
+  0017  RETURN                                          ; chain:67
+  0018  LOAD_DEFINED 0                                  ; chain:68
+  0021  JUMP_IF_FALSE +3 -> 0027                        ; chain:68
+  0024  MOVE 0                                          ; chain:69
+  0026  RETURN                                          ; chain:69
+  0027  LOAD_DEFINED 2                                  ; chain:70
+  0030  NOT                                             ; chain:70
+  0031  JUMP_IF_FALSE +24 -> 0058                       ; chain:70
+  0034  PARAM 5                                         ; chain:70
+  0037  JUMP_IF_TRUE +15 -> 0055                        ; chain:70
+  0040  QUERY exists depth=0 classes=0xffffffff where=f7 value=-; chain:70
+  0051  NOT                                             ; chain:70
+  0052  JUMP_IF_FALSE +3 -> 0058                        ; chain:70
+  0055  MOVE 1                                          ; chain:71
+  0057  RETURN                                          ; chain:71
+  0058  PARAM 5                                         ; chain:75
+  0061  JUMP_IF_FALSE +3 -> 0067                        ; chain:75
+  0064  MOVE 0                                          ; chain:76
+  0066  RETURN                                          ; chain:76
+  0067  MOVE 3                                          ; chain:78
+  0069  RETURN                                          ; chain:78

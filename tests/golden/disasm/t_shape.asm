@@ -1,5 +1,5 @@
-; image of genome t_shape: 1124 bytes, source hash 0b9af3d7
-; 7 params, 14 slots (48 broadcast bits), 3 ports, 4 classes, 4 gradients, 0 relays, 0 messages, 12 functions, 302 code bytes
+; image of genome t_shape: 1184 bytes, source hash d4449b30
+; 7 params, 14 slots (48 broadcast bits), 3 ports, 4 classes, 4 gradients, 0 relays, 0 messages, 13 functions, 339 code bytes
 
 f0: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; t_shape:42
@@ -133,27 +133,43 @@ f10: ; body function, stack 1, queries nested 0
   0033  PORT_CLOSE 2                                    ; t_shape:121
   0035  RETURN                                          ; t_shape:121
 
-f11: ; body function, stack 1, queries nested 0
-  0000  LOAD_DEFINED 0                                  ; t_shape:127
-  0003  JUMP_IF_TRUE +12 -> 0018                        ; t_shape:127
-  0006  LOAD_DEFINED 2                                  ; t_shape:127
-  0009  JUMP_IF_TRUE +6 -> 0018                         ; t_shape:127
-  0012  LOAD_DEFINED 4                                  ; t_shape:127
-  0015  JUMP_IF_FALSE +3 -> 0021                        ; t_shape:127
-  0018  MOVE 0                                          ; t_shape:128
-  0020  RETURN                                          ; t_shape:128
-  0021  QUERY count depth=0 classes=0xffffffff where=- value=-; t_shape:129
-  0032  JUMP_IF_EQ_SMALL +13 -> 0049 0                  ; t_shape:129
-  0036  PARAM 6                                         ; t_shape:129
-  0039  JUMP_IF_FALSE +10 -> 0052                       ; t_shape:129
-  0042  LOAD_DEFINED 6                                  ; t_shape:129
-  0045  NOT                                             ; t_shape:129
-  0046  JUMP_IF_FALSE +3 -> 0052                        ; t_shape:129
-  0049  MOVE 1                                          ; t_shape:130
-  0051  RETURN                                          ; t_shape:130
-  0052  PARAM 6                                         ; t_shape:131
-  0055  JUMP_IF_FALSE +3 -> 0061                        ; t_shape:131
-  0058  MOVE 0                                          ; t_shape:132
-  0060  RETURN                                          ; t_shape:132
-  0061  MOVE 3                                          ; t_shape:134
-  0063  RETURN                                          ; t_shape:134
+f11: ; value function, stack 1, queries nested 0
+  0000  NFIELD_CURRENT 0                                ; t_shape:131
+  0003  DEFINED                                         ; t_shape:131
+  0004  KEEP_IF_TRUE +11 -> 0018                        ; t_shape:131
+  0007  NFIELD_CURRENT 2                                ; t_shape:131
+  0010  DEFINED                                         ; t_shape:131
+  0011  KEEP_IF_TRUE +4 -> 0018                         ; t_shape:131
+  0014  NFIELD_CURRENT 4                                ; t_shape:131
+  0017  DEFINED                                         ; t_shape:131
+  0018  RETURN_VALUE                                    ; t_shape:131
+
+f12: ; body function, stack 1, queries nested 1
+  0000  QUERY count depth=0 classes=0xffffffff where=- value=-; t_shape:127
+  0011  JUMP_IF_NE_SMALL +3 -> 0018 0                   ; t_shape:127
+  0015  MOVE 1                                          ; t_shape:128
+  0017  RETURN                                          ; t_shape:128
+  0018  LOAD_DEFINED 0                                  ; t_shape:129
+  0021  JUMP_IF_TRUE +12 -> 0036                        ; t_shape:129
+  0024  LOAD_DEFINED 2                                  ; t_shape:129
+  0027  JUMP_IF_TRUE +6 -> 0036                         ; t_shape:129
+  0030  LOAD_DEFINED 4                                  ; t_shape:129
+  0033  JUMP_IF_FALSE +3 -> 0039                        ; t_shape:129
+  0036  MOVE 0                                          ; t_shape:130
+  0038  RETURN                                          ; t_shape:130
+  0039  LOAD_DEFINED 6                                  ; t_shape:131
+  0042  NOT                                             ; t_shape:131
+  0043  JUMP_IF_FALSE +24 -> 0070                       ; t_shape:131
+  0046  PARAM 6                                         ; t_shape:131
+  0049  JUMP_IF_TRUE +15 -> 0067                        ; t_shape:131
+  0052  QUERY exists depth=0 classes=0xffffffff where=f11 value=-; t_shape:131
+  0063  NOT                                             ; t_shape:131
+  0064  JUMP_IF_FALSE +3 -> 0070                        ; t_shape:131
+  0067  MOVE 1                                          ; t_shape:132
+  0069  RETURN                                          ; t_shape:132
+  0070  PARAM 6                                         ; t_shape:136
+  0073  JUMP_IF_FALSE +3 -> 0079                        ; t_shape:136
+  0076  MOVE 0                                          ; t_shape:137
+  0078  RETURN                                          ; t_shape:137
+  0079  MOVE 3                                          ; t_shape:139
+  0081  RETURN                                          ; t_shape:139
