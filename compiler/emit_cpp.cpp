@@ -313,9 +313,15 @@ class FunctionWriter {
         std::uint16_t filter = read_u16(a + 6);
         std::uint16_t value = read_u16(a + 8);
         bool lower = kind == isa::QueryKind::Min || kind == isa::QueryKind::ArgMin;
+        bool counts = kind == isa::QueryKind::Exists || kind == isa::QueryKind::Count;
+        if (counts && classes == isa::all_classes && filter == isa::no_function) {
+            // Every neighbour qualifies (as Interpreter::query).
+            line(fmt::format("{} = a.neighbour_count(){};", v(depth),
+                             kind == isa::QueryKind::Count ? "" : " > 0 ? 1 : 0"));
+            return;
+        }
         line("{");
         line(fmt::format("    const int32_t saved = a.current({});", level));
-        bool counts = kind == isa::QueryKind::Exists || kind == isa::QueryKind::Count;
         line(counts ? "    int32_t count = 0;"
                     : "    int32_t best = undefined, best_neighbour = -1;");
         line("    for (int32_t n = 0; n < a.neighbour_count(); ++n) {");

@@ -43,6 +43,15 @@ int32_t Interpreter::query(Agent& agent, const uint8_t* a) const {
     uint32_t classes = static_cast<uint32_t>(read_i32(a + 2));
     uint16_t filter = read_u16(a + 6);
     uint16_t value_function = read_u16(a + 8);
+    if (classes == isa::all_classes && filter == isa::no_function) {
+        // Every neighbour qualifies: `count(n)`, `exists(n)` need no loop.
+        if (kind == isa::QueryKind::Count) {
+            return agent.neighbour_count();
+        }
+        if (kind == isa::QueryKind::Exists) {
+            return agent.neighbour_count() > 0 ? 1 : 0;
+        }
+    }
     int32_t saved = agent.current(depth);
     int32_t count = 0;
     int32_t best = isa::undefined_value;

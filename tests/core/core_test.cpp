@@ -469,3 +469,41 @@ rule look {
 }
 
 } // namespace
+
+// A query over every neighbour with no `where` (`count(n)`, `exists(n)`) is answered from the
+// table's size; with a class or a `where` it looks at each neighbour. Both engines, 0 to 16
+// neighbours, half of them in the class.
+TEST(Queries, CountAndExistsOverEveryNeighbour) {
+    CompiledGenome g = devo::testing::compile_text("counts.genome", R"(genome counts;
+role a;
+broadcast state odd : bool = false;
+state all : int in 0..255 = 0;
+state any : bool = false;
+state odd_ones : int in 0..255 = 0;
+state any_odd : bool = false;
+class odd_class(n) when n.odd { spring off; messages; }
+class rest(n) when true { spring off; messages; }
+rule look {
+    all = count(n);
+    any = exists(n);
+    odd_ones = count(n in odd_class);
+    any_odd = exists(m where m.odd);
+}
+)");
+    auto agent = std::make_unique<devo::core::Agent>();
+    agent->start(*g.program, *g.code, 0, 0, 1, nullptr);
+    for (int count = 0; count <= devo::core::CoreLimits::neighbours; ++count) {
+        std::vector<devo::core::Neighbour> table(static_cast<std::size_t>(count));
+        for (int k = 0; k < count; ++k) {
+            table[static_cast<std::size_t>(k)].id = static_cast<devo::core::AgentId>(k + 1);
+            devo::core::write_record(*g.program, table[static_cast<std::size_t>(k)].record,
+                                     static_cast<std::uint16_t>(g.slot("odd")), k % 2);
+        }
+        agent->set_neighbours(table.data(), count);
+        agent->step();
+        EXPECT_EQ(agent->slot(g.slot("all")), count);
+        EXPECT_EQ(agent->slot(g.slot("any")), count > 0 ? 1 : 0);
+        EXPECT_EQ(agent->slot(g.slot("odd_ones")), count / 2);
+        EXPECT_EQ(agent->slot(g.slot("any_odd")), count > 1 ? 1 : 0);
+    }
+}
