@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <limits>
 #include <random>
+#include <tuple>
 
 namespace {
 
@@ -385,6 +386,48 @@ TEST(World, OverCapacityTheNearestNeighboursAreKept) {
 // Bodies collide whatever the neighbourhood: robots told of their neighbours only every 25 steps
 // (a slow camera), or never (a unit-disk cutoff below their diameter), still push each other
 // rather than pass through.
+// One cutoff per neighbour class, as the thesis's D_body and D_limb: the experiment's cutoff
+// bounds the graph, and a class condition on `n.dist` bounds its class (docs/experiments.md).
+// A robot with neighbours 0.8, 1.2 and 1.6 away, a graph cutoff of 1.78 and class cutoffs of
+// 1.0 and 1.4 (params, so that an experiment may set them): one neighbour in each class and
+// one in neither.
+TEST(World, EachClassMayHaveItsOwnCutoff) {
+    auto genome = devo::testing::compile_text("cutoffs.genome", R"(genome cutoffs;
+role plain;
+param D_near : real in 0.0..10.0 = 1.0;
+param D_mid : real in 0.0..10.0 = 1.4;
+state near : int in 0..16 = 0;
+state mid : int in 0..16 = 0;
+state all : int in 0..16 = 0;
+class near_class(n) when n.dist <= D_near { spring off; messages; }
+class mid_class(n) when n.dist <= D_mid { spring off; messages; }
+class beyond(n) when true { spring off; messages; }
+rule look {
+    near = count(m in near_class);
+    mid = count(m in mid_class);
+    all = count(m);
+    move halt;
+}
+)");
+    // On a line, the centre robot's neighbours are its two sides; the third robot is beside.
+    const std::vector<devo::sim::AgentSetup> robots{
+        {0, 0, 0, 0}, {0, 0.8, 0, 0}, {0, -1.2, 0, 0}, {0, 0, 1.6, 0}};
+    for (const auto& [d_near, d_mid, near, mid] :
+         {std::tuple{1.0, 1.4, 1, 1}, std::tuple{1.3, 1.7, 2, 1}, std::tuple{0.5, 1.0, 0, 1}}) {
+        auto config = thesis_world(1, {});
+        config.cutoff = 1.78;
+        config.params = {static_cast<std::int32_t>(d_near * 1000),
+                         static_cast<std::int32_t>(d_mid * 1000)};
+        devo::sim::World world(*genome.program, *genome.code, config, robots);
+        world.step();
+        world.step();
+        const auto& centre = world.agent(0);
+        ASSERT_EQ(centre.slot(genome.slot("all")), 3) << "the graph has all three";
+        EXPECT_EQ(centre.slot(genome.slot("near")), near) << d_near;
+        EXPECT_EQ(centre.slot(genome.slot("mid")), mid) << d_mid;
+    }
+}
+
 TEST(World, RobotsCollideBetweenNeighbourhoodRefreshes) {
     auto genome = devo::testing::compile_text(
         "wander.genome", "genome wander; role plain;\nrule go { move random_walk; }\n");
