@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace devo::sim {
 
@@ -104,9 +105,14 @@ bool repair(KeptTriangulation& kept, const std::vector<double>& x, const std::ve
     // triangulation CGAL builds.
     thread_local std::vector<std::pair<Delaunay::Face_handle, int>> stack;
     stack.clear();
+    // Every edge once, from the face at the lower address (the test is the same from either
+    // side: the same four points); edges of the hull are never flipped.
     for (auto f = t.finite_faces_begin(); f != t.finite_faces_end(); ++f) {
         for (int i = 0; i < 3; ++i) {
-            stack.emplace_back(f, i);
+            const Delaunay::Face_handle n = f->neighbor(i);
+            if (std::less<const void*>{}(&*f, &*n) && !t.is_infinite(n)) {
+                stack.emplace_back(f, i);
+            }
         }
     }
     while (!stack.empty()) {
