@@ -93,9 +93,9 @@ void whole_step(benchmark::State& state, Workload workload, devo::testing::Engin
 // Names: whole_step/ENGINE/robots:N/refresh:K (branched), hop_count/ENGINE/robots:N/refresh:K,
 // hop_count_disk/ENGINE/robots:N/refresh:K.
 void register_all() {
-    for (auto [workload, workload_name] :
-         {std::pair{Workload::Branched, "whole_step"}, {Workload::HopCount, "hop_count"},
-          {Workload::HopCountDisk, "hop_count_disk"}}) {
+    for (auto [workload, workload_name] : {std::pair{Workload::Branched, "whole_step"},
+                                           {Workload::HopCount, "hop_count"},
+                                           {Workload::HopCountDisk, "hop_count_disk"}}) {
         for (auto [engine, name] :
              {std::pair{devo::testing::Engine::Vm, "vm"}, {devo::testing::Engine::Cpp, "cpp"}}) {
             auto run = [workload = workload, engine = engine](benchmark::State& state) {
