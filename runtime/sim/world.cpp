@@ -352,12 +352,15 @@ void World::move(int i) {
 
 // No overlap: every overlapping pair is pushed apart along its axis, in relaxation rounds over
 // the pairs near enough to touch, and robots stay inside the walls. After the first round only
-// pairs with an end that moved since are looked at again. The rounds end when no pair overlaps
-// by more than `slack` of the diameter (against a wall or in a jam each round halves what is
-// left), or after `most_rounds` in a crowd still settling: the next step goes on from there.
+// pairs with an end that moved since are looked at again. The first round pushes each pair
+// just apart; the later ones, which only crowds and walls need, push `over_relaxation` times
+// as far (successive over-relaxation: in a jam a round pushed just apart only halves what is
+// left). The rounds end when no pair overlaps by more than `slack` of the diameter, or after
+// `most_rounds` in a crowd still settling: the next step goes on from there.
 void World::resolve_collisions() {
     constexpr int most_rounds = 16;
     constexpr double slack = 1e-4;
+    constexpr double over_relaxation = 1.8;
     const double diameter = config_.robot.radius * 2;
     const double overlap = (diameter * (1 - slack)) * (diameter * (1 - slack));
     const double half_w = config_.arena_width / 2 - config_.robot.radius;
@@ -386,7 +389,7 @@ void World::resolve_collisions() {
             double d = std::sqrt(d2);
             double ux = d > 1e-12 ? dx / d : 1.0;
             double uy = d > 1e-12 ? dy / d : 0.0;
-            double push = (diameter - d) / 2;
+            double push = (round == 1 ? 1.0 : over_relaxation) * (diameter - d) / 2;
             x_[ia] -= ux * push;
             y_[ia] -= uy * push;
             x_[ib] += ux * push;

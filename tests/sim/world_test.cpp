@@ -454,9 +454,10 @@ TEST(World, RobotsCollideBetweenNeighbourhoodRefreshes) {
             }
         }
         // Random walkers drive into each other every step; what the relaxation's rounds leave
-        // in a crowd is a few percent at most (passing through would leave pairs nearly on
-        // top of each other: the neighbourhood alone found none here).
-        EXPECT_GT(worst, 0.5 * 0.97) << "model " << static_cast<int>(model);
+        // in a crowd is below a thousandth of the diameter with its over-relaxation (3% with
+        // rounds that push pairs just apart; passing through would leave pairs nearly on top
+        // of each other: the neighbourhood alone found none here).
+        EXPECT_GT(worst, 0.5 * 0.999) << "model " << static_cast<int>(model);
     }
 }
 
@@ -476,7 +477,7 @@ TEST(World, SameSeedSameWorldHash) {
     EXPECT_NE(first, run(43));
     // Pinned: a change to the core, the genome or the physics that alters a run changes this
     // constant, and the reviewer decides whether it should (Box2D's determinism test).
-    EXPECT_EQ(first, 0x1d7fb9602eaaece2ull) << std::hex << "hash 0x" << first;
+    EXPECT_EQ(first, 0x67a7bbbb365a55f3ull) << std::hex << "hash 0x" << first;
 }
 
 } // namespace
