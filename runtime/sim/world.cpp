@@ -242,36 +242,45 @@ void World::run_genomes() {
     }
 }
 
-// Which of `count` directions (unit vectors hx[k], hy[k]) has a robot or a wall within the
-// proximity sensors' reach: bit k. One pass over the robots around it for all directions.
-template <int count>
-unsigned World::obstacles_at(int i, const double (&hx)[count], const double (&hy)[count]) const {
+// Which of explore's three proximity sensors (bit 0 ahead, bit 1 right, bit 2 ahead-right)
+// sees a robot or a wall within reach, for robot i heading along the unit vector (c, s). One
+// pass over the robots around it: a body is seen along a direction if its centre is ahead,
+// within `sensor_width_` across, and its near edge within `sensor_reach_`. The two projections
+// on the heading and across it give all three directions' (the right sensor's along is minus
+// the ahead sensor's across and the reverse; ahead-right's are their difference and their sum
+// over sqrt 2).
+unsigned World::explore_sensors(int i, double c, double s) const {
     const auto idx = static_cast<std::size_t>(i);
-    const RobotModel& r = config_.robot;
+    const double radius = config_.robot.radius;
     const double reach = sensor_reach_;
     const double width = sensor_width_;
+    constexpr double half_sqrt2 = 0.70710678118654752;
     unsigned seen = 0; // branch-free: which neighbour is where is data
     bodies_.around(idx, sensed_cells_, [&](int j) {
-        double dx = x_[static_cast<std::size_t>(j)] - x_[idx];
-        double dy = y_[static_cast<std::size_t>(j)] - y_[idx];
-#pragma GCC unroll 4
-        for (int d = 0; d < count; ++d) {
-            double along = dx * hx[d] + dy * hy[d];
-            double across = std::abs(-dx * hy[d] + dy * hx[d]);
-            seen |=
-                static_cast<unsigned>((along > 0) & (across < width) & (along - r.radius < reach))
-                << d;
+        const double dx = x_[static_cast<std::size_t>(j)] - x_[idx];
+        const double dy = y_[static_cast<std::size_t>(j)] - y_[idx];
+        const double p = dx * c + dy * s;  // along the heading
+        const double q = -dx * s + dy * c; // across it, to the left
+        const double along[3] = {p, -q, (p - q) * half_sqrt2};
+        const double across[3] = {std::abs(q), std::abs(p), std::abs(p + q) * half_sqrt2};
+#pragma GCC unroll 3
+        for (int d = 0; d < 3; ++d) {
+            seen |= static_cast<unsigned>((along[d] > 0) & (across[d] < width) &
+                                          (along[d] - radius < reach))
+                    << d;
         }
     });
-    unsigned out = seen;
-    for (int d = 0; d < count; ++d) {
-        double px = x_[idx] + hx[d] * reach;
-        double py = y_[idx] + hy[d] * reach;
-        bool wall =
+    // Ahead, right, ahead-right.
+    const double hx[3] = {c, s, (c + s) * half_sqrt2};
+    const double hy[3] = {s, -c, (s - c) * half_sqrt2};
+    for (int d = 0; d < 3; ++d) {
+        const double px = x_[idx] + hx[d] * reach;
+        const double py = y_[idx] + hy[d] * reach;
+        const bool wall =
             std::abs(px) > config_.arena_width / 2 || std::abs(py) > config_.arena_height / 2;
-        out |= wall ? 1u << d : 0u;
+        seen |= wall ? 1u << d : 0u;
     }
-    return out;
+    return seen;
 }
 
 // Turns robot idx by `angle` (radians, at most a step's turn): its heading, and the heading's
@@ -320,12 +329,7 @@ void World::move(int i) {
         // clockwise, passing every open port on its edge.
         {
             // The sensors ahead, to the right (-90 degrees) and ahead-right (-45 degrees).
-            const double c = cos_[idx], s = sin_[idx];
-            constexpr double half_sqrt2 = 0.70710678118654752;
-            // Ahead, right, ahead-right.
-            const double hx[3] = {c, s, (c + s) * half_sqrt2};
-            const double hy[3] = {s, -c, (s - c) * half_sqrt2};
-            const unsigned seen = obstacles_at(i, hx, hy);
+            const unsigned seen = explore_sensors(i, cos_[idx], sin_[idx]);
             if ((seen & 1u) != 0) {
                 turn = max_turn;
             } else if ((seen & 6u) != 0) {

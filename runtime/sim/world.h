@@ -70,8 +70,7 @@ class World {
     void physics();
     void move(int i);
     void resolve_collisions();
-    template <int count>
-    unsigned obstacles_at(int i, const double (&hx)[count], const double (&hy)[count]) const;
+    unsigned explore_sensors(int i, double c, double s) const;
 
     const core::Program& program_;
     WorldConfig config_;

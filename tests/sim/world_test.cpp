@@ -428,6 +428,48 @@ rule look {
     }
 }
 
+// Explore's three proximity sensors (thesis robot: reach 0.25 beyond the body, +-0.375
+// across): a robot or a wall ahead turns the explorer left on the spot; one on the right or
+// ahead-right keeps it driving straight; nothing curves it gently right. One step of an
+// explorer facing +x at the origin, with a halted robot placed around it.
+TEST(World, ExploreTurnsAtWhatItsSensorsSee) {
+    auto genome = devo::testing::compile_text("explore.genome", R"(genome explore;
+role explorer, post;
+state exploring : bool = false;
+init explorer { exploring = true; }
+rule go {
+    if exploring { move explore; } else { move halt; }
+}
+)");
+    const auto config = thesis_world(1, {});
+    const double max_turn = config.robot.turn_rate * config.robot.step_seconds;
+    const double drive = config.robot.speed * config.robot.step_seconds;
+    const double diagonal = 0.7 / std::sqrt(2.0);
+    struct Case {
+        const char* what;
+        double post_x, post_y; // far away: no post in reach
+        double turn;
+        bool drives;
+    };
+    for (const Case& c :
+         {Case{"ahead", 0.7, 0, max_turn, false},
+          Case{"ahead, out of reach", 0.8, 0, -max_turn / 8, true}, Case{"right", 0, -0.7, 0, true},
+          Case{"ahead-right", diagonal, -diagonal, 0, true},
+          Case{"left", 0, 0.7, -max_turn / 8, true}, Case{"nothing", 6, 6, -max_turn / 8, true}}) {
+        SCOPED_TRACE(c.what);
+        devo::sim::World world(*genome.program, *genome.code, config,
+                               {{0, 0, 0, 0}, {1, c.post_x, c.post_y, 0}});
+        world.step();
+        EXPECT_NEAR(world.heading(0), c.turn, 1e-12);
+        EXPECT_NEAR(world.x(0), c.drives ? drive * std::cos(c.turn) : 0, 1e-12);
+        EXPECT_EQ(world.x(1), c.post_x) << "the post stays";
+    }
+    // A wall ahead: the arena is 16 wide, so its east wall is 0.4 ahead of a robot at x = 7.6.
+    devo::sim::World walled(*genome.program, *genome.code, config, {{0, 7.6, 0, 0}});
+    walled.step();
+    EXPECT_NEAR(walled.heading(0), max_turn, 1e-12);
+}
+
 TEST(World, RobotsCollideBetweenNeighbourhoodRefreshes) {
     auto genome = devo::testing::compile_text(
         "wander.genome", "genome wander; role plain;\nrule go { move random_walk; }\n");
