@@ -63,11 +63,11 @@ void UniformGrid::pairs_within(double range, std::vector<std::pair<int, int>>& e
     // Each pair once, from its end that comes first in cell order: with the rest of that end's
     // cell and the next cell of its row (one run of the sorted points), and with the three
     // cells below (another run). Appended without a branch (whether a pair is near enough is
-    // data), then sorted.
+    // data): each candidate is written, and kept by counting it.
     std::size_t count = 0;
     auto search = [&](std::size_t p, std::size_t begin, std::size_t end) {
-        if (found_.size() < count + (end - begin)) {
-            found_.resize(2 * (count + (end - begin)));
+        if (edges.size() < count + (end - begin)) {
+            edges.resize(2 * (count + (end - begin)));
         }
         const int i = points_[p];
         const double xi = x_[p];
@@ -76,7 +76,7 @@ void UniformGrid::pairs_within(double range, std::vector<std::pair<int, int>>& e
             const int j = points_[k];
             const double dx = x_[k] - xi;
             const double dy = y_[k] - yi;
-            found_[count] = i < j ? std::pair{i, j} : std::pair{j, i};
+            edges[count] = i < j ? std::pair{i, j} : std::pair{j, i};
             count += static_cast<std::size_t>(dx * dx + dy * dy <= limit);
         }
     };
@@ -92,7 +92,7 @@ void UniformGrid::pairs_within(double range, std::vector<std::pair<int, int>>& e
                    start_[column + 1 < columns_ ? below + 2 : below + 1]);
         }
     }
-    edges.assign(found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(count));
+    edges.resize(count);
 }
 
 void UniformGrid::sort_pairs(std::vector<std::pair<int, int>>& edges) {
@@ -106,7 +106,7 @@ void UniformGrid::sort_pairs(std::vector<std::pair<int, int>>& edges) {
     for (std::size_t i = 0; i < n; ++i) {
         fill_[i + 1] += fill_[i];
     }
-    found_.resize(std::max(found_.size(), count));
+    found_.resize(count);
     for (const auto& edge : edges) {
         found_[fill_[static_cast<std::size_t>(edge.first)]++] = edge;
     }
@@ -118,7 +118,7 @@ void UniformGrid::sort_pairs(std::vector<std::pair<int, int>>& edges) {
         }
         found_[to] = pair;
     }
-    std::copy(found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(count), edges.begin());
+    edges.swap(found_);
 }
 
 void unit_disk(const std::vector<double>& x, const std::vector<double>& y, double cutoff,

@@ -54,7 +54,7 @@ class UniformGrid {
     std::vector<std::uint32_t> start_;       // per cell, into points_; one more at the end
     std::vector<std::uint32_t> fill_;        // scratch
     std::vector<int> points_;                // by cell, in id order within a cell
-    std::vector<std::pair<int, int>> found_; // scratch of pairs_within
+    std::vector<std::pair<int, int>> found_; // scratch of sort_pairs
     std::vector<double> x_, y_;              // their coordinates, in the same order
 };
 
