@@ -238,6 +238,14 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
     for (int i = 0; i < program.param_count; ++i) {
         params_[i] = params ? params[i] : program.params[i].value;
     }
+    static_assert(ProgramLimits::classes <= 32, "a class's spring is a bit of a word");
+    spring_classes_ = 0;
+    for (int c = 0; c < program.class_count; ++c) {
+        const ClassInfo& info = program.classes[c];
+        springs_[c] = {semantics::clamp(spring_value(params_, info.stiffness), 0, 100000),
+                       spring_value(params_, info.length)};
+        spring_classes_ |= info.spring ? uint32_t{1} << c : 0;
+    }
     for (int i = 0; i < program.slot_count; ++i) {
         slots_[i] = program.slot_init(i);
     }
@@ -905,7 +913,6 @@ void Agent::compute_motion() {
     if (motion_.motion != isa::Motion::Springs) {
         return;
     }
-    const Program& p = *program_;
     // 32-bit sums: a force is clamped to +-2^23 thousandths, and up to 255 of them fit in int32
     // (and in divide_small's |n| < 2^31). 64-bit division would be a library routine on the robot.
     static_assert(CoreLimits::neighbours < 256 && CoreLimits::neighbours <= fixed::small_divisors,
@@ -915,12 +922,12 @@ void Agent::compute_motion() {
     int springs = 0;
     constexpr int32_t largest_force = 1 << 23;
     for (int n = 0; n < neighbour_count_; ++n) {
-        uint8_t c = neighbours_[n].neighbour_class;
-        if (c == no_class || !p.classes[c].spring) {
+        const uint8_t c = neighbours_[n].neighbour_class;
+        if (c >= ProgramLimits::classes || (spring_classes_ >> c & 1) == 0) {
             continue;
         }
-        int32_t k = semantics::clamp(spring_value(params_, p.classes[c].stiffness), 0, 100000);
-        int32_t length = spring_value(params_, p.classes[c].length);
+        const int32_t k = springs_[c].stiffness;
+        const int32_t length = springs_[c].length;
         // In 64 bits: a verified image may still carry any 32-bit free length.
         int64_t raw_stretch = static_cast<int64_t>(neighbours_[n].distance) - length;
         int32_t stretch = static_cast<int32_t>(raw_stretch < -largest_force  ? -largest_force

@@ -333,6 +333,14 @@ class Agent {
     alignas(8) uint8_t record_[ProgramLimits::broadcast_bytes];
     int32_t slots_[ProgramLimits::slots];
     int32_t params_[ProgramLimits::params];
+    // Each class's spring with its operands read (parameters are fixed from the start): bit c
+    // of spring_classes_ is set if class c has one.
+    struct Spring {
+        int32_t stiffness; // clamped to 0..100000
+        int32_t length;
+    };
+    uint32_t spring_classes_ = 0;
+    Spring springs_[ProgramLimits::classes];
     Link links_[CoreLimits::links];
 #if DEVO_PUBLISH_CACHE
     bool published_valid_ = false;
