@@ -123,9 +123,12 @@ constexpr SineCosine sine_cosine_q15(int32_t angle) {
     int32_t within = a & 0x3FFF;
     int32_t up = quarter_sine_q15(within);            // rising through the quadrant
     int32_t down = quarter_sine_q15(0x4000 - within); // falling
-    bool odd = quadrant & 1;
-    int32_t sine = odd ? down : up;
-    int32_t cosine = odd ? up : down;
+    // Swapped in odd quadrants by a mask, not a branch: the quadrant is data (a neighbour's
+    // bearing), and a mispredicted branch per spring costs more than the select.
+    int32_t odd = -(quadrant & 1);
+    int32_t swap = (up ^ down) & odd;
+    int32_t sine = up ^ swap;
+    int32_t cosine = down ^ swap;
     return {quadrant >= 2 ? -sine : sine, quadrant == 1 || quadrant == 2 ? -cosine : cosine};
 }
 } // namespace detail
