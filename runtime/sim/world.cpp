@@ -65,16 +65,14 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
     }
     geometry_ = core::needs_neighbour_geometry(program);
     {
-        // The proximity sensors see a body whose near edge is within `sensor_reach_` of this
-        // robot's centre along a direction, and within `sensor_width_` across it (the eight side
-        // sensors cover about +-22.5 degrees each). The grid must hold every such robot after it
-        // drove one step, and every pair that may touch after both drove. (A pair that the
-        // collision rounds' pushes bring together from further is pushed apart the next step.)
+        // A proximity sensor sees a body whose nearest point is within `sensor_reach_` of this
+        // robot's centre (proximity_sensors). The grid must hold every such robot after it drove
+        // one step, and every pair that may touch after both drove. (A pair that the collision
+        // rounds' pushes bring together from further is pushed apart the next step.)
         const RobotModel& r = config_.robot;
         const double drive = r.speed * r.step_seconds;
         sensor_reach_ = r.radius + r.sensor_range;
-        sensor_width_ = r.radius * 1.5;
-        sensed_range_ = std::hypot(sensor_reach_ + r.radius, sensor_width_) + drive;
+        sensed_range_ = sensor_reach_ + r.radius + drive;
         touch_range_ = 2 * r.radius + 2 * drive;
     }
     record_words_ = (program.broadcast_bytes() + 7) / 8;
@@ -242,45 +240,98 @@ void World::run_genomes() {
     }
 }
 
-// Which of explore's three proximity sensors (bit 0 ahead, bit 1 right, bit 2 ahead-right)
-// sees a robot or a wall within reach, for robot i heading along the unit vector (c, s). One
-// pass over the robots around it: a body is seen along a direction if its centre is ahead,
-// within `sensor_width_` across, and its near edge within `sensor_reach_`. The two projections
-// on the heading and across it give all three directions' (the right sensor's along is minus
-// the ahead sensor's across and the reverse; ahead-right's are their difference and their sum
-// over sqrt 2).
-unsigned World::explore_sensors(int i, double c, double s) const {
+namespace {
+
+// The eight side sensors, as on the PsiSwarm (docs/psiswarm.md): sensor k faces 22.5 + 45 k
+// degrees clockwise from the heading, and sees within 22.5 degrees of that. Its direction and
+// the two edges of its cone, as (along the heading, to the left) in the robot's frame.
+constexpr double cos_eighth = 0.92387953251128674; // cos 22.5 degrees
+constexpr double sin_eighth = 0.38268343236508977;
+constexpr double half_sqrt2 = 0.70710678118654752;
+struct Direction {
+    double along, left;
+};
+constexpr Direction sensor_axis[8] = {{cos_eighth, -sin_eighth},  {sin_eighth, -cos_eighth},
+                                      {-sin_eighth, -cos_eighth}, {-cos_eighth, -sin_eighth},
+                                      {-cos_eighth, sin_eighth},  {-sin_eighth, cos_eighth},
+                                      {sin_eighth, cos_eighth},   {cos_eighth, sin_eighth}};
+// Edge m is 45 m degrees clockwise from the heading; sensor k's cone lies between edges k, k + 1.
+constexpr Direction cone_edge[9] = {
+    {1, 0},  {half_sqrt2, -half_sqrt2}, {0, -1}, {-half_sqrt2, -half_sqrt2},
+    {-1, 0}, {-half_sqrt2, half_sqrt2}, {0, 1},  {half_sqrt2, half_sqrt2},
+    {1, 0}};
+
+} // namespace
+
+// Which of the eight side sensors (bit k: sensor k) see a robot or a wall, for robot i heading
+// along the unit vector (c, s). A sensor sees a body if part of it lies in the sensor's cone
+// and its nearest point is within `sensor_reach_` of this robot's centre: a body at distance d
+// spans asin(r / d) either side of its bearing, and overlaps a cone of half-width a about the
+// axis u when the angle between them is at most a + asin(r / d), that is when its projection
+// on u is at least cos(a) sqrt(d^2 - r^2) - sin(a) r. A sensor sees a wall if the farthest
+// point of its cone within reach is beyond it. `bodies` calls its argument with each robot
+// that may be near.
+template <typename Bodies>
+unsigned World::proximity_sensors(int i, double c, double s, Bodies&& bodies) const {
     const auto idx = static_cast<std::size_t>(i);
     const double radius = config_.robot.radius;
     const double reach = sensor_reach_;
-    const double width = sensor_width_;
-    constexpr double half_sqrt2 = 0.70710678118654752;
-    unsigned seen = 0; // branch-free: which neighbour is where is data
-    bodies_.around(idx, sensed_cells_, [&](int j) {
+    const double seen_within = (reach + radius) * (reach + radius);
+    unsigned seen = 0; // branch-free: which robot is where is data
+    bodies([&](int j) {
         const double dx = x_[static_cast<std::size_t>(j)] - x_[idx];
         const double dy = y_[static_cast<std::size_t>(j)] - y_[idx];
+        const double d2 = dx * dx + dy * dy;
         const double p = dx * c + dy * s;  // along the heading
         const double q = -dx * s + dy * c; // across it, to the left
-        const double along[3] = {p, -q, (p - q) * half_sqrt2};
-        const double across[3] = {std::abs(q), std::abs(p), std::abs(p + q) * half_sqrt2};
-#pragma GCC unroll 3
-        for (int d = 0; d < 3; ++d) {
-            seen |= static_cast<unsigned>((along[d] > 0) & (across[d] < width) &
-                                          (along[d] - radius < reach))
-                    << d;
+        // (A body nearer than its own radius, which collisions never leave, counts as at d = r.)
+        const double rim =
+            cos_eighth * std::sqrt(std::max(d2 - radius * radius, 0.0)) - sin_eighth * radius;
+        unsigned sensors = 0;
+#pragma GCC unroll 8
+        for (int k = 0; k < 8; ++k) {
+            const double along = p * sensor_axis[k].along + q * sensor_axis[k].left;
+            sensors |= static_cast<unsigned>(along >= rim) << k;
         }
+        seen |= static_cast<unsigned>(d2 <= seen_within) * sensors;
     });
-    // Ahead, right, ahead-right.
-    const double hx[3] = {c, s, (c + s) * half_sqrt2};
-    const double hy[3] = {s, -c, (s - c) * half_sqrt2};
-    for (int d = 0; d < 3; ++d) {
-        const double px = x_[idx] + hx[d] * reach;
-        const double py = y_[idx] + hy[d] * reach;
-        const bool wall =
-            std::abs(px) > config_.arena_width / 2 || std::abs(py) > config_.arena_height / 2;
-        seen |= wall ? 1u << d : 0u;
+    // Walls: only within reach of one.
+    const double half_w = config_.arena_width / 2;
+    const double half_h = config_.arena_height / 2;
+    const double room[4] = {half_w - x_[idx], half_w + x_[idx], half_h - y_[idx], half_h + y_[idx]};
+    if (std::min({room[0], room[1], room[2], room[3]}) >= reach) {
+        return seen;
+    }
+    // A direction (along, left) in the world: its x and y.
+    auto world_x = [&](const Direction& d) { return d.along * c - d.left * s; };
+    auto world_y = [&](const Direction& d) { return d.along * s + d.left * c; };
+    for (int k = 0; k < 8; ++k) {
+        const Direction& a = sensor_axis[k];
+        const Direction& e1 = cone_edge[k];
+        const Direction& e2 = cone_edge[k + 1];
+        // The cone's farthest extent toward each wall's outward normal (+x, -x, +y, -y): the
+        // whole reach if the normal lies within the cone, else its nearer edge's.
+        const double ax = world_x(a), ay = world_y(a);
+        const double x1 = world_x(e1), y1 = world_y(e1), x2 = world_x(e2), y2 = world_y(e2);
+        const double extent[4] = {
+            ax >= cos_eighth ? 1 : std::max(x1, x2), -ax >= cos_eighth ? 1 : std::max(-x1, -x2),
+            ay >= cos_eighth ? 1 : std::max(y1, y2), -ay >= cos_eighth ? 1 : std::max(-y1, -y2)};
+        for (int w = 0; w < 4; ++w) {
+            seen |= static_cast<unsigned>(reach * extent[w] > room[w]) << k;
+        }
     }
     return seen;
+}
+
+unsigned World::proximity(int i) const {
+    const auto idx = static_cast<std::size_t>(i);
+    return proximity_sensors(i, cos_[idx], sin_[idx], [&](auto&& visit) {
+        for (int j = 0; j < size(); ++j) {
+            if (j != i) {
+                visit(j);
+            }
+        }
+    });
 }
 
 // Turns robot idx by `angle` (radians, at most a step's turn): its heading, and the heading's
@@ -328,11 +379,13 @@ void World::move(int i) {
         // circles on the spot out of everything's reach). Around a flock this circles it
         // clockwise, passing every open port on its edge.
         {
-            // The sensors ahead, to the right (-90 degrees) and ahead-right (-45 degrees).
-            const unsigned seen = explore_sensors(i, cos_[idx], sin_[idx]);
-            if ((seen & 1u) != 0) {
+            // The front pair (sensors 7 and 0) and the right side (sensors 1 and 2).
+            const unsigned seen = proximity_sensors(i, cos_[idx], sin_[idx], [&](auto&& visit) {
+                bodies_.around(idx, sensed_cells_, visit);
+            });
+            if ((seen & 0x81u) != 0) {
                 turn = max_turn;
-            } else if ((seen & 6u) != 0) {
+            } else if ((seen & 0x06u) != 0) {
                 drive = max_drive;
             } else {
                 turn = -max_turn / 8;

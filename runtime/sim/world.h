@@ -60,6 +60,13 @@ class World {
         return stage_ns_;
     }
 
+    // What robot i's eight side proximity sensors see now, robots and walls: bit k for sensor
+    // k, which faces 22.5 + 45 k degrees clockwise from the heading (the PsiSwarm's layout,
+    // docs/psiswarm.md) and covers 22.5 degrees either side of it, out to the robot model's
+    // sensor range beyond the body. `explore` reads the front pair (7, 0) and the right side
+    // (1, 2).
+    unsigned proximity(int i) const;
+
     // A hash of every position, heading and agent slot: equal runs give equal hashes.
     std::uint64_t hash() const;
 
@@ -70,7 +77,8 @@ class World {
     void physics();
     void move(int i);
     void resolve_collisions();
-    unsigned explore_sensors(int i, double c, double s) const;
+    template <typename Bodies>
+    unsigned proximity_sensors(int i, double c, double s, Bodies&& bodies) const;
 
     const core::Program& program_;
     WorldConfig config_;
@@ -100,9 +108,8 @@ class World {
     // anew every step, whatever the neighbourhood model and its refresh.
     UniformGrid bodies_;
     double touch_range_ = 0;       // two robots that may touch after both drove
-    double sensed_range_ = 0;      // a robot that a proximity sensor may see
-    double sensor_reach_ = 0;      // along a direction, from the centre to a body's near edge
-    double sensor_width_ = 0;      // across it
+    double sensed_range_ = 0;      // a robot that a proximity sensor may see, centre to centre
+    double sensor_reach_ = 0;      // from the centre to the nearest point of a body seen
     std::size_t sensed_cells_ = 0; // cells around a robot that hold every robot it may sense
     std::vector<std::pair<int, int>> contacts_;
     std::vector<int> pushed_in_; // per robot, scratch of resolve_collisions

@@ -428,12 +428,9 @@ rule look {
     }
 }
 
-// Explore's three proximity sensors (thesis robot: reach 0.25 beyond the body, +-0.375
-// across): a robot or a wall ahead turns the explorer left on the spot; one on the right or
-// ahead-right keeps it driving straight; nothing curves it gently right. One step of an
-// explorer facing +x at the origin, with a halted robot placed around it.
-TEST(World, ExploreTurnsAtWhatItsSensorsSee) {
-    auto genome = devo::testing::compile_text("explore.genome", R"(genome explore;
+// A robot at the origin and a post: the explore genome (posts halt).
+devo::testing::CompiledGenome explore_genome() {
+    return devo::testing::compile_text("explore.genome", R"(genome explore;
 role explorer, post;
 state exploring : bool = false;
 init explorer { exploring = true; }
@@ -441,28 +438,89 @@ rule go {
     if exploring { move explore; } else { move halt; }
 }
 )");
+}
+
+// Sensor k faces 22.5 + 45 k degrees clockwise from the heading.
+double sensor_bearing(int k) {
+    return -(22.5 + 45.0 * k) * std::acos(-1.0) / 180;
+}
+
+// The eight side sensors, one post at a time around the robot at three headings: each sees its
+// own cone, out to its reach; a post on the edge between two cones is seen by both, and a near
+// post by three. Walls: what each cone reaches past.
+TEST(World, EightProximitySensorsSeeTheirCones) {
+    auto genome = explore_genome();
+    const auto config = thesis_world(1, {}); // reach: 0.25 beyond a body of radius 0.25
+    auto seen = [&](double heading, double bearing, double distance) {
+        const double at = heading + bearing;
+        devo::sim::World world(
+            *genome.program, *genome.code, config,
+            {{0, 0, 0, heading}, {1, distance * std::cos(at), distance * std::sin(at), 0}});
+        return world.proximity(0);
+    };
+    for (double heading : {0.0, 1.0, -2.5}) {
+        SCOPED_TRACE(heading);
+        for (int k = 0; k < 8; ++k) {
+            SCOPED_TRACE(k);
+            // At 0.72 the post spans 20.3 degrees either side of its bearing: one cone only.
+            EXPECT_EQ(seen(heading, sensor_bearing(k), 0.72), 1u << k);
+            // Its near edge 0.05 beyond reach: nothing.
+            EXPECT_EQ(seen(heading, sensor_bearing(k), 0.80), 0u);
+            // On the edge between sensors k and k + 1: both.
+            EXPECT_EQ(seen(heading, sensor_bearing(k) - std::acos(-1.0) / 8, 0.72),
+                      (1u << k) | (1u << (k + 1) % 8));
+        }
+        // Near, a post spans more than a cone: at 0.55, 27 degrees either side.
+        EXPECT_EQ(seen(heading, sensor_bearing(0), 0.55), 0x83u);
+    }
+    // Walls: the arena is 16 x 16, so a robot at x = 7.6 has the east wall 0.4 away, which only
+    // the cones reaching past 0.8 of the reach toward it see (the front pair, facing east).
+    auto walls = [&](double x, double y, double heading) {
+        devo::sim::World world(*genome.program, *genome.code, config, {{0, x, y, heading}});
+        return world.proximity(0);
+    };
+    EXPECT_EQ(walls(7.6, 0, 0), 0x81u);
+    EXPECT_EQ(walls(7.6, 0, std::acos(-1.0) / 2), 0x06u); // facing north: the right side
+    EXPECT_EQ(walls(0, 0, 0), 0u);
+    // In the north-east corner, 0.3 from both walls: every cone reaching past 0.6 toward one.
+    EXPECT_EQ(walls(7.7, 7.7, 0), 0xF3u);
+}
+
+// Explore reads four of the eight sensors (thesis 5.1 alpha): a robot or a wall seen by the
+// front pair turns the explorer left on the spot; one seen by the right side only keeps it
+// driving straight; nothing there curves it gently right. One step of an explorer facing +x at
+// the origin, with a halted robot placed around it.
+TEST(World, ExploreTurnsAtWhatItsSensorsSee) {
+    auto genome = explore_genome();
     const auto config = thesis_world(1, {});
     const double max_turn = config.robot.turn_rate * config.robot.step_seconds;
     const double drive = config.robot.speed * config.robot.step_seconds;
-    const double diagonal = 0.7 / std::sqrt(2.0);
     struct Case {
         const char* what;
-        double post_x, post_y; // far away: no post in reach
+        double bearing, distance; // of the post
         double turn;
         bool drives;
     };
+    const double left = max_turn, curve = -max_turn / 8;
     for (const Case& c :
-         {Case{"ahead", 0.7, 0, max_turn, false},
-          Case{"ahead, out of reach", 0.8, 0, -max_turn / 8, true}, Case{"right", 0, -0.7, 0, true},
-          Case{"ahead-right", diagonal, -diagonal, 0, true},
-          Case{"left", 0, 0.7, -max_turn / 8, true}, Case{"nothing", 6, 6, -max_turn / 8, true}}) {
+         {Case{"ahead: the front pair", 0, 0.7, left, false},
+          Case{"front-right (sensor 0)", sensor_bearing(0), 0.72, left, false},
+          Case{"front-left (sensor 7)", sensor_bearing(7), 0.72, left, false},
+          Case{"right-front (sensor 1)", sensor_bearing(1), 0.72, 0, true},
+          Case{"right (sensors 1 and 2)", -std::acos(-1.0) / 2, 0.7, 0, true},
+          Case{"right-rear (sensor 2)", sensor_bearing(2), 0.72, 0, true},
+          Case{"rear-right (sensor 3)", sensor_bearing(3), 0.72, curve, true},
+          Case{"left (sensors 5 and 6)", std::acos(-1.0) / 2, 0.7, curve, true},
+          Case{"ahead, out of reach", 0, 0.8, curve, true}, Case{"nothing", 0.8, 6, curve, true}}) {
         SCOPED_TRACE(c.what);
+        const double post_x = c.distance * std::cos(c.bearing);
+        const double post_y = c.distance * std::sin(c.bearing);
         devo::sim::World world(*genome.program, *genome.code, config,
-                               {{0, 0, 0, 0}, {1, c.post_x, c.post_y, 0}});
+                               {{0, 0, 0, 0}, {1, post_x, post_y, 0}});
         world.step();
         EXPECT_NEAR(world.heading(0), c.turn, 1e-12);
         EXPECT_NEAR(world.x(0), c.drives ? drive * std::cos(c.turn) : 0, 1e-12);
-        EXPECT_EQ(world.x(1), c.post_x) << "the post stays";
+        EXPECT_EQ(world.x(1), post_x) << "the post stays";
     }
     // A wall ahead: the arena is 16 wide, so its east wall is 0.4 ahead of a robot at x = 7.6.
     devo::sim::World walled(*genome.program, *genome.code, config, {{0, 7.6, 0, 0}});
@@ -519,7 +577,7 @@ TEST(World, SameSeedSameWorldHash) {
     EXPECT_NE(first, run(43));
     // Pinned: a change to the core, the genome or the physics that alters a run changes this
     // constant, and the reviewer decides whether it should (Box2D's determinism test).
-    EXPECT_EQ(first, 0x67a7bbbb365a55f3ull) << std::hex << "hash 0x" << first;
+    EXPECT_EQ(first, 0xd47c77dc5001fcaaull) << std::hex << "hash 0x" << first;
 }
 
 } // namespace
