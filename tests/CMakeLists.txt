@@ -134,6 +134,14 @@ set_tests_properties(cli.sim_missing_experiment cli.sim_bad_set cli.test_missing
 set_tests_properties(cli.build_bad_symbol PROPERTIES PASS_REGULAR_EXPRESSION "devo: --symbol: not a C identifier: 9abc")
 set_tests_properties(cli.sim_unknown_engine PROPERTIES PASS_REGULAR_EXPRESSION "devo: --engine: foo not in")
 set_tests_properties(cli.test_zero_jobs PROPERTIES PASS_REGULAR_EXPRESSION "devo: --jobs: Value 0 not in range 1 to 256")
+# A failing experiment names its failing seeds (the first ten), and devo test exits 1.
+add_test(NAME cli.test_names_failing_seeds
+         COMMAND devo test ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)
+set_tests_properties(cli.test_names_failing_seeds PROPERTIES PASS_REGULAR_EXPRESSION
+                     "FAIL too-short: 0 of 12 seeds passed \\(need 6\\); settle step median [^\n]*; failed seeds 1, 2, 3, 4, 5, 6, 7, 8, 9, 10 and 2 more\n0 passed, 1 failed")
+add_test(NAME cli.test_failing_experiment_exits_1
+         COMMAND devo test ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)
+set_tests_properties(cli.test_failing_experiment_exits_1 PROPERTIES WILL_FAIL TRUE)
 
 # The generated C++: warning-free under the strictest flags, for every shipped genome; and a
 # compiler that fails is a one-line reason naming its log.

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <atomic>
@@ -323,10 +324,14 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
                 expectation.seeds.empty() ? experiment.seeds : expectation.seeds;
             std::size_t good = 0;
             std::vector<std::int64_t> settled;
+            std::vector<std::uint64_t> failed_seeds;
             for (std::uint64_t seed : block_seeds) {
                 auto at = std::lower_bound(seeds.begin(), seeds.end(), seed) - seeds.begin();
                 const devo::sim::RunResult& run = runs[static_cast<std::size_t>(at)];
                 good += run.expectations_passed[e] ? 1 : 0;
+                if (!run.expectations_passed[e]) {
+                    failed_seeds.push_back(seed);
+                }
                 if (run.settled_at) {
                     settled.push_back(*run.settled_at);
                 }
@@ -344,10 +349,23 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
                                 : fmt::format("{} ({} settled; min {}, quartiles {} {}, max {})",
                                               at(0.5), settled.size(), settled.front(), at(0.25),
                                               at(0.75), settled.back());
+            // The seeds that failed, for `devo sim EXPERIMENT --seed N` to show one.
+            constexpr std::size_t named = 10;
+            std::string failures;
+            if (!failed_seeds.empty()) {
+                std::vector<std::uint64_t> first(
+                    failed_seeds.begin(),
+                    failed_seeds.begin() +
+                        static_cast<std::ptrdiff_t>(std::min(named, failed_seeds.size())));
+                failures = fmt::format("; failed seeds {}", fmt::join(first, ", "));
+                if (failed_seeds.size() > named) {
+                    failures += fmt::format(" and {} more", failed_seeds.size() - named);
+                }
+            }
             std::fputs(
-                fmt::format("{} {}: {} of {} seeds passed (need {}); settle step median {}\n",
+                fmt::format("{} {}: {} of {} seeds passed (need {}); settle step median {}{}\n",
                             ok ? "ok  " : "FAIL", experiment.name, good, block_seeds.size(),
-                            expectation.required_passes(), distribution)
+                            expectation.required_passes(), distribution, failures)
                     .c_str(),
                 stdout);
             std::fflush(stdout);
