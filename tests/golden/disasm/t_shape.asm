@@ -1,5 +1,5 @@
-; image of genome t_shape: 1184 bytes, source hash d4449b30
-; 7 params, 14 slots (48 broadcast bits), 3 ports, 4 classes, 4 gradients, 0 relays, 0 messages, 13 functions, 339 code bytes
+; image of genome t_shape: 1218 bytes, source hash 7ab9501f
+; 7 params, 14 slots (48 broadcast bits), 3 ports, 4 classes, 4 gradients, 0 relays, 0 messages, 13 functions, 357 code bytes
 
 f0: ; value function, stack 1, queries nested 0
   0000  CURRENT 0                                       ; t_shape:42
@@ -92,84 +92,92 @@ f8: ; body function, stack 3, queries nested 0
   0016  LOAD 2                                          ; t_shape:97
   0019  PUSH_SMALL 0                                    ; t_shape:97
   0021  HGE                                             ; t_shape:97
-  0022  JUMP_IF_FALSE +9 -> 0034                        ; t_shape:97
+  0022  JUMP_IF_FALSE +10 -> 0035                       ; t_shape:97
   0025  LOAD 11                                         ; t_shape:97
-  0028  JUMP_IF_NE_SMALL +2 -> 0034 0                   ; t_shape:97
+  0028  JUMP_IF_NE_SMALL +3 -> 0035 0                   ; t_shape:97
   0032  PORT_OPEN 3                                     ; t_shape:98
   0034  RETURN                                          ; t_shape:98
+  0035  LOAD_DEFINED 2                                  ; t_shape:99
+  0038  JUMP_IF_TRUE +2 -> 0043                         ; t_shape:99
+  0041  PORT_CLOSE 3                                    ; t_shape:100
+  0043  RETURN                                          ; t_shape:100
 
 f9: ; body function, stack 3, queries nested 0
-  0000  LOAD 4                                          ; t_shape:103
-  0003  PARAM 1                                         ; t_shape:103
-  0006  PUSH_SMALL 1                                    ; t_shape:103
-  0008  SUB                                             ; t_shape:103
-  0009  EQ                                              ; t_shape:103
-  0010  JUMP_IF_FALSE +3 -> 0016                        ; t_shape:103
-  0013  PORT_CLOSE 5                                    ; t_shape:104
-  0015  RETURN                                          ; t_shape:104
-  0016  LOAD 4                                          ; t_shape:105
-  0019  PUSH_SMALL 0                                    ; t_shape:105
-  0021  HGE                                             ; t_shape:105
-  0022  JUMP_IF_FALSE +9 -> 0034                        ; t_shape:105
-  0025  LOAD 13                                         ; t_shape:105
-  0028  JUMP_IF_NE_SMALL +2 -> 0034 0                   ; t_shape:105
-  0032  PORT_OPEN 5                                     ; t_shape:106
-  0034  RETURN                                          ; t_shape:106
+  0000  LOAD 4                                          ; t_shape:105
+  0003  PARAM 1                                         ; t_shape:105
+  0006  PUSH_SMALL 1                                    ; t_shape:105
+  0008  SUB                                             ; t_shape:105
+  0009  EQ                                              ; t_shape:105
+  0010  JUMP_IF_FALSE +3 -> 0016                        ; t_shape:105
+  0013  PORT_CLOSE 5                                    ; t_shape:106
+  0015  RETURN                                          ; t_shape:106
+  0016  LOAD 4                                          ; t_shape:107
+  0019  PUSH_SMALL 0                                    ; t_shape:107
+  0021  HGE                                             ; t_shape:107
+  0022  JUMP_IF_FALSE +10 -> 0035                       ; t_shape:107
+  0025  LOAD 13                                         ; t_shape:107
+  0028  JUMP_IF_NE_SMALL +3 -> 0035 0                   ; t_shape:107
+  0032  PORT_OPEN 5                                     ; t_shape:108
+  0034  RETURN                                          ; t_shape:108
+  0035  LOAD_DEFINED 4                                  ; t_shape:109
+  0038  JUMP_IF_TRUE +2 -> 0043                         ; t_shape:109
+  0041  PORT_CLOSE 5                                    ; t_shape:110
+  0043  RETURN                                          ; t_shape:110
 
 f10: ; body function, stack 1, queries nested 0
-  0000  LOAD 8                                          ; t_shape:113
-  0003  JUMP_IF_NE_SMALL +5 -> 0012 2                   ; t_shape:113
-  0007  PORT_CLOSE 2                                    ; t_shape:114
-  0009  PORT_CLOSE 4                                    ; t_shape:115
-  0011  RETURN                                          ; t_shape:115
-  0012  LOAD 10                                         ; t_shape:116
-  0015  JUMP_IF_NE_SMALL +5 -> 0024 2                   ; t_shape:116
-  0019  PORT_CLOSE 0                                    ; t_shape:117
-  0021  PORT_CLOSE 4                                    ; t_shape:118
-  0023  RETURN                                          ; t_shape:118
-  0024  LOAD 12                                         ; t_shape:119
-  0027  JUMP_IF_NE_SMALL +4 -> 0035 2                   ; t_shape:119
-  0031  PORT_CLOSE 0                                    ; t_shape:120
-  0033  PORT_CLOSE 2                                    ; t_shape:121
-  0035  RETURN                                          ; t_shape:121
+  0000  LOAD 8                                          ; t_shape:117
+  0003  JUMP_IF_NE_SMALL +5 -> 0012 2                   ; t_shape:117
+  0007  PORT_CLOSE 2                                    ; t_shape:118
+  0009  PORT_CLOSE 4                                    ; t_shape:119
+  0011  RETURN                                          ; t_shape:119
+  0012  LOAD 10                                         ; t_shape:120
+  0015  JUMP_IF_NE_SMALL +5 -> 0024 2                   ; t_shape:120
+  0019  PORT_CLOSE 0                                    ; t_shape:121
+  0021  PORT_CLOSE 4                                    ; t_shape:122
+  0023  RETURN                                          ; t_shape:122
+  0024  LOAD 12                                         ; t_shape:123
+  0027  JUMP_IF_NE_SMALL +4 -> 0035 2                   ; t_shape:123
+  0031  PORT_CLOSE 0                                    ; t_shape:124
+  0033  PORT_CLOSE 2                                    ; t_shape:125
+  0035  RETURN                                          ; t_shape:125
 
 f11: ; value function, stack 1, queries nested 0
-  0000  NFIELD_CURRENT 0                                ; t_shape:131
-  0003  DEFINED                                         ; t_shape:131
-  0004  KEEP_IF_TRUE +11 -> 0018                        ; t_shape:131
-  0007  NFIELD_CURRENT 2                                ; t_shape:131
-  0010  DEFINED                                         ; t_shape:131
-  0011  KEEP_IF_TRUE +4 -> 0018                         ; t_shape:131
-  0014  NFIELD_CURRENT 4                                ; t_shape:131
-  0017  DEFINED                                         ; t_shape:131
-  0018  RETURN_VALUE                                    ; t_shape:131
+  0000  NFIELD_CURRENT 0                                ; t_shape:135
+  0003  DEFINED                                         ; t_shape:135
+  0004  KEEP_IF_TRUE +11 -> 0018                        ; t_shape:135
+  0007  NFIELD_CURRENT 2                                ; t_shape:135
+  0010  DEFINED                                         ; t_shape:135
+  0011  KEEP_IF_TRUE +4 -> 0018                         ; t_shape:135
+  0014  NFIELD_CURRENT 4                                ; t_shape:135
+  0017  DEFINED                                         ; t_shape:135
+  0018  RETURN_VALUE                                    ; t_shape:135
 
 f12: ; body function, stack 1, queries nested 1
-  0000  QUERY count depth=0 classes=0xffffffff where=- value=-; t_shape:127
-  0011  JUMP_IF_NE_SMALL +3 -> 0018 0                   ; t_shape:127
-  0015  MOVE 1                                          ; t_shape:128
-  0017  RETURN                                          ; t_shape:128
-  0018  LOAD_DEFINED 0                                  ; t_shape:129
-  0021  JUMP_IF_TRUE +12 -> 0036                        ; t_shape:129
-  0024  LOAD_DEFINED 2                                  ; t_shape:129
-  0027  JUMP_IF_TRUE +6 -> 0036                         ; t_shape:129
-  0030  LOAD_DEFINED 4                                  ; t_shape:129
-  0033  JUMP_IF_FALSE +3 -> 0039                        ; t_shape:129
-  0036  MOVE 0                                          ; t_shape:130
-  0038  RETURN                                          ; t_shape:130
-  0039  LOAD_DEFINED 6                                  ; t_shape:131
-  0042  NOT                                             ; t_shape:131
-  0043  JUMP_IF_FALSE +24 -> 0070                       ; t_shape:131
-  0046  PARAM 6                                         ; t_shape:131
-  0049  JUMP_IF_TRUE +15 -> 0067                        ; t_shape:131
-  0052  QUERY exists depth=0 classes=0xffffffff where=f11 value=-; t_shape:131
-  0063  NOT                                             ; t_shape:131
-  0064  JUMP_IF_FALSE +3 -> 0070                        ; t_shape:131
-  0067  MOVE 1                                          ; t_shape:132
-  0069  RETURN                                          ; t_shape:132
-  0070  PARAM 6                                         ; t_shape:136
-  0073  JUMP_IF_FALSE +3 -> 0079                        ; t_shape:136
-  0076  MOVE 0                                          ; t_shape:137
-  0078  RETURN                                          ; t_shape:137
-  0079  MOVE 3                                          ; t_shape:139
-  0081  RETURN                                          ; t_shape:139
+  0000  QUERY count depth=0 classes=0xffffffff where=- value=-; t_shape:131
+  0011  JUMP_IF_NE_SMALL +3 -> 0018 0                   ; t_shape:131
+  0015  MOVE 1                                          ; t_shape:132
+  0017  RETURN                                          ; t_shape:132
+  0018  LOAD_DEFINED 0                                  ; t_shape:133
+  0021  JUMP_IF_TRUE +12 -> 0036                        ; t_shape:133
+  0024  LOAD_DEFINED 2                                  ; t_shape:133
+  0027  JUMP_IF_TRUE +6 -> 0036                         ; t_shape:133
+  0030  LOAD_DEFINED 4                                  ; t_shape:133
+  0033  JUMP_IF_FALSE +3 -> 0039                        ; t_shape:133
+  0036  MOVE 0                                          ; t_shape:134
+  0038  RETURN                                          ; t_shape:134
+  0039  LOAD_DEFINED 6                                  ; t_shape:135
+  0042  NOT                                             ; t_shape:135
+  0043  JUMP_IF_FALSE +24 -> 0070                       ; t_shape:135
+  0046  PARAM 6                                         ; t_shape:135
+  0049  JUMP_IF_TRUE +15 -> 0067                        ; t_shape:135
+  0052  QUERY exists depth=0 classes=0xffffffff where=f11 value=-; t_shape:135
+  0063  NOT                                             ; t_shape:135
+  0064  JUMP_IF_FALSE +3 -> 0070                        ; t_shape:135
+  0067  MOVE 1                                          ; t_shape:136
+  0069  RETURN                                          ; t_shape:136
+  0070  PARAM 6                                         ; t_shape:140
+  0073  JUMP_IF_FALSE +3 -> 0079                        ; t_shape:140
+  0076  MOVE 0                                          ; t_shape:141
+  0078  RETURN                                          ; t_shape:141
+  0079  MOVE 3                                          ; t_shape:143
+  0081  RETURN                                          ; t_shape:143
