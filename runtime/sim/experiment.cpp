@@ -1091,7 +1091,7 @@ void Reader::read_neighbourhood(const Field* field, Experiment& e) {
     if (!field) {
         return;
     }
-    auto view = map(field->item(), "'neighbourhood'", {"model", "cutoff", "refresh"});
+    auto view = map(field->item(), "'neighbourhood'", {"model", "cutoff", "refresh", "linked"});
     if (!view) {
         return;
     }
@@ -1120,6 +1120,19 @@ void Reader::read_neighbourhood(const Field* field, Experiment& e) {
     e.neighbourhood.refresh = read_key<std::int64_t>(*view, "refresh", [&](const Item& i) {
                                   return integer_in(i, 1, max_steps);
                               }).value_or(1);
+    if (const Field* linked = view->get("linked")) {
+        constexpr std::string_view choices[] = {"always", "graph"};
+        auto text =
+            scalar_text(linked->item(), "when linked robots are neighbours (always or graph)");
+        if (text && *text == "always") {
+            e.neighbourhood.linked_always = true;
+        } else if (text && *text == "graph") {
+            e.neighbourhood.linked_always = false;
+        } else if (text) {
+            error(where(linked->item()), "unknown-value", "unknown 'linked' setting '{}'{}", *text,
+                  suggestion(*text, choices));
+        }
+    }
 }
 
 // ---- The overseer
@@ -1385,8 +1398,9 @@ void Reader::read_expectations(const Field& field, Experiment& e) {
 }
 
 std::optional<Expectation> Reader::read_expectation(const Item& item, const Experiment& e) {
-    auto view = map(item, "an expectation",
-                    {"share", "seeds", "structure", "counts", "settled_by", "settled_after"});
+    auto view = map(
+        item, "an expectation",
+        {"share", "seeds", "structure", "counts", "longest_link", "settled_by", "settled_after"});
     if (!view) {
         return std::nullopt;
     }
@@ -1424,14 +1438,19 @@ std::optional<Expectation> Reader::read_expectation(const Item& item, const Expe
     if (const Field* f = view->get("counts")) {
         read_counts(f->item(), x.counts);
     }
+    x.longest_link =
+        read_key<double>(*view, "longest_link", [&](const Item& i) { return positive(i); });
+    x.longest_link_location =
+        x.longest_link ? where(view->get("longest_link")->item()) : Location{};
     auto step = [&](const Item& i) { return integer_in(i, 0, max_steps); };
     x.settled_by = read_key<std::int64_t>(*view, "settled_by", step);
     x.settled_after = read_key<std::int64_t>(*view, "settled_after", step);
     x.settled_by_location = x.settled_by ? where(view->get("settled_by")->item()) : Location{};
     x.settled_after_location =
         x.settled_after ? where(view->get("settled_after")->item()) : Location{};
-    if (!view->has("structure") && !view->has("counts")) {
-        error(view->location, "missing-key", "an expectation needs 'structure' or 'counts'");
+    if (!view->has("structure") && !view->has("counts") && !view->has("longest_link")) {
+        error(view->location, "missing-key",
+              "an expectation needs 'structure', 'counts' or 'longest_link'");
         return std::nullopt;
     }
     if (!ok) {

@@ -87,8 +87,9 @@ enum class NeighbourhoodKind { TrimmedDelaunay, UnitDisk };
 
 struct NeighbourhoodSpec {
     NeighbourhoodKind model = NeighbourhoodKind::TrimmedDelaunay;
-    double cutoff = 0;        // default: 3.56 robot diameters (thesis 5.2.1)
-    std::int64_t refresh = 1; // steps between recomputations
+    double cutoff = 0;         // default: 3.56 robot diameters (thesis 5.2.1)
+    std::int64_t refresh = 1;  // steps between recomputations
+    bool linked_always = true; // linked robots are neighbours at any distance ('linked: always')
 };
 
 // ---- The overseer: quiet timers that change the phase or end the run.
@@ -203,6 +204,9 @@ struct Expectation {
     std::vector<std::uint64_t> seeds; // the experiment's seeds unless the block gives its own
     std::optional<StructureExpectation> structure;
     CountExpectations counts;
+    // Every link at most this long (world units): the structure holds together in space.
+    std::optional<double> longest_link;
+    Location longest_link_location;
     // The settle time is the first step from which every check holds to the end of the run.
     std::optional<std::int64_t> settled_by;    // the settle time is at most this
     std::optional<std::int64_t> settled_after; // the settle time is at least this

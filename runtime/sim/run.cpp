@@ -268,6 +268,7 @@ std::optional<PreparedExperiment> prepare_experiment(const Experiment& experimen
     out.world.cutoff = experiment.neighbourhood.cutoff > 0 ? experiment.neighbourhood.cutoff
                                                            : 3.56 * experiment.robot.diameter;
     out.world.refresh_period = static_cast<int>(experiment.neighbourhood.refresh);
+    out.world.linked_always = experiment.neighbourhood.linked_always;
     out.world.params = out.params;
     for (const PhaseChange& change : experiment.overseer.phases) {
         int phase = find_index(out.module.phases, change.phase);
@@ -524,6 +525,29 @@ std::vector<CheckResult> check(const PreparedExperiment& p, const World& world,
     for (int a = 0; a < world.size(); ++a) {
         linked += world.agent(a).link_count() > 0 ? 1 : 0;
     }
+    if (e.longest_link) {
+        // Each link once, from its P.out end.
+        double longest = 0;
+        int from = -1, to = -1;
+        for (int a = 0; a < world.size(); ++a) {
+            const core::Agent& agent = world.agent(a);
+            for (int l = 0; l < agent.link_count(); ++l) {
+                const int b = agent.link(l).peer;
+                if (agent.link(l).end == 1 && b < world.size()) {
+                    const double length =
+                        std::hypot(world.x(b) - world.x(a), world.y(b) - world.y(a));
+                    if (length > longest) {
+                        longest = length;
+                        from = a;
+                        to = b;
+                    }
+                }
+            }
+        }
+        out.push_back({fmt::format("longest link {}", *e.longest_link), longest <= *e.longest_link,
+                       from < 0 ? std::string("no links")
+                                : fmt::format("{:.3f} ({} -> {})", longest, from, to)});
+    }
     auto range_text = [](const CountRange& r) {
         return r.min == r.max ? fmt::format("{}", r.min) : fmt::format("{}..{}", r.min, r.max);
     };
@@ -710,7 +734,7 @@ RunResult run_experiment(const PreparedExperiment& p, std::uint64_t seed,
         roles.push_back(a.role);
     }
     world = std::make_unique<World>(*p.program, *p.code, config, agents);
-    RunResult result{seed, 0, {}, {}, {}, false, std::nullopt, 0};
+    RunResult result{seed, 0, {}, {}, {}, false, {}, std::nullopt, 0};
     // The overseer: quiet timers, each restarted by its events; the end timer is armed once
     // the last phase change has fired. It observes the world and sets phases, nothing else.
     EventMonitor monitor(p, roles, *world);
@@ -718,7 +742,8 @@ RunResult run_experiment(const PreparedExperiment& p, std::uint64_t seed,
     std::int64_t phase_quiet_since = 0;
     bool end_armed = p.phase_timers.empty();
     std::int64_t end_quiet_since = 0;
-    std::optional<std::int64_t> holding_since;
+    const std::size_t blocks = p.experiment.expectations.size();
+    std::vector<std::optional<std::int64_t>> holding_since(blocks);
     for (std::int64_t step = 0; step < p.experiment.steps; ++step) {
         if (next_phase < p.phase_timers.size() &&
             step - phase_quiet_since >= p.phase_timers[next_phase].after_quiet) {
@@ -752,37 +777,40 @@ RunResult run_experiment(const PreparedExperiment& p, std::uint64_t seed,
         }
         if ((step + 1) % 10 == 0 || step + 1 == p.experiment.steps ||
             (p.end_timer && end_armed && step + 1 - end_quiet_since >= p.end_timer->after_quiet)) {
-            bool holds = true;
-            for (const Expectation& e : p.experiment.expectations) {
-                holds = holds && all_pass(check(p, *world, e, roles));
-            }
-            if (holds && !holding_since) {
-                holding_since = step + 1;
-            } else if (!holds) {
-                holding_since.reset();
+            for (std::size_t e = 0; e < blocks; ++e) {
+                const bool holds = all_pass(check(p, *world, p.experiment.expectations[e], roles));
+                if (holds && !holding_since[e]) {
+                    holding_since[e] = step + 1;
+                } else if (!holds) {
+                    holding_since[e].reset();
+                }
             }
         }
     }
     result.passed = true;
-    for (const Expectation& e : p.experiment.expectations) {
+    result.settled_at = blocks > 0 ? std::optional<std::int64_t>(0) : std::nullopt;
+    for (std::size_t b = 0; b < blocks; ++b) {
+        const Expectation& e = p.experiment.expectations[b];
+        const std::optional<std::int64_t>& since = holding_since[b];
         std::vector<CheckResult> checks = check(p, *world, e, roles);
         if (e.settled_by) {
-            bool ok = holding_since && *holding_since <= *e.settled_by;
+            bool ok = since && *since <= *e.settled_by;
             checks.push_back({fmt::format("settled by step {}", *e.settled_by), ok,
-                              holding_since ? fmt::format("settled at step {}", *holding_since)
-                                            : "never settled"});
+                              since ? fmt::format("settled at step {}", *since) : "never settled"});
         }
         if (e.settled_after) {
-            bool ok = holding_since && *holding_since >= *e.settled_after;
+            bool ok = since && *since >= *e.settled_after;
             checks.push_back({fmt::format("settled after step {}", *e.settled_after), ok,
-                              holding_since ? fmt::format("settled at step {}", *holding_since)
-                                            : "never settled"});
+                              since ? fmt::format("settled at step {}", *since) : "never settled"});
         }
+        result.settled_at_block.push_back(since);
+        result.settled_at = result.settled_at && since
+                                ? std::optional(std::max(*result.settled_at, *since))
+                                : std::nullopt;
         result.expectations_passed.push_back(all_pass(checks));
         result.passed = result.passed && all_pass(checks);
         result.checks.insert(result.checks.end(), checks.begin(), checks.end());
     }
-    result.settled_at = holding_since;
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;

@@ -76,11 +76,15 @@ struct RunResult {
     std::uint64_t seed;
     std::int64_t steps;
     OverseerLog overseer;
-    std::vector<CheckResult> checks;        // the expectations at the end of the run
-    std::vector<bool> expectations_passed;  // per expectation block: all its checks
-    bool passed;                            // every check of every expectation
-    std::optional<std::int64_t> settled_at; // first step from which all checks held to the end
-    double seconds;                         // wall time of the run
+    std::vector<CheckResult> checks;       // the expectations at the end of the run
+    std::vector<bool> expectations_passed; // per expectation block: all its checks
+    bool passed;                           // every check of every expectation
+    // Per expectation block, the settle time: the first step checked from which all of the
+    // block's checks held to the end; and the run's, from which every block's did (the latest
+    // of them, if every block settled).
+    std::vector<std::optional<std::int64_t>> settled_at_block;
+    std::optional<std::int64_t> settled_at;
+    double seconds; // wall time of the run
 };
 
 // Called every `every` steps of a run (and after its last), e.g. to write a trace.

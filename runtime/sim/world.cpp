@@ -77,6 +77,8 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
     }
     record_words_ = (program.broadcast_bytes() + 7) / 8;
     records_.assign(agents_.size() * static_cast<std::size_t>(record_words_), 0);
+    links_above_.assign(agents_.size() * core::CoreLimits::links, 0);
+    links_above_count_.assign(agents_.size(), 0);
     for (std::size_t i = 0; i < agents_.size(); ++i) {
         keep_record(i);
     }
@@ -86,6 +88,19 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
 void World::keep_record(std::size_t i) {
     core::copy_record(reinterpret_cast<std::uint8_t*>(records_.data() + i * record_words_),
                       agents_[i].record(), 8 * record_words_);
+}
+
+// The peers of agent i's links with higher ids (each link once, for refresh_neighbourhood).
+void World::keep_links(std::size_t i) {
+    const core::Agent& agent = agents_[i];
+    std::uint8_t count = 0;
+    for (int l = 0; l < agent.link_count(); ++l) {
+        const int peer = agent.link(l).peer;
+        if (peer > static_cast<int>(i) && static_cast<std::size_t>(peer) < agents_.size()) {
+            links_above_[i * core::CoreLimits::links + count++] = peer;
+        }
+    }
+    links_above_count_[i] = count;
 }
 
 void World::set_phase(std::uint8_t phase) {
@@ -102,6 +117,40 @@ void World::refresh_neighbourhood() {
     }
     if (!std::is_sorted(edges_.begin(), edges_.end())) {
         std::sort(edges_.begin(), edges_.end());
+    }
+    if (config_.linked_always) {
+        // Each link the graph does not hold already (links_above_: taken as the agents ran),
+        // found in one pass along the sorted edges (agent i's edges to higher ids are one run),
+        // then merged in.
+        extra_edges_.clear();
+        std::size_t run = 0;
+        for (std::size_t i = 0; i < agents_.size(); ++i) {
+            const int a = static_cast<int>(i);
+            while (run < edges_.size() && edges_[run].first < a) {
+                ++run;
+            }
+            std::size_t end = run;
+            while (end < edges_.size() && edges_[end].first == a) {
+                ++end;
+            }
+            for (std::uint8_t l = 0; l < links_above_count_[i]; ++l) {
+                const int b = links_above_[i * core::CoreLimits::links + l];
+                bool held = false;
+                for (std::size_t k = run; k < end; ++k) {
+                    held = held || edges_[k].second == b;
+                }
+                if (!held) {
+                    extra_edges_.emplace_back(a, b);
+                }
+            }
+        }
+        if (!extra_edges_.empty()) {
+            std::sort(extra_edges_.begin(), extra_edges_.end());
+            merged_edges_.resize(edges_.size() + extra_edges_.size());
+            std::merge(edges_.begin(), edges_.end(), extra_edges_.begin(), extra_edges_.end(),
+                       merged_edges_.begin());
+            edges_.swap(merged_edges_);
+        }
     }
     // Adjacency in one flat array (CSR). With the edges sorted, each agent's neighbours come
     // out in id order: first those below it (edges (x, i)), then those above (edges (i, y)).
@@ -234,6 +283,9 @@ void World::run_genomes() {
         // command, its record, and its outbox (in agent order, so the mail is sorted by sender).
         commands_[i] = agent.motion();
         keep_record(i);
+        if (config_.linked_always) {
+            keep_links(i);
+        }
         for (int m = 0; m < agent.outbox_size(); ++m) {
             mail_.push_back(agent.outbox(m));
         }

@@ -24,6 +24,10 @@ struct WorldConfig {
     NeighbourhoodModel neighbourhood = NeighbourhoodModel::TrimmedDelaunay;
     double cutoff = 1.0;    // neighbours further than this are not neighbours
     int refresh_period = 1; // steps between neighbourhood recomputations
+    // Whether two linked robots are each other's neighbours wherever they are (the station
+    // that brokers the links tells each where the other is), or only while the neighbourhood
+    // graph joins them (they resume when they meet again).
+    bool linked_always = true;
     std::uint32_t seed = 1;
     std::vector<std::int32_t> params; // empty: the genome's defaults
 };
@@ -127,6 +131,12 @@ class World {
     std::vector<std::uint64_t> records_;
     int record_words_ = 0;
     void keep_record(std::size_t i);
+    // Each agent's links to agents with higher ids, as its last step left them: links_above_[i *
+    // CoreLimits::links ..], links_above_count_[i] of them (with config_.linked_always).
+    std::vector<int> links_above_;
+    std::vector<std::uint8_t> links_above_count_;
+    void keep_links(std::size_t i);
+    std::vector<std::pair<int, int>> extra_edges_, merged_edges_; // scratch
     std::uint64_t steps_ = 0;
     bool profiling_ = false;
     std::array<std::uint64_t, static_cast<int>(Stage::Count)> stage_ns_{};

@@ -332,8 +332,8 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
                 if (!run.expectations_passed[e]) {
                     failed_seeds.push_back(seed);
                 }
-                if (run.settled_at) {
-                    settled.push_back(*run.settled_at);
+                if (run.settled_at_block[e]) {
+                    settled.push_back(*run.settled_at_block[e]);
                 }
             }
             std::sort(settled.begin(), settled.end());

@@ -131,7 +131,7 @@ genome: sub/body.genome
 params: { N_limb: 17, k_attr: 1.0, grow_east: false, offset: -2, tiny: 1e-3 }
 robot: { preset: thesis, diameter: 0.6 }
 arena: { width: 20, height: 18.5 }
-neighbourhood: { model: unit_disk, cutoff: 2.5, refresh: 4 }
+neighbourhood: { model: unit_disk, cutoff: 2.5, refresh: 4, linked: graph }
 robots:
   - role: body_bot
     count: 10
@@ -169,6 +169,7 @@ expect:
       unlinked: [20, 25]
       role: { far: 2 }
       state: { super_type: { T_limb: [5, 6], T_body: 10 }, recruited: { true: 6 } }
+    longest_link: 2.25
     settled_by: 17000
     settled_after: 10
   - structure: { chain: 4, port: X, legs: [{ port: Y, length: 1, at: [0] }, { port: Z, length: 2, at: [1, 3] }] }
@@ -201,6 +202,7 @@ TEST(ExperimentLoad, FullFileGivesEveryField) {
     EXPECT_EQ(e->neighbourhood.model, NeighbourhoodKind::UnitDisk);
     EXPECT_DOUBLE_EQ(e->neighbourhood.cutoff, 2.5);
     EXPECT_EQ(e->neighbourhood.refresh, 4);
+    EXPECT_FALSE(e->neighbourhood.linked_always);
 
     ASSERT_EQ(e->robots.size(), 7u);
     EXPECT_EQ(e->robot_count(), 28);
@@ -269,6 +271,7 @@ TEST(ExperimentLoad, FullFileGivesEveryField) {
     EXPECT_EQ(first.counts.states[0].value, "T_limb");
     EXPECT_EQ(first.counts.states[0].range.max, 6);
     EXPECT_EQ(first.counts.states[2].value, "true");
+    EXPECT_DOUBLE_EQ(*first.longest_link, 2.25);
     EXPECT_EQ(first.settled_by, 17000);
     EXPECT_EQ(first.settled_after, 10);
 
@@ -285,6 +288,7 @@ TEST(ExperimentLoad, FullFileGivesEveryField) {
     EXPECT_EQ(chain.legs[1].length, 2);
     EXPECT_EQ(chain.legs[1].at, (std::vector<std::int64_t>{1, 3}));
     EXPECT_FALSE(second.settled_by);
+    EXPECT_FALSE(second.longest_link);
 }
 
 TEST(ExperimentLoad, TheExampleInTheDocsLoads) {
@@ -313,6 +317,7 @@ TEST(ExperimentLoad, DefaultsAreTheThesisWorld) {
     EXPECT_EQ(e->neighbourhood.model, NeighbourhoodKind::TrimmedDelaunay);
     EXPECT_DOUBLE_EQ(e->neighbourhood.cutoff, 1.78);
     EXPECT_EQ(e->neighbourhood.refresh, 1);
+    EXPECT_TRUE(e->neighbourhood.linked_always);
     EXPECT_TRUE(e->params.empty());
     EXPECT_TRUE(e->overseer.phases.empty());
     EXPECT_FALSE(e->overseer.end);

@@ -528,6 +528,66 @@ TEST(World, ExploreTurnsAtWhatItsSensorsSee) {
     EXPECT_NEAR(walled.heading(0), max_turn, 1e-12);
 }
 
+// An anchor and a walker link; then the walker random-walks away. With `linked_always` (the
+// default) the two stay in each other's tables wherever the walker goes, on either model;
+// with it off, they drop out once the graph no longer joins them.
+TEST(World, LinkedRobotsStayNeighboursAtAnyDistance) {
+    auto genome = devo::testing::compile_text("tether.genome", R"(genome tether;
+port X capacity 1;
+gradient x_g over link X;
+role anchor, walker;
+class tied(n) when linked(n) { spring 1.0, 0.9; messages; }
+class other(n) when true { spring off; messages; }
+init anchor { close X.in; open X.out; become source x_g; }
+init walker { open X.in; close X.out; }
+rule go {
+    if is_source(x_g) or not defined(x_g) { move halt; } else { move random_walk; }
+}
+)");
+    for (auto model : {devo::sim::NeighbourhoodModel::TrimmedDelaunay,
+                       devo::sim::NeighbourhoodModel::UnitDisk}) {
+        for (bool always : {true, false}) {
+            SCOPED_TRACE(::testing::Message() << "model " << static_cast<int>(model)
+                                              << (always ? ", linked always" : ", graph only"));
+            auto config = thesis_world(7, {});
+            config.neighbourhood = model;
+            config.linked_always = always;
+            devo::sim::World world(*genome.program, *genome.code, config,
+                                   {{0, 0, 0, 0}, {1, 0.8, 0, 0}});
+            auto walker_in_table = [&]() -> const devo::core::Neighbour* {
+                const auto& anchor = world.agent(0);
+                for (int k = 0; k < anchor.neighbour_count(); ++k) {
+                    if (anchor.neighbour(k).id == 1) {
+                        return &anchor.neighbour(k);
+                    }
+                }
+                return nullptr;
+            };
+            int step = 0;
+            for (; step < 100 && world.agent(0).link_count() == 0; ++step) {
+                world.step();
+            }
+            ASSERT_EQ(world.agent(0).link_count(), 1) << "linked by step " << step;
+            // Until the walker is three cutoffs away (its table entry is as the step began).
+            bool far = false;
+            for (; step < 20000 && !far; ++step) {
+                const double away = std::hypot(world.x(1) - world.x(0), world.y(1) - world.y(0));
+                world.step();
+                far = away > 3 * config.cutoff;
+                ASSERT_EQ(world.agent(0).link_count(), 1) << "the link holds";
+                if (always) {
+                    const devo::core::Neighbour* walker = walker_in_table();
+                    ASSERT_NE(walker, nullptr) << "step " << step << ", " << away << " away";
+                    EXPECT_EQ(walker->distance, devo::sim::geometry::round_to_int(away * 1000));
+                } else if (away > config.cutoff) {
+                    ASSERT_EQ(walker_in_table(), nullptr) << "step " << step << ", " << away;
+                }
+            }
+            EXPECT_TRUE(far) << "the walker never got three cutoffs away";
+        }
+    }
+}
+
 TEST(World, RobotsCollideBetweenNeighbourhoodRefreshes) {
     auto genome = devo::testing::compile_text(
         "wander.genome", "genome wander; role plain;\nrule go { move random_walk; }\n");
@@ -577,7 +637,7 @@ TEST(World, SameSeedSameWorldHash) {
     EXPECT_NE(first, run(43));
     // Pinned: a change to the core, the genome or the physics that alters a run changes this
     // constant, and the reviewer decides whether it should (Box2D's determinism test).
-    EXPECT_EQ(first, 0xd47c77dc5001fcaaull) << std::hex << "hash 0x" << first;
+    EXPECT_EQ(first, 0x3fd7f49ef4db34faull) << std::hex << "hash 0x" << first;
 }
 
 } // namespace
