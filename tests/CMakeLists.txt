@@ -134,6 +134,37 @@ set_tests_properties(cli.sim_missing_experiment cli.sim_bad_set cli.test_missing
 set_tests_properties(cli.build_bad_symbol PROPERTIES PASS_REGULAR_EXPRESSION "devo: --symbol: not a C identifier: 9abc")
 set_tests_properties(cli.sim_unknown_engine PROPERTIES PASS_REGULAR_EXPRESSION "devo: --engine: foo not in")
 set_tests_properties(cli.test_zero_jobs PROPERTIES PASS_REGULAR_EXPRESSION "devo: --jobs: Value 0 not in range 1 to 256")
+# Command-line mistakes exit 2 with a one-line reason (docs/cli.md, Exit status).
+function(devo_exit_test name status match)
+    add_test(NAME ${name}
+             COMMAND ${CMAKE_COMMAND} -DSTATUS=${status} "-DMATCH=${match}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake -- ${ARGN})
+endfunction()
+set(chain9 ${PROJECT_SOURCE_DIR}/genomes/chain_9.experiment)
+devo_exit_test(cli.sim_negative_seed 2 "--seed: Value -1 not in range 0 to 4294967295"
+               $<TARGET_FILE:devo> sim ${chain9} --seed -1)
+devo_exit_test(cli.sim_seed_past_32_bits 2 "--seed: Value 4294967296 not in range"
+               $<TARGET_FILE:devo> sim ${chain9} --seed 4294967296)
+devo_exit_test(cli.sim_set_without_value 2 "--set x_N: expected NAME=VALUE \\[bad-set\\]"
+               $<TARGET_FILE:devo> sim ${chain9} --set x_N)
+devo_exit_test(cli.sim_set_unknown_parameter 2
+               "--set N=3: genome 'chain' has no parameter 'N'; did you mean 'x_N'\\?"
+               $<TARGET_FILE:devo> sim ${chain9} --set N=3)
+devo_exit_test(cli.sim_set_lists_parameters 2
+               "has no parameter 'zzzz'; it has x_N, k_att, L_att, k_rep, L_rep, free_repulsion"
+               $<TARGET_FILE:devo> sim ${chain9} --set zzzz=3)
+devo_exit_test(cli.sim_set_hex_value 2 "--set x_N=0x10: '0x10' is not a decimal number, true or false"
+               $<TARGET_FILE:devo> sim ${chain9} --set x_N=0x10)
+devo_exit_test(cli.sim_set_nan_value 2 "'nan' is not a decimal number"
+               $<TARGET_FILE:devo> sim ${chain9} --set k_att=nan)
+devo_exit_test(cli.sim_set_trailing_junk 2 "'3abc' is not a decimal number"
+               $<TARGET_FILE:devo> sim ${chain9} --set x_N=3abc)
+devo_exit_test(cli.sim_set_out_of_range 2 "-4 is outside the range 1..64 of 'x_N'"
+               $<TARGET_FILE:devo> sim ${chain9} --set x_N=-4)
+devo_exit_test(cli.sim_set_real_for_int 2 "parameter 'x_N' is an integer, not 3.5"
+               $<TARGET_FILE:devo> sim ${chain9} --set x_N=3.5)
+devo_exit_test(cli.sim_missing_experiment_exits_1 1 "none.experiment"
+               $<TARGET_FILE:devo> sim ${CMAKE_CURRENT_BINARY_DIR}/none.experiment)
 # A failing experiment names its failing seeds (the first ten), and devo test exits 1.
 add_test(NAME cli.test_names_failing_seeds
          COMMAND devo test ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)

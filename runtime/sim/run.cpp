@@ -11,16 +11,46 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <random>
 #include <set>
+#include <variant>
 
 namespace devo::sim {
 
 namespace {
+
+// A --set value: true, false, a decimal integer (an int), or a decimal number with a fraction
+// or an exponent (a real); no hex, no infinity or NaN, nothing after it.
+std::optional<std::variant<std::int64_t, double, bool>> set_value(const std::string& text) {
+    if (text == "true" || text == "false") {
+        return text == "true";
+    }
+    const char* first = text.data() + (text.size() > 1 && text[0] == '+' ? 1 : 0);
+    const char* last = text.data() + text.size();
+    if (first == last ||
+        !(std::isdigit(static_cast<unsigned char>(*first)) || *first == '-' || *first == '.')) {
+        return std::nullopt;
+    }
+    if (text.find_first_of(".eE") == std::string::npos) {
+        std::int64_t n = 0;
+        auto [end, error] = std::from_chars(first, last, n);
+        if (error != std::errc() || end != last) {
+            return std::nullopt;
+        }
+        return n;
+    }
+    double d = 0;
+    auto [end, error] = std::from_chars(first, last, d, std::chars_format::general);
+    if (error != std::errc() || end != last || !std::isfinite(d)) {
+        return std::nullopt;
+    }
+    return d;
+}
 
 int find_index(const std::vector<std::string>& names, const std::string& name) {
     auto it = std::find(names.begin(), names.end(), name);
@@ -211,34 +241,30 @@ std::optional<PreparedExperiment> prepare_experiment(const Experiment& experimen
         auto eq = o.find('=');
         std::string name = o.substr(0, eq);
         int index = eq == std::string::npos ? -1 : find_index(param_names, name);
+        if (eq == std::string::npos) {
+            diagnostics.error({}, "bad-set", "--set {}: expected NAME=VALUE", o);
+            continue;
+        }
         if (index < 0) {
-            diagnostics.error({}, "bad-set",
-                              "--set {}: expected NAME=VALUE with a parameter of genome '{}'", o,
-                              out.module.name);
+            std::vector<std::string_view> candidates(param_names.begin(), param_names.end());
+            std::string close = closest_name(name, candidates);
+            diagnostics.error({}, "bad-set", "--set {}: genome '{}' has no parameter '{}'{}", o,
+                              out.module.name, name,
+                              !close.empty() ? fmt::format("; did you mean '{}'?", close)
+                              : param_names.empty()
+                                  ? std::string("; it has none")
+                                  : fmt::format("; it has {}", fmt::join(param_names, ", ")));
             continue;
         }
         std::string text = o.substr(eq + 1);
-        std::variant<std::int64_t, double, bool> v;
-        if (text == "true" || text == "false") {
-            v = text == "true";
-        } else {
-            try {
-                std::size_t used = 0;
-                double d = std::stod(text, &used);
-                if (used != text.size()) {
-                    throw std::invalid_argument(text);
-                }
-                v = text.find_first_of(".eE") == std::string::npos
-                        ? std::variant<std::int64_t, double, bool>(static_cast<std::int64_t>(d))
-                        : std::variant<std::int64_t, double, bool>(d);
-            } catch (const std::exception&) {
-                diagnostics.error({}, "bad-set", "--set {}: '{}' is not a number or a bool", o,
-                                  text);
-                continue;
-            }
+        std::optional<std::variant<std::int64_t, double, bool>> v = set_value(text);
+        if (!v) {
+            diagnostics.error({}, "bad-set",
+                              "--set {}: '{}' is not a decimal number, true or false", o, text);
+            continue;
         }
         std::string why;
-        if (auto value = param_value(out.module.params[static_cast<std::size_t>(index)], v, why)) {
+        if (auto value = param_value(out.module.params[static_cast<std::size_t>(index)], *v, why)) {
             out.params[static_cast<std::size_t>(index)] = *value;
         } else {
             diagnostics.error({}, "bad-set", "--set {}: {}", o, why);

@@ -192,7 +192,7 @@ int run_image_command(const std::string& path, bool list) {
 
 struct SimOptions {
     std::string experiment;
-    std::optional<std::uint64_t> seed;
+    std::optional<std::int64_t> seed;
     std::vector<std::string> sets;
     std::string out = "devo-out";
     std::int64_t trace_every = 10;
@@ -202,10 +202,12 @@ struct SimOptions {
 const std::map<std::string, devo::sim::Engine> engine_names = {{"vm", devo::sim::Engine::Vm},
                                                                {"cpp", devo::sim::Engine::Cpp}};
 
-// Loads and binds an experiment; prints its diagnostics; null on any error.
+// Loads and binds an experiment; prints its diagnostics; null on any error, with `status` the
+// exit status it calls for: a usage error when the only errors are bad --set options.
 std::optional<devo::sim::PreparedExperiment> load_prepared(const std::string& path,
                                                            const std::vector<std::string>& sets,
-                                                           const std::string& engine) {
+                                                           const std::string& engine, int& status) {
+    status = exit_genome_errors;
     devo::sim::ExperimentLoad load = devo::sim::load_experiment_file(path);
     if (!load.ok()) {
         std::fputs(devo::render(*load.diagnostics).c_str(), stderr);
@@ -216,8 +218,19 @@ std::optional<devo::sim::PreparedExperiment> load_prepared(const std::string& pa
         devo::sim::prepare_experiment(*load.experiment, sets, *load.diagnostics, genome_report);
     std::fputs(genome_report.c_str(), stderr);
     std::fputs(devo::render(*load.diagnostics).c_str(), stderr);
+    if (!prepared) {
+        const auto& all = load.diagnostics->all();
+        auto bad_set = [](const devo::Diagnostic& d) { return d.code == "bad-set"; };
+        if (std::any_of(all.begin(), all.end(), bad_set) &&
+            std::all_of(all.begin(), all.end(), [&](const devo::Diagnostic& d) {
+                return d.severity != devo::Severity::Error || bad_set(d);
+            })) {
+            status = exit_usage;
+        }
+        return std::nullopt;
+    }
     std::string error;
-    if (prepared && !devo::sim::use_engine(*prepared, engine_names.at(engine), error)) {
+    if (!devo::sim::use_engine(*prepared, engine_names.at(engine), error)) {
         std::fputs(fmt::format("devo: {}: engine {}: {}\n", path, engine, error).c_str(), stderr);
         return std::nullopt;
     }
@@ -225,11 +238,13 @@ std::optional<devo::sim::PreparedExperiment> load_prepared(const std::string& pa
 }
 
 int run_sim(const SimOptions& options) {
-    auto prepared = load_prepared(options.experiment, options.sets, options.engine);
+    int status = 0;
+    auto prepared = load_prepared(options.experiment, options.sets, options.engine, status);
     if (!prepared) {
-        return exit_genome_errors;
+        return status;
     }
-    std::uint64_t seed = options.seed.value_or(prepared->experiment.seeds.front());
+    std::uint64_t seed = options.seed ? static_cast<std::uint64_t>(*options.seed)
+                                      : prepared->experiment.seeds.front();
     std::error_code ec;
     std::filesystem::create_directories(options.out, ec);
     std::string base = fmt::format("{}/{}-seed{}", options.out, prepared->experiment.name, seed);
@@ -287,7 +302,8 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
     std::sort(files.begin(), files.end());
     int passed = 0, failed = 0;
     for (const std::string& file : files) {
-        auto prepared = load_prepared(file, {}, engine);
+        int status = 0;
+        auto prepared = load_prepared(file, {}, engine, status);
         if (!prepared) {
             ++failed;
             std::fputs(fmt::format("FAIL {}: does not load\n", file).c_str(), stdout);
@@ -424,7 +440,8 @@ int main(int argc, char** argv) {
     CLI::App* sim_command = app.add_subcommand("sim", "Run one simulation of an experiment");
     sim_command->add_option("experiment", sim.experiment, "Experiment file (.experiment)")
         ->required();
-    sim_command->add_option("--seed", sim.seed, "Seed (default: the experiment's first)");
+    sim_command->add_option("--seed", sim.seed, "Seed (default: the experiment's first)")
+        ->check(CLI::Range(std::int64_t{0}, std::int64_t{4294967295}));
     sim_command->add_option("--set", sim.sets, "Override a genome parameter: NAME=VALUE");
     sim_command->add_option("--out", sim.out,
                             "Output directory (JSON summary, trace, SVG picture)");

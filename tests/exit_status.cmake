@@ -1,0 +1,23 @@
+# Runs a command and checks its exit status and what it printed:
+#   cmake -DSTATUS=2 -DMATCH=<regex> -P exit_status.cmake -- <command> <args>...
+# Passes when the command exits with STATUS and its stdout plus stderr match MATCH.
+set(command "")
+set(seen_separator FALSE)
+math(EXPR last "${CMAKE_ARGC} - 1")
+foreach(i RANGE ${last})
+    if(seen_separator)
+        list(APPEND command "${CMAKE_ARGV${i}}")
+    elseif("${CMAKE_ARGV${i}}" STREQUAL "--")
+        set(seen_separator TRUE)
+    endif()
+endforeach()
+if(NOT command)
+    message(FATAL_ERROR "exit_status.cmake: no command after --")
+endif()
+execute_process(COMMAND ${command} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT "${status}" STREQUAL "${STATUS}")
+    message(FATAL_ERROR "exit status ${status}, expected ${STATUS}\n${out}${err}")
+endif()
+if(DEFINED MATCH AND NOT "${out}${err}" MATCHES "${MATCH}")
+    message(FATAL_ERROR "output does not match '${MATCH}':\n${out}${err}")
+endif()
