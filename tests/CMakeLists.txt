@@ -100,7 +100,8 @@ endif()
 # The host simulator (issue 4).
 add_executable(sim_tests sim/world_test.cpp sim/overseer_test.cpp sim/engines_test.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(sim_tests PRIVATE Threads::Threads devo_cpp_engine devo_sim_run devo_sim devo_front devo_core devo_neighbourhood GTest::gtest_main)
+find_package(nlohmann_json REQUIRED CONFIG)
+target_link_libraries(sim_tests PRIVATE nlohmann_json::nlohmann_json Threads::Threads devo_cpp_engine devo_sim_run devo_sim devo_front devo_core devo_neighbourhood GTest::gtest_main)
 target_compile_options(sim_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(sim_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 devo_discover_on_every_engine(sim_tests)
@@ -165,6 +166,13 @@ devo_exit_test(cli.sim_set_real_for_int 2 "parameter 'x_N' is an integer, not 3.
                $<TARGET_FILE:devo> sim ${chain9} --set x_N=3.5)
 devo_exit_test(cli.sim_missing_experiment_exits_1 1 "none.experiment"
                $<TARGET_FILE:devo> sim ${CMAKE_CURRENT_BINARY_DIR}/none.experiment)
+devo_exit_test(cli.test_directory_without_experiments 2 "devo: [^\n]*/docs holds no .experiment files"
+               $<TARGET_FILE:devo> test ${PROJECT_SOURCE_DIR}/docs)
+# An unwritable --out fails before the run; --trace-every 0 writes no trace.
+devo_exit_test(cli.sim_unwritable_out 1 "devo: cannot write to [^\n]*/CTestTestfile.cmake/out: "
+               $<TARGET_FILE:devo> sim ${chain9} --out ${CMAKE_CURRENT_BINARY_DIR}/CTestTestfile.cmake/out)
+devo_exit_test(cli.sim_without_trace 0 "wrote [^\n]*/chain-9-seed1.json and .svg\n"
+               $<TARGET_FILE:devo> sim ${chain9} --trace-every 0 --out ${CMAKE_CURRENT_BINARY_DIR}/sim-no-trace)
 # A failing experiment names its failing seeds (the first ten), and devo test exits 1.
 add_test(NAME cli.test_names_failing_seeds
          COMMAND devo test ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)

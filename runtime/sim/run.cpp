@@ -760,7 +760,16 @@ RunResult run_experiment(const PreparedExperiment& p, std::uint64_t seed,
         roles.push_back(a.role);
     }
     world = std::make_unique<World>(*p.program, *p.code, config, agents);
-    RunResult result{seed, 0, {}, {}, {}, false, {}, std::nullopt, 0};
+    world->set_profiling(observer.timed);
+    RunResult result{seed, 0, {}, {}, {}, false, {}, std::nullopt, 0, {}};
+    std::int64_t observed = -1; // the last step `observer.observe` saw
+    auto observe = [&](std::int64_t step) {
+        if (observer.observe && step != observed) {
+            observer.observe(*world, step);
+            observed = step;
+        }
+    };
+    observe(0);
     // The overseer: quiet timers, each restarted by its events; the end timer is armed once
     // the last phase change has fired. It observes the world and sets phases, nothing else.
     EventMonitor monitor(p, roles, *world);
@@ -797,9 +806,12 @@ RunResult run_experiment(const PreparedExperiment& p, std::uint64_t seed,
         if (end_armed && p.end_timer && monitor.any(*p.end_timer)) {
             end_quiet_since = step + 1;
         }
-        if (observer.every > 0 &&
-            ((step + 1) % observer.every == 0 || step + 1 == p.experiment.steps)) {
-            observer.observe(*world, step + 1);
+        if (observer.every > 0 && (step + 1) % observer.every == 0) {
+            observe(step + 1);
+        }
+        if (observer.progress && observer.progress_every > 0 &&
+            (step + 1) % observer.progress_every == 0) {
+            observer.progress(step + 1);
         }
         if ((step + 1) % 10 == 0 || step + 1 == p.experiment.steps ||
             (p.end_timer && end_armed && step + 1 - end_quiet_since >= p.end_timer->after_quiet)) {
@@ -812,6 +824,11 @@ RunResult run_experiment(const PreparedExperiment& p, std::uint64_t seed,
                 }
             }
         }
+    }
+    observe(result.steps);
+    for (int s = 0; s < static_cast<int>(Stage::Count); ++s) {
+        result.stage_seconds[static_cast<std::size_t>(s)] =
+            static_cast<double>(world->stage_nanoseconds()[static_cast<std::size_t>(s)]) * 1e-9;
     }
     result.passed = true;
     result.settled_at = blocks > 0 ? std::optional<std::int64_t>(0) : std::nullopt;
@@ -842,6 +859,23 @@ RunResult run_experiment(const PreparedExperiment& p, std::uint64_t seed,
     return result;
 }
 
+namespace {
+
+// A role's name as the genome declares it; a genome without roles has the one role "agent".
+std::string role_name(const PreparedExperiment& p, int role) {
+    return p.module.roles.empty() ? std::string("agent")
+                                  : p.module.roles[static_cast<std::size_t>(role)];
+}
+
+// A phase's name; a genome without phases is in the one phase "main".
+std::string phase_name(const PreparedExperiment& p, int phase) {
+    return static_cast<std::size_t>(phase) < p.module.phases.size()
+               ? p.module.phases[static_cast<std::size_t>(phase)]
+               : std::string("main");
+}
+
+} // namespace
+
 std::string summary_json(const PreparedExperiment& p, const World& world, const RunResult& run) {
     nlohmann::json out;
     out["experiment"] = p.experiment.name;
@@ -857,13 +891,29 @@ std::string summary_json(const PreparedExperiment& p, const World& world, const 
         out["overseer"]["phase_changes"].push_back({{"phase", phase}, {"step", step}});
     }
     out["overseer"]["ended_by"] = run.overseer.ended_by_timer ? "end timer" : "steps";
+    nlohmann::json& timings = out["timings"];
+    timings["seconds"] = run.seconds;
+    timings["robot_steps_per_second"] =
+        run.seconds > 0 ? static_cast<double>(run.steps) * world.size() / run.seconds : 0.0;
+    timings["stages"] = nlohmann::json::object();
+    for (int s = 0; s < static_cast<int>(Stage::Count); ++s) {
+        timings["stages"][stage_name(static_cast<Stage>(s))] =
+            run.stage_seconds[static_cast<std::size_t>(s)];
+    }
+    out["expectations"] = nlohmann::json::array();
+    out["agents"] = nlohmann::json::array();
+    out["links"] = nlohmann::json::array();
     for (const auto& c : run.checks) {
         out["expectations"].push_back(
             {{"check", c.what}, {"passed", c.passed}, {"detail", c.detail}});
     }
     for (int a = 0; a < world.size(); ++a) {
-        nlohmann::json agent{
-            {"id", a}, {"x", world.x(a)}, {"y", world.y(a)}, {"heading", world.heading(a)}};
+        nlohmann::json agent{{"id", a},
+                             {"role", role_name(p, world.role(a))},
+                             {"x", world.x(a)},
+                             {"y", world.y(a)},
+                             {"heading", world.heading(a)},
+                             {"phase", phase_name(p, world.agent(a).phase())}};
         nlohmann::json state;
         for (std::size_t s = 0; s < p.module.slots.size(); ++s) {
             std::int32_t v = world.agent(a).slot(static_cast<int>(s));
@@ -894,8 +944,13 @@ std::string trace_header(const PreparedExperiment& p, std::uint64_t seed) {
     for (const auto& slot : p.module.slots) {
         header["slots"].push_back(slot.name);
     }
+    header["roles"] = nlohmann::json::array();
     for (const auto& role : p.module.roles) {
         header["roles"].push_back(role);
+    }
+    header["phases"] = nlohmann::json::array();
+    for (const auto& phase : p.module.phases) {
+        header["phases"].push_back(phase);
     }
     return header.dump() + "\n";
 }
@@ -911,6 +966,7 @@ std::string trace_line(const PreparedExperiment& p, const World& world, std::int
                                                       : nlohmann::json(v));
         }
         line["agents"].push_back({{"id", a},
+                                  {"role", role_name(p, world.role(a))},
                                   {"x", std::round(world.x(a) * 1000) / 1000},
                                   {"y", std::round(world.y(a) * 1000) / 1000},
                                   {"heading", std::round(world.heading(a) * 1000) / 1000},
@@ -922,49 +978,90 @@ std::string trace_line(const PreparedExperiment& p, const World& world, std::int
 }
 
 std::string picture_svg(const PreparedExperiment& p, const World& world) {
+    // Robots are filled by role, links drawn by port: two palettes with no colour in common.
     static const char* role_colours[] = {"#d62728", "#7f7f7f", "#1f77b4",
                                          "#2ca02c", "#9467bd", "#8c564b"};
-    static const char* port_colours[] = {"#2ca02c", "#d62728", "#1f77b4", "#ff7f0e"};
-    double w = p.world.arena_width, h = p.world.arena_height;
-    std::string out = fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"{} {} {} "
-                                  "{}\" width=\"800\" height=\"{}\">\n"
-                                  "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" "
-                                  "fill=\"white\" stroke=\"black\" stroke-width=\"{}\"/>\n",
-                                  -w / 2, -h / 2, w, h, static_cast<int>(800 * h / w), -w / 2,
-                                  -h / 2, w, h, w / 400);
+    static const char* port_colours[] = {"#ff7f0e", "#17becf", "#e377c2", "#bcbd22", "#000000"};
+    const double w = p.world.arena_width, h = p.world.arena_height;
+    const double r = p.world.robot.radius;
+    const std::size_t ports = p.module.ports.size();
+    const std::size_t roles = std::max<std::size_t>(p.module.roles.size(), 1);
+    // The legend, right of the arena: a row per role, then a row per port.
+    const double row = std::max(w, h) / 24, legend_w = 8 * row;
+    std::string out = fmt::format(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"{} {} {} {}\" width=\"900\" "
+        "height=\"{}\">\n",
+        -w / 2, -h / 2, w + legend_w, h, static_cast<int>(900 * h / (w + legend_w)));
+    out += "<defs>\n";
+    for (std::size_t k = 0; k < ports; ++k) {
+        out +=
+            fmt::format("<marker id=\"port{}\" viewBox=\"0 0 10 10\" refX=\"10\" refY=\"5\" "
+                        "markerWidth=\"2.5\" markerHeight=\"2.5\" orient=\"auto\"><path d=\"M 0 0 "
+                        "L 10 5 L 0 10 z\" fill=\"{}\"/></marker>\n",
+                        k, port_colours[k % 5]);
+    }
+    out += "</defs>\n";
+    out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"white\" "
+                       "stroke=\"black\" stroke-width=\"{}\"/>\n",
+                       -w / 2, -h / 2, w, h, w / 400);
     for (auto [a, b] : world.edges()) {
         out += fmt::format(
             "<line x1=\"{:.3f}\" y1=\"{:.3f}\" x2=\"{:.3f}\" y2=\"{:.3f}\" stroke=\"#cccccc\" "
             "stroke-width=\"{:.3f}\"/>\n",
             world.x(a), -world.y(a), world.x(b), -world.y(b), w / 800);
     }
+    // A link is drawn from the agent that grew it (its port's owner) to the one it recruited,
+    // ending at the recruit's rim in an arrowhead.
     for (int a = 0; a < world.size(); ++a) {
         const core::Agent& core = world.agent(a);
         for (int l = 0; l < core.link_count(); ++l) {
-            if (core.link(l).end == 1) {
-                int b = core.link(l).peer;
-                out += fmt::format(
-                    "<line x1=\"{:.3f}\" y1=\"{:.3f}\" x2=\"{:.3f}\" y2=\"{:.3f}\" stroke=\"{}\" "
-                    "stroke-width=\"{:.3f}\"/>\n",
-                    world.x(a), -world.y(a), world.x(b), -world.y(b),
-                    port_colours[core.link(l).port % 4], p.world.robot.radius / 2);
+            if (core.link(l).end != 1) {
+                continue;
             }
+            const int b = core.link(l).peer;
+            const int port = core.link(l).port;
+            const double dx = world.x(b) - world.x(a), dy = world.y(b) - world.y(a);
+            const double length = std::hypot(dx, dy);
+            const double shorten = length > 2 * r ? r / length : 0;
+            out += fmt::format(
+                "<line x1=\"{:.3f}\" y1=\"{:.3f}\" x2=\"{:.3f}\" y2=\"{:.3f}\" stroke=\"{}\" "
+                "stroke-width=\"{:.3f}\" marker-end=\"url(#port{})\"><title>{} link {} -> "
+                "{}</title></line>\n",
+                world.x(a), -world.y(a), world.x(b) - dx * shorten, -(world.y(b) - dy * shorten),
+                port_colours[port % 5], r / 2, port,
+                p.module.ports[static_cast<std::size_t>(port)].name, a, b);
         }
     }
     for (int a = 0; a < world.size(); ++a) {
-        int role = 0;
-        for (std::size_t g = 0, first = 0; g < p.experiment.robots.size(); ++g) {
-            if (a >= static_cast<int>(first)) {
-                role = p.group_roles[g];
-            }
-            first += static_cast<std::size_t>(p.experiment.robots[g].count);
-        }
+        const int role = world.role(a);
         out += fmt::format(
             "<circle cx=\"{:.3f}\" cy=\"{:.3f}\" r=\"{:.3f}\" fill=\"{}\" fill-opacity=\"0.8\" "
             "stroke=\"black\" stroke-width=\"{:.3f}\"><title>agent {} ({})</title></circle>\n",
-            world.x(a), -world.y(a), p.world.robot.radius, role_colours[role % 6], w / 800, a,
-            p.module.roles.empty() ? "" : p.module.roles[static_cast<std::size_t>(role)]);
+            world.x(a), -world.y(a), r, role_colours[role % 6], w / 800, a, role_name(p, role));
     }
+    // The legend.
+    const double lx = w / 2 + row, font = row * 0.6;
+    double ly = -h / 2 + row;
+    out += fmt::format("<g font-family=\"sans-serif\" font-size=\"{:.3f}\">\n", font);
+    for (std::size_t k = 0; k < roles; ++k, ly += row) {
+        out += fmt::format("<circle cx=\"{:.3f}\" cy=\"{:.3f}\" r=\"{:.3f}\" fill=\"{}\" "
+                           "stroke=\"black\" stroke-width=\"{:.3f}\"/><text x=\"{:.3f}\" "
+                           "y=\"{:.3f}\">{}</text>\n",
+                           lx, ly, row / 3, role_colours[k % 6], w / 800, lx + row / 2 + row / 4,
+                           ly + font / 3, role_name(p, static_cast<int>(k)));
+    }
+    for (std::size_t k = 0; k < ports; ++k, ly += row) {
+        out += fmt::format("<line x1=\"{:.3f}\" y1=\"{:.3f}\" x2=\"{:.3f}\" y2=\"{:.3f}\" "
+                           "stroke=\"{}\" stroke-width=\"{:.3f}\" marker-end=\"url(#port{})\"/>"
+                           "<text x=\"{:.3f}\" y=\"{:.3f}\">port {}</text>\n",
+                           lx - row / 3, ly, lx + row / 3, ly, port_colours[k % 5], r / 2, k,
+                           lx + row / 2 + row / 4, ly + font / 3, p.module.ports[k].name);
+    }
+    out += fmt::format("<line x1=\"{:.3f}\" y1=\"{:.3f}\" x2=\"{:.3f}\" y2=\"{:.3f}\" "
+                       "stroke=\"#cccccc\" stroke-width=\"{:.3f}\"/><text x=\"{:.3f}\" "
+                       "y=\"{:.3f}\">neighbours</text>\n</g>\n",
+                       lx - row / 3, ly, lx + row / 3, ly, w / 200, lx + row / 2 + row / 4,
+                       ly + font / 3);
     return out + "</svg>\n";
 }
 

@@ -9,6 +9,7 @@
 #include "runtime/sim/experiment.h"
 #include "runtime/sim/world.h"
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -85,12 +86,20 @@ struct RunResult {
     std::vector<std::optional<std::int64_t>> settled_at_block;
     std::optional<std::int64_t> settled_at;
     double seconds; // wall time of the run
+    // Wall time in each stage of the step (World::stage_nanoseconds), when the run was timed.
+    std::array<double, static_cast<int>(Stage::Count)> stage_seconds{};
 };
 
-// Called every `every` steps of a run (and after its last), e.g. to write a trace.
+// What a run reports as it goes. `observe`, if set, sees the world before the first step, after
+// every `every` steps (0: at neither), and after the last step, however the run ended (the
+// step count, or the overseer's end timer); `progress`, if set, is told the step every
+// `progress_every` steps.
 struct RunObserver {
-    std::int64_t every = 0; // 0: never
+    std::int64_t every = 0;
     std::function<void(const World& world, std::int64_t step)> observe;
+    std::int64_t progress_every = 1000;
+    std::function<void(std::int64_t step)> progress;
+    bool timed = false; // time the stages of every step (RunResult::stage_seconds)
 };
 
 // Runs `prepared` for one seed; the final world is left in `world` for the outputs.

@@ -55,6 +55,7 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
         x_.push_back(agents[i].x);
         y_.push_back(agents[i].y);
         heading_.push_back(agents[i].heading);
+        roles_.push_back(agents[i].role);
         cos_.push_back(std::cos(agents[i].heading));
         sin_.push_back(std::sin(agents[i].heading));
         random_.push_back(

@@ -58,6 +58,7 @@ class World {
     double y(int i) const { return y_[static_cast<std::size_t>(i)]; }
     double heading(int i) const { return heading_[static_cast<std::size_t>(i)]; }
     const core::Agent& agent(int i) const { return agents_[static_cast<std::size_t>(i)]; }
+    int role(int i) const { return roles_[static_cast<std::size_t>(i)]; } // as placed
     const std::vector<std::pair<int, int>>& edges() const { return edges_; }
     // Nanoseconds spent in each stage so far (profiling on).
     const std::array<std::uint64_t, static_cast<int>(Stage::Count)>& stage_nanoseconds() const {
@@ -87,6 +88,7 @@ class World {
     const core::Program& program_;
     WorldConfig config_;
     std::vector<core::Agent> agents_;
+    std::vector<std::uint8_t> roles_;
     // Hot per-agent data, indexed by agent id.
     std::vector<double> x_, y_, heading_;
     // The unit vector of each heading, turned with it (no sine or cosine of the heading itself

@@ -14,7 +14,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -245,26 +247,47 @@ int run_sim(const SimOptions& options) {
     }
     std::uint64_t seed = options.seed ? static_cast<std::uint64_t>(*options.seed)
                                       : prepared->experiment.seeds.front();
+    // The outputs are opened before the run, so that an unwritable directory costs nothing.
     std::error_code ec;
     std::filesystem::create_directories(options.out, ec);
     std::string base = fmt::format("{}/{}-seed{}", options.out, prepared->experiment.name, seed);
-    std::ofstream trace(base + ".trace.jsonl");
-    trace << devo::sim::trace_header(*prepared, seed);
-    const bool interactive = isatty(fileno(stderr)) != 0; // a progress line on a terminal
+    std::ofstream json(base + ".json"), svg(base + ".svg"), trace;
+    if (options.trace_every > 0) {
+        trace.open(base + ".trace.jsonl");
+    }
+    if (ec || !json || !svg || (options.trace_every > 0 && !trace)) {
+        std::fputs(fmt::format("devo: cannot write to {}: {}\n", options.out,
+                               ec ? ec.message() : std::string(std::strerror(errno)))
+                       .c_str(),
+                   stderr);
+        return exit_genome_errors;
+    }
     devo::sim::RunObserver observer;
-    observer.every = options.trace_every;
-    observer.observe = [&](const devo::sim::World& w, std::int64_t step) {
-        trace << devo::sim::trace_line(*prepared, w, step);
-        if (interactive && step % 1000 == 0 && step < prepared->experiment.steps) {
+    observer.timed = true;
+    if (options.trace_every > 0) {
+        trace << devo::sim::trace_header(*prepared, seed);
+        observer.every = options.trace_every;
+        observer.observe = [&](const devo::sim::World& w, std::int64_t step) {
+            trace << devo::sim::trace_line(*prepared, w, step);
+        };
+    }
+    if (isatty(fileno(stderr)) != 0) { // a progress line on a terminal
+        observer.progress = [&](std::int64_t step) {
             std::fputs(fmt::format("  step {} of {}\r", step, prepared->experiment.steps).c_str(),
                        stderr);
-        }
-    };
+        };
+    }
     std::unique_ptr<devo::sim::World> world;
     devo::sim::RunResult run = devo::sim::run_experiment(*prepared, seed, world, observer);
-    std::ofstream(base + ".json") << devo::sim::summary_json(*prepared, *world, run);
-    std::ofstream(base + ".svg") << devo::sim::picture_svg(*prepared, *world);
-    if (ec || !std::ofstream(base + ".json", std::ios::app)) {
+    if (observer.progress) {
+        std::fputs("\r\x1b[K", stderr); // clear the progress line
+    }
+    json << devo::sim::summary_json(*prepared, *world, run);
+    svg << devo::sim::picture_svg(*prepared, *world);
+    json.close();
+    svg.close();
+    trace.close();
+    if (!json || !svg || (options.trace_every > 0 && !trace)) {
         std::fputs(fmt::format("devo: cannot write to {}\n", options.out).c_str(), stderr);
         return exit_genome_errors;
     }
@@ -274,11 +297,11 @@ int run_sim(const SimOptions& options) {
             stdout);
     }
     std::fputs(
-        fmt::format(
-            "{} seed {}: {} after {} steps ({:.2f} s){}; wrote {}.json, .trace.jsonl and .svg\n",
-            prepared->experiment.name, seed, run.passed ? "passed" : "FAILED", run.steps,
-            run.seconds, run.settled_at ? fmt::format(", settled at step {}", *run.settled_at) : "",
-            base)
+        fmt::format("{} seed {}: {} after {} steps ({:.2f} s){}; wrote {}.json{} and .svg\n",
+                    prepared->experiment.name, seed, run.passed ? "passed" : "FAILED", run.steps,
+                    run.seconds,
+                    run.settled_at ? fmt::format(", settled at step {}", *run.settled_at) : "",
+                    base, options.trace_every > 0 ? ", .trace.jsonl" : "")
             .c_str(),
         stdout);
     return 0; // the run happened; whether its expectations held is reported, `devo test` asserts
@@ -290,10 +313,21 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
     for (const std::string& path : paths) {
         std::error_code ec;
         if (std::filesystem::is_directory(path, ec)) {
-            for (const auto& entry : std::filesystem::directory_iterator(path)) {
+            const std::size_t before = files.size();
+            for (const auto& entry : std::filesystem::directory_iterator(path, ec)) {
                 if (entry.path().extension() == ".experiment") {
                     files.push_back(entry.path().string());
                 }
+            }
+            if (files.size() == before) {
+                std::fputs(fmt::format("devo: {} holds no .experiment files{}\n",
+                                       path == "." ? "the current directory" : path,
+                                       path == "." ? "; name experiments or a directory of them, "
+                                                     "e.g. devo test genomes/"
+                                                   : "")
+                               .c_str(),
+                           stderr);
+                return exit_usage;
             }
         } else {
             files.push_back(path);
@@ -447,7 +481,7 @@ int main(int argc, char** argv) {
                             "Output directory (JSON summary, trace, SVG picture)");
     sim_command
         ->add_option("--trace-every", sim.trace_every,
-                     "Steps between trace lines (0: no trace); default 10")
+                     "Steps between trace lines (0: no trace file); default 10")
         ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
     const std::string engine_help =
         "Engine: vm (bytecode, the default) or cpp (generated C++, compiled once and cached)";
@@ -457,7 +491,9 @@ int main(int argc, char** argv) {
     std::vector<std::string> test_paths;
     CLI::App* test_command =
         app.add_subcommand("test", "Run experiments' expectations over their seeds");
-    test_command->add_option("paths", test_paths, "Experiment files or directories")->required();
+    test_command->add_option(
+        "paths", test_paths,
+        "Experiment files or directories of them (default: the current directory)");
     std::string test_engine = "vm";
     test_command->add_option("--engine", test_engine, engine_help)
         ->check(CLI::IsMember({"vm", "cpp"}));
@@ -492,7 +528,8 @@ int main(int argc, char** argv) {
         return run_sim(sim);
     }
     if (test_command->parsed()) {
-        return run_tests(test_paths, test_engine, test_jobs);
+        return run_tests(test_paths.empty() ? std::vector<std::string>{"."} : test_paths,
+                         test_engine, test_jobs);
     }
     if (isa_command->parsed()) {
         std::fputs(fmt::format("{:<4} {:<16} {:<7} {:>4} {:>6}  {}\n", "byte", "opcode", "format",

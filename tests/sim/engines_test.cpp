@@ -50,9 +50,11 @@ std::vector<std::uint64_t> hashes_of_run(const devo::sim::PreparedExperiment& pr
                                          devo::sim::RunResult* result = nullptr,
                                          std::uint64_t* replayed = nullptr) {
     std::vector<std::uint64_t> hashes;
-    devo::sim::RunObserver observer{every, [&](const devo::sim::World& world, std::int64_t) {
-                                        hashes.push_back(world.hash());
-                                    }};
+    devo::sim::RunObserver observer;
+    observer.every = every;
+    observer.observe = [&](const devo::sim::World& world, std::int64_t) {
+        hashes.push_back(world.hash());
+    };
     std::unique_ptr<devo::sim::World> world;
     devo::sim::RunResult run = devo::sim::run_experiment(prepared, seed, world, observer);
     if (result != nullptr) {

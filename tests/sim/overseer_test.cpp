@@ -68,16 +68,21 @@ struct LinkLog {
     std::vector<std::set<std::tuple<int, int, int>>> per_step; // (agent, peer, port)
 
     devo::sim::RunObserver observer() {
-        return {
-            1, [this](const devo::sim::World& world, std::int64_t) {
-                std::set<std::tuple<int, int, int>> links;
-                for (int a = 0; a < world.size(); ++a) {
-                    for (int l = 0; l < world.agent(a).link_count(); ++l) {
-                        links.insert({a, world.agent(a).link(l).peer, world.agent(a).link(l).port});
-                    }
+        devo::sim::RunObserver observer;
+        observer.every = 1;
+        observer.observe = [this](const devo::sim::World& world, std::int64_t step) {
+            if (step == 0) {
+                return; // per_step[k] is after step k + 1
+            }
+            std::set<std::tuple<int, int, int>> links;
+            for (int a = 0; a < world.size(); ++a) {
+                for (int l = 0; l < world.agent(a).link_count(); ++l) {
+                    links.insert({a, world.agent(a).link(l).peer, world.agent(a).link(l).port});
                 }
-                per_step.push_back(links);
-            }};
+            }
+            per_step.push_back(links);
+        };
+        return observer;
     }
     // The last step (1-based) in which a link of an agent accepted by `counts` appeared.
     template <typename Counts>
@@ -168,16 +173,20 @@ expect: { counts: { role: { limb_bot: 6 } } }
     // Record every agent's N, S, E, W after each step and find the last change.
     std::vector<std::vector<std::int32_t>> values;
     const auto& module = quiet.experiment->module;
-    devo::sim::RunObserver observer{
-        1, [&](const devo::sim::World& wd, std::int64_t) {
-            std::vector<std::int32_t> v;
-            for (int a = 0; a < wd.size(); ++a) {
-                for (int g = 0; g < 4; ++g) {
-                    v.push_back(wd.agent(a).slot(module.gradients[g].value_slot));
-                }
+    devo::sim::RunObserver observer;
+    observer.every = 1;
+    observer.observe = [&](const devo::sim::World& wd, std::int64_t step) {
+        if (step == 0) {
+            return;
+        }
+        std::vector<std::int32_t> v;
+        for (int a = 0; a < wd.size(); ++a) {
+            for (int g = 0; g < 4; ++g) {
+                v.push_back(wd.agent(a).slot(module.gradients[g].value_slot));
             }
-            values.push_back(v);
-        }};
+        }
+        values.push_back(v);
+    };
     run = devo::sim::run_experiment(*quiet.experiment, 4, w, observer);
     ASSERT_EQ(run.overseer.phase_changes.size(), 1u);
     std::int64_t fired = run.overseer.phase_changes[0].second;

@@ -7,10 +7,12 @@
 #include "tests/core/static_world.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <limits>
 #include <random>
+#include <set>
 #include <tuple>
 
 namespace {
@@ -699,19 +701,157 @@ TEST(Run, ExperimentRunsWithATraceEveryKSteps) {
                                                   genome_report);
     ASSERT_TRUE(prepared) << devo::render(*load.diagnostics) << genome_report;
     std::vector<std::int64_t> observed;
-    devo::sim::RunObserver observer{
-        500, [&](const devo::sim::World&, std::int64_t step) { observed.push_back(step); }};
+    std::vector<std::int64_t> progress;
+    devo::sim::RunObserver observer;
+    observer.every = 700;
+    observer.observe = [&](const devo::sim::World&, std::int64_t step) {
+        observed.push_back(step);
+    };
+    observer.progress_every = 500;
+    observer.progress = [&](std::int64_t step) { progress.push_back(step); };
     std::unique_ptr<devo::sim::World> world;
     devo::sim::RunResult run = devo::sim::run_experiment(*prepared, 1, world, observer);
-    ASSERT_GT(prepared->experiment.steps, 500);
-    EXPECT_EQ(observed.front(), 500);
-    EXPECT_EQ(observed.back(), prepared->experiment.steps);
+    // The world as placed, every 700 steps, and after the last step.
+    ASSERT_EQ(run.steps, 3000);
+    std::vector<std::int64_t> expected;
+    for (std::int64_t step = 0; step <= run.steps; step += 700) {
+        expected.push_back(step);
+    }
+    if (expected.back() != run.steps) {
+        expected.push_back(run.steps);
+    }
+    EXPECT_EQ(observed, expected);
+    std::vector<std::int64_t> expected_progress;
+    for (std::int64_t step = 500; step <= run.steps; step += 500) {
+        expected_progress.push_back(step);
+    }
+    EXPECT_EQ(progress, expected_progress);
+    for (double s : run.stage_seconds) {
+        EXPECT_EQ(s, 0.0) << "stages are timed only when asked";
+    }
     EXPECT_FALSE(run.passed) << "x_N = 4 grows a 4-chain, not the 9-chain the file expects";
     std::string header = devo::sim::trace_header(*prepared, 1);
     EXPECT_NE(header.find("\"slots\":[\"x_g\""), std::string::npos) << header;
     std::string line = devo::sim::trace_line(*prepared, *world, run.steps);
     EXPECT_EQ(line.rfind("{\"agents\":[", 0), 0u) << line.substr(0, 80);
     EXPECT_EQ(line.back(), '\n');
+}
+
+// Loads a shipped experiment and binds it, with `sets` as --set options.
+std::optional<devo::sim::PreparedExperiment>
+prepared_experiment(const std::string& file, const std::vector<std::string>& sets = {}) {
+    auto load = devo::sim::load_experiment_file(std::string(DEVO_SOURCE_DIR) + "/genomes/" + file);
+    EXPECT_TRUE(load.ok()) << devo::render(*load.diagnostics);
+    if (!load.ok()) {
+        return std::nullopt;
+    }
+    std::string genome_report;
+    auto prepared =
+        devo::sim::prepare_experiment(*load.experiment, sets, *load.diagnostics, genome_report);
+    EXPECT_TRUE(prepared) << devo::render(*load.diagnostics) << genome_report;
+    return prepared;
+}
+
+std::size_t count_of(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
+        ++n;
+    }
+    return n;
+}
+
+TEST(Run, SummaryDescribesTheFinalWorld) {
+    auto prepared = prepared_experiment("chain_9.experiment");
+    ASSERT_TRUE(prepared);
+    devo::sim::RunObserver timed;
+    timed.timed = true;
+    std::unique_ptr<devo::sim::World> world;
+    devo::sim::RunResult run = devo::sim::run_experiment(*prepared, 3, world, timed);
+    ASSERT_TRUE(run.passed) << "seed 3 grows the 9-chain";
+    nlohmann::json summary = nlohmann::json::parse(devo::sim::summary_json(*prepared, *world, run));
+    EXPECT_EQ(summary["experiment"], "chain-9");
+    EXPECT_EQ(summary["seed"], 3);
+    EXPECT_EQ(summary["steps"], run.steps);
+    ASSERT_EQ(summary["agents"].size(), 12u);
+    EXPECT_EQ(summary["agents"][0]["role"], "seed");
+    int free = 0;
+    for (const auto& agent : summary["agents"]) {
+        free += agent["role"] == "free";
+        EXPECT_TRUE(agent["state"].contains("x_g")) << agent.dump();
+        EXPECT_EQ(agent["phase"], "main") << "the chain genome declares no phases";
+    }
+    EXPECT_EQ(free, 11);
+    // A 9-chain: eight X links, each from the agent that grew it to its recruit.
+    ASSERT_EQ(summary["links"].size(), 8u);
+    std::set<int> recruits;
+    for (const auto& link : summary["links"]) {
+        EXPECT_EQ(link["port"], "X");
+        recruits.insert(link["to"].get<int>());
+        const devo::core::Agent& from = world->agent(link["from"].get<int>());
+        bool found = false;
+        for (int l = 0; l < from.link_count(); ++l) {
+            found |= from.link(l).peer == link["to"].get<int>() && from.link(l).end == 1;
+        }
+        EXPECT_TRUE(found) << link.dump();
+    }
+    EXPECT_EQ(recruits.size(), 8u);
+    EXPECT_EQ(recruits.count(0), 0u) << "the seed recruits, it is not recruited";
+    ASSERT_EQ(summary["expectations"].size(), run.checks.size());
+    for (std::size_t c = 0; c < run.checks.size(); ++c) {
+        EXPECT_EQ(summary["expectations"][c]["check"], run.checks[c].what);
+        EXPECT_EQ(summary["expectations"][c]["passed"], true);
+    }
+    // Timings: the stages took some of the run's time, and not more than all of it.
+    const auto& stages = summary["timings"]["stages"];
+    double staged = 0;
+    for (const char* stage : {"neighbourhood", "sense", "genome", "physics"}) {
+        ASSERT_TRUE(stages.contains(stage)) << stages.dump();
+        EXPECT_GT(stages[stage].get<double>(), 0.0) << stage;
+        staged += stages[stage].get<double>();
+    }
+    EXPECT_LE(staged, summary["timings"]["seconds"].get<double>());
+    EXPECT_GT(summary["timings"]["robot_steps_per_second"].get<double>(), 0.0);
+}
+
+TEST(Run, SummaryListsAreArraysWhenEmpty) {
+    auto prepared = prepared_experiment("chain_9.experiment");
+    ASSERT_TRUE(prepared);
+    prepared->experiment.steps = 1; // too soon for any link
+    prepared->experiment.expectations.clear();
+    std::unique_ptr<devo::sim::World> world;
+    devo::sim::RunResult run = devo::sim::run_experiment(*prepared, 3, world);
+    nlohmann::json summary = nlohmann::json::parse(devo::sim::summary_json(*prepared, *world, run));
+    ASSERT_TRUE(summary["links"].is_array()) << summary["links"].dump();
+    EXPECT_TRUE(summary["links"].empty());
+    ASSERT_TRUE(summary["expectations"].is_array());
+    EXPECT_TRUE(summary["expectations"].empty());
+    EXPECT_EQ(summary["timings"]["stages"]["genome"], 0.0) << "not timed";
+}
+
+TEST(Run, PictureDrawsRobotsLinksAndALegend) {
+    auto prepared = prepared_experiment("t_shape.experiment");
+    ASSERT_TRUE(prepared);
+    std::unique_ptr<devo::sim::World> world;
+    devo::sim::RunResult run = devo::sim::run_experiment(*prepared, 1, world);
+    ASSERT_TRUE(run.passed);
+    std::string svg = devo::sim::picture_svg(*prepared, *world);
+    EXPECT_EQ(svg.rfind("<svg ", 0), 0u);
+    EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
+    EXPECT_EQ(count_of(svg, "<title>agent "), static_cast<std::size_t>(world->size()));
+    // The 3 + 6 T: eight links, each an arrow in its port's colour.
+    EXPECT_EQ(count_of(svg, " link "), 8u);
+    EXPECT_EQ(count_of(svg, "marker-end=\"url(#port"), 8u + prepared->module.ports.size());
+    for (std::size_t k = 0; k < prepared->module.ports.size(); ++k) {
+        EXPECT_NE(svg.find(fmt::format("<marker id=\"port{}\"", k)), std::string::npos);
+        EXPECT_NE(svg.find(">port " + prepared->module.ports[k].name + "</text>"),
+                  std::string::npos)
+            << "the legend names port " << prepared->module.ports[k].name;
+    }
+    for (const std::string& role : prepared->module.roles) {
+        EXPECT_NE(svg.find(">" + role + "</text>"), std::string::npos)
+            << "the legend names role " << role;
+    }
+    EXPECT_NE(svg.find(">neighbours</text>"), std::string::npos);
 }
 
 TEST(Run, BadOverridesAreErrors) {
@@ -726,7 +866,8 @@ TEST(Run, BadOverridesAreErrors) {
     EXPECT_NE(text.find("--set x_N=500: 500 is outside the range 1..64 of 'x_N'"),
               std::string::npos)
         << text;
-    EXPECT_NE(text.find("--set nope=1: expected NAME=VALUE"), std::string::npos) << text;
+    EXPECT_NE(text.find("--set nope=1: genome 'chain' has no parameter 'nope'"), std::string::npos)
+        << text;
     EXPECT_EQ(load.diagnostics->error_count(), 3u) << text;
 }
 
