@@ -83,7 +83,7 @@ TEST_P(EnginesAgree, SameWorldEveryFiftySteps) {
                 << error;
             hashes[engine] = hashes_of_run(*prepared, seed, 50);
         }
-        ASSERT_EQ(hashes[0].size(), 12u);
+        ASSERT_EQ(hashes[0].size(), 13u) << "as placed, and every 50 steps";
         EXPECT_EQ(hashes[0], hashes[1]) << GetParam() << " seed " << seed;
     }
 }
@@ -113,7 +113,7 @@ TEST_P(MemosAgree, SameWorldEveryFiftySteps) {
     prepared->code = engine;
     std::uint64_t replayed = 0;
     std::vector<std::uint64_t> memoised = hashes_of_run(*prepared, 1, 50, nullptr, &replayed);
-    ASSERT_EQ(plain.size(), 12u);
+    ASSERT_EQ(plain.size(), 13u) << "as placed, and every 50 steps";
     EXPECT_EQ(plain, memoised) << GetParam();
 #if DEVO_STEP_MEMO
     EXPECT_GT(replayed, 0u) << "some steps were at rest";
