@@ -173,6 +173,12 @@ devo_exit_test(cli.sim_unwritable_out 1 "devo: cannot write to [^\n]*/CTestTestf
                $<TARGET_FILE:devo> sim ${chain9} --out ${CMAKE_CURRENT_BINARY_DIR}/CTestTestfile.cmake/out)
 devo_exit_test(cli.sim_without_trace 0 "wrote [^\n]*/chain-9-seed1.json and .svg\n"
                $<TARGET_FILE:devo> sim ${chain9} --trace-every 0 --out ${CMAKE_CURRENT_BINARY_DIR}/sim-no-trace)
+devo_exit_test(cli.sim_crowded_placement 1
+               "devo: too-crowded: seed 1: robot 13 of the free group at line 12 overlaps a robot already placed in each of 1000 draws"
+               $<TARGET_FILE:devo> sim ${CMAKE_CURRENT_SOURCE_DIR}/data/too_crowded.experiment --out ${CMAKE_CURRENT_BINARY_DIR}/sim-crowded)
+devo_exit_test(cli.test_crowded_placement 1
+               "FAIL too-crowded: 0 of 3 seeds passed \\(need 3\\)[^\n]*failed seeds 1, 2, 3\n0 passed, 1 failed\ndevo: too-crowded: seed 1: [^\n]*too crowded"
+               $<TARGET_FILE:devo> test ${CMAKE_CURRENT_SOURCE_DIR}/data/too_crowded.experiment)
 # A failing experiment names its failing seeds (the first ten), and devo test exits 1.
 add_test(NAME cli.test_names_failing_seeds
          COMMAND devo test ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)

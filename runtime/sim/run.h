@@ -13,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -102,7 +103,14 @@ struct RunObserver {
     bool timed = false; // time the stages of every step (RunResult::stage_seconds)
 };
 
-// Runs `prepared` for one seed; the final world is left in `world` for the outputs.
+// A seed whose random placement could not be drawn without overlapping bodies (a region too
+// crowded for the sampler, though the loader's area check passed): what, for which seed.
+struct PlacementError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// Runs `prepared` for one seed; the final world is left in `world` for the outputs. Throws
+// PlacementError when the seed's robots cannot be placed.
 RunResult run_experiment(const PreparedExperiment& prepared, std::uint64_t seed,
                          std::unique_ptr<World>& world, const RunObserver& observer = {});
 

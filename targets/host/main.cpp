@@ -278,7 +278,13 @@ int run_sim(const SimOptions& options) {
         };
     }
     std::unique_ptr<devo::sim::World> world;
-    devo::sim::RunResult run = devo::sim::run_experiment(*prepared, seed, world, observer);
+    devo::sim::RunResult run;
+    try {
+        run = devo::sim::run_experiment(*prepared, seed, world, observer);
+    } catch (const devo::sim::PlacementError& error) {
+        std::fputs(fmt::format("devo: {}\n", error.what()).c_str(), stderr);
+        return exit_genome_errors;
+    }
     if (observer.progress) {
         std::fputs("\r\x1b[K", stderr); // clear the progress line
     }
@@ -353,11 +359,16 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
         std::sort(seeds.begin(), seeds.end());
         seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
         std::vector<devo::sim::RunResult> runs(seeds.size());
+        std::vector<std::string> unplaced(seeds.size()); // a seed's PlacementError
         std::atomic<std::size_t> next{0};
         auto worker = [&] {
             for (std::size_t i = next++; i < seeds.size(); i = next++) {
                 std::unique_ptr<devo::sim::World> world;
-                runs[i] = devo::sim::run_experiment(*prepared, seeds[i], world);
+                try {
+                    runs[i] = devo::sim::run_experiment(*prepared, seeds[i], world);
+                } catch (const devo::sim::PlacementError& error) {
+                    unplaced[i] = error.what();
+                }
             }
         };
         std::vector<std::thread> threads;
@@ -367,6 +378,12 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
         worker();
         for (auto& thread : threads) {
             thread.join();
+        }
+        // A seed that could not be placed fails every block it is in; the first is shown.
+        auto first_unplaced = std::find_if(unplaced.begin(), unplaced.end(),
+                                           [](const std::string& e) { return !e.empty(); });
+        if (first_unplaced != unplaced.end()) {
+            std::fputs(fmt::format("devo: {}\n", *first_unplaced).c_str(), stderr);
         }
         for (std::size_t e = 0; e < experiment.expectations.size(); ++e) {
             const auto& expectation = experiment.expectations[e];
@@ -378,6 +395,10 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
             for (std::uint64_t seed : block_seeds) {
                 auto at = std::lower_bound(seeds.begin(), seeds.end(), seed) - seeds.begin();
                 const devo::sim::RunResult& run = runs[static_cast<std::size_t>(at)];
+                if (!unplaced[static_cast<std::size_t>(at)].empty()) {
+                    failed_seeds.push_back(seed);
+                    continue;
+                }
                 good += run.expectations_passed[e] ? 1 : 0;
                 if (!run.expectations_passed[e]) {
                     failed_seeds.push_back(seed);

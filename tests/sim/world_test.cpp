@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <random>
 #include <set>
@@ -852,6 +853,87 @@ TEST(Run, PictureDrawsRobotsLinksAndALegend) {
             << "the legend names role " << role;
     }
     EXPECT_NE(svg.find(">neighbours</text>"), std::string::npos);
+}
+
+// Every shipped experiment's robots, as placed for a seed: each in its group's region and inside
+// the walls, and no two bodies overlapping.
+TEST(Run, PlacementsKeepToTheirRegionsWithoutOverlaps) {
+    std::vector<std::string> files;
+    for (const auto& entry :
+         std::filesystem::directory_iterator(std::string(DEVO_SOURCE_DIR) + "/genomes")) {
+        if (entry.path().extension() == ".experiment") {
+            files.push_back(entry.path().filename().string());
+        }
+    }
+    ASSERT_GE(files.size(), 9u);
+    for (const std::string& file : files) {
+        auto prepared = prepared_experiment(file);
+        ASSERT_TRUE(prepared) << file;
+        prepared->experiment.steps = 0; // the world as placed
+        const double r = prepared->world.robot.radius;
+        const double half_w = prepared->world.arena_width / 2,
+                     half_h = prepared->world.arena_height / 2;
+        for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+            std::unique_ptr<devo::sim::World> world;
+            devo::sim::run_experiment(*prepared, seed, world);
+            int a = 0;
+            for (const devo::sim::RobotGroup& group : prepared->experiment.robots) {
+                for (std::int64_t i = 0; i < group.count; ++i, ++a) {
+                    const double x = world->x(a), y = world->y(a);
+                    SCOPED_TRACE(
+                        fmt::format("{} seed {} robot {} at ({}, {})", file, seed, a, x, y));
+                    EXPECT_LE(std::abs(x), half_w - r + 1e-12);
+                    EXPECT_LE(std::abs(y), half_h - r + 1e-12);
+                    std::visit(
+                        [&](const auto& place) {
+                            using T = std::decay_t<decltype(place)>;
+                            if constexpr (std::is_same_v<T, devo::sim::UniformPlacement>) {
+                                EXPECT_TRUE(x >= place.x.min && x <= place.x.max &&
+                                            y >= place.y.min && y <= place.y.max);
+                            } else if constexpr (std::is_same_v<T, devo::sim::CentralPlacement>) {
+                                EXPECT_LE(std::hypot(x - place.center.x, y - place.center.y),
+                                          place.radius + 1e-12);
+                            } else if constexpr (std::is_same_v<T, devo::sim::PeripheryPlacement>) {
+                                double d = std::hypot(x - place.center.x, y - place.center.y);
+                                EXPECT_TRUE(d >= place.inner - 1e-12 && d <= place.outer + 1e-12);
+                            } else if constexpr (std::is_same_v<T, devo::sim::FixedPlacement>) {
+                                EXPECT_EQ(x, place.points[static_cast<std::size_t>(i)].x);
+                                EXPECT_EQ(y, place.points[static_cast<std::size_t>(i)].y);
+                            }
+                        },
+                        group.place);
+                }
+            }
+            ASSERT_EQ(a, world->size());
+            for (int i = 0; i < world->size(); ++i) {
+                for (int j = i + 1; j < world->size(); ++j) {
+                    EXPECT_GE(std::hypot(world->x(i) - world->x(j), world->y(i) - world->y(j)),
+                              2 * r)
+                        << file << " seed " << seed << ": robots " << i << " and " << j;
+                }
+            }
+        }
+    }
+}
+
+// A region too crowded for the sampler, though the loader's area check passes: the run says so.
+TEST(Run, ACrowdedPlacementIsReportedNotOverlapped) {
+    auto load = devo::sim::load_experiment_file(std::string(DEVO_SOURCE_DIR) +
+                                                "/tests/data/too_crowded.experiment");
+    ASSERT_TRUE(load.ok()) << devo::render(*load.diagnostics);
+    std::string genome_report;
+    auto prepared =
+        devo::sim::prepare_experiment(*load.experiment, {}, *load.diagnostics, genome_report);
+    ASSERT_TRUE(prepared) << devo::render(*load.diagnostics) << genome_report;
+    std::unique_ptr<devo::sim::World> world;
+    try {
+        devo::sim::run_experiment(*prepared, 1, world);
+        FAIL() << "30 bodies do not fit one by one in a 2 x 2 square";
+    } catch (const devo::sim::PlacementError& error) {
+        EXPECT_STREQ(error.what(), "too-crowded: seed 1: robot 13 of the free group at line 12 "
+                                   "overlaps a robot already placed in each of 1000 draws; its "
+                                   "region is too crowded");
+    }
 }
 
 TEST(Run, BadOverridesAreErrors) {
