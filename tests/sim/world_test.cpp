@@ -738,7 +738,7 @@ TEST(Run, ExperimentRunsWithATraceEveryKSteps) {
     EXPECT_EQ(line.back(), '\n');
 }
 
-// Loads a shipped experiment and binds it, with `sets` as --set options.
+// Loads a shipped experiment and binds it, with `sets` as --set options, on the tests' engine.
 std::optional<devo::sim::PreparedExperiment>
 prepared_experiment(const std::string& file, const std::vector<std::string>& sets = {}) {
     auto load = devo::sim::load_experiment_file(std::string(DEVO_SOURCE_DIR) + "/genomes/" + file);
@@ -750,6 +750,13 @@ prepared_experiment(const std::string& file, const std::vector<std::string>& set
     auto prepared =
         devo::sim::prepare_experiment(*load.experiment, sets, *load.diagnostics, genome_report);
     EXPECT_TRUE(prepared) << devo::render(*load.diagnostics) << genome_report;
+    if (prepared) {
+        std::string error;
+        const bool cpp = devo::testing::test_engine() == devo::testing::Engine::Cpp;
+        EXPECT_TRUE(devo::sim::use_engine(
+            *prepared, cpp ? devo::sim::Engine::Cpp : devo::sim::Engine::Vm, error))
+            << error;
+    }
     return prepared;
 }
 
