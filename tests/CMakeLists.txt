@@ -179,6 +179,11 @@ devo_exit_test(cli.sim_crowded_placement 1
 devo_exit_test(cli.test_crowded_placement 1
                "FAIL too-crowded: 0 of 3 seeds passed \\(need 3\\)[^\n]*failed seeds 1, 2, 3\n0 passed, 1 failed\ndevo: too-crowded: seed 1: [^\n]*too crowded"
                $<TARGET_FILE:devo> test ${CMAKE_CURRENT_SOURCE_DIR}/data/too_crowded.experiment)
+add_test(NAME cli.sim_failure_keeps_earlier_outputs
+         COMMAND ${CMAKE_COMMAND} -DDEVO=$<TARGET_FILE:devo>
+                 -DEXPERIMENT=${CMAKE_CURRENT_SOURCE_DIR}/data/too_crowded.experiment
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sim-kept -DNAME=too-crowded-seed1
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/keeps_outputs.cmake)
 # A failing experiment names its failing seeds (the first ten), and devo test exits 1.
 add_test(NAME cli.test_names_failing_seeds
          COMMAND devo test ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)

@@ -251,15 +251,28 @@ int run_sim(const SimOptions& options) {
     std::error_code ec;
     std::filesystem::create_directories(options.out, ec);
     std::string base = fmt::format("{}/{}-seed{}", options.out, prepared->experiment.name, seed);
-    std::ofstream json(base + ".json"), svg(base + ".svg"), trace;
+    // Written under a ".part" name and renamed when complete: a run that fails, or cannot write
+    // everything, leaves the last run's files of this name as they were.
+    std::vector<std::string> names = {base + ".json", base + ".svg"};
     if (options.trace_every > 0) {
-        trace.open(base + ".trace.jsonl");
+        names.push_back(base + ".trace.jsonl");
+    }
+    auto part = [](const std::string& name) { return name + ".part"; };
+    auto discard = [&] {
+        for (const std::string& name : names) {
+            std::filesystem::remove(part(name), ec);
+        }
+    };
+    std::ofstream json(part(names[0])), svg(part(names[1])), trace;
+    if (options.trace_every > 0) {
+        trace.open(part(names[2]));
     }
     if (ec || !json || !svg || (options.trace_every > 0 && !trace)) {
         std::fputs(fmt::format("devo: cannot write to {}: {}\n", options.out,
                                ec ? ec.message() : std::string(std::strerror(errno)))
                        .c_str(),
                    stderr);
+        discard();
         return exit_genome_errors;
     }
     devo::sim::RunObserver observer;
@@ -283,6 +296,7 @@ int run_sim(const SimOptions& options) {
         run = devo::sim::run_experiment(*prepared, seed, world, observer);
     } catch (const devo::sim::PlacementError& error) {
         std::fputs(fmt::format("devo: {}\n", error.what()).c_str(), stderr);
+        discard();
         return exit_genome_errors;
     }
     if (observer.progress) {
@@ -295,7 +309,17 @@ int run_sim(const SimOptions& options) {
     trace.close();
     if (!json || !svg || (options.trace_every > 0 && !trace)) {
         std::fputs(fmt::format("devo: cannot write to {}\n", options.out).c_str(), stderr);
+        discard();
         return exit_genome_errors;
+    }
+    for (const std::string& name : names) {
+        std::filesystem::rename(part(name), name, ec);
+        if (ec) {
+            std::fputs(fmt::format("devo: cannot write {}: {}\n", name, ec.message()).c_str(),
+                       stderr);
+            discard();
+            return exit_genome_errors;
+        }
     }
     for (const auto& c : run.checks) {
         std::fputs(
