@@ -184,6 +184,9 @@ add_test(NAME cli.sim_failure_keeps_earlier_outputs
                  -DEXPERIMENT=${CMAKE_CURRENT_SOURCE_DIR}/data/too_crowded.experiment
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sim-kept -DNAME=too-crowded-seed1
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/keeps_outputs.cmake)
+devo_exit_test(cli.sim_colour_by_unknown_state 2
+               "devo: --colour-by regin: genome 'body_limbs' has no state 'regin'; did you mean 'region'\\?"
+               $<TARGET_FILE:devo> sim ${PROJECT_SOURCE_DIR}/genomes/body_limbs.experiment --colour-by regin)
 # A failing experiment names its failing seeds (the first ten), and devo test exits 1.
 add_test(NAME cli.test_names_failing_seeds
          COMMAND devo test ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)

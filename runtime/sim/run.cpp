@@ -1049,17 +1049,77 @@ std::string trace_line(const PreparedExperiment& p, const World& world, std::int
     return line.dump() + "\n";
 }
 
-std::string picture_svg(const PreparedExperiment& p, const World& world) {
-    // Robots are filled by role, links drawn by port: two palettes with no colour in common.
-    static const char* role_colours[] = {"#d62728", "#7f7f7f", "#1f77b4",
-                                         "#2ca02c", "#9467bd", "#8c564b"};
+namespace {
+
+constexpr int colour_values = 10; // the most values a state may have to colour robots by
+
+// The name picture_svg's legend gives a value of a slot it colours by.
+std::string value_name(const ir::Slot& slot, std::int32_t value) {
+    if (!slot.members.empty() && value >= 0 &&
+        static_cast<std::size_t>(value) < slot.members.size()) {
+        return slot.members[static_cast<std::size_t>(value)];
+    }
+    if (slot.members.empty() && slot.low == 0 && slot.high == 1) {
+        return value != 0 ? "true" : "false";
+    }
+    return std::to_string(value);
+}
+
+} // namespace
+
+int colour_slot(const PreparedExperiment& p, const std::string& name, std::string& error) {
+    std::vector<std::string> states;
+    for (std::size_t s = 0; s < p.module.slots.size(); ++s) {
+        const ir::Slot& slot = p.module.slots[s];
+        if (slot.kind != ir::SlotKind::State ||
+            static_cast<std::int64_t>(slot.high) - slot.low >= colour_values) {
+            continue;
+        }
+        if (slot.name == name) {
+            return static_cast<int>(s);
+        }
+        states.push_back(slot.name);
+    }
+    const bool exists = std::any_of(p.module.slots.begin(), p.module.slots.end(),
+                                    [&](const ir::Slot& slot) { return slot.name == name; });
+    std::string close =
+        closest_name(name, std::vector<std::string_view>(states.begin(), states.end()));
+    error = fmt::format(
+        "--colour-by {}: {}{}", name,
+        exists ? fmt::format("'{}' is not a state of at most {} values", name, colour_values)
+               : fmt::format("genome '{}' has no state '{}'", p.module.name, name),
+        !close.empty()   ? fmt::format("; did you mean '{}'?", close)
+        : states.empty() ? std::string("; it has no state to colour by")
+                         : fmt::format("; it can colour by {}", fmt::join(states, ", ")));
+    return -1;
+}
+
+std::string picture_svg(const PreparedExperiment& p, const World& world, int colour_slot) {
+    // Robots are filled by role (or a state's value), links drawn by port: two palettes with no
+    // colour in common.
+    static const char* role_colours[colour_values] = {"#d62728", "#7f7f7f", "#1f77b4", "#2ca02c",
+                                                      "#9467bd", "#8c564b", "#aec7e8", "#98df8a",
+                                                      "#ff9896", "#c5b0d5"};
     static const char* port_colours[] = {"#ff7f0e", "#17becf", "#e377c2", "#bcbd22", "#000000"};
     const double w = p.world.arena_width, h = p.world.arena_height;
     const double r = p.world.robot.radius;
     const std::size_t ports = p.module.ports.size();
-    const std::size_t roles = std::max<std::size_t>(p.module.roles.size(), 1);
+    const ir::Slot* by =
+        colour_slot >= 0 ? &p.module.slots[static_cast<std::size_t>(colour_slot)] : nullptr;
+    // The fills, and the legend's name of each: the roles, or the state's values.
+    const std::size_t fills = by != nullptr ? static_cast<std::size_t>(by->high - by->low + 1)
+                                            : std::max<std::size_t>(p.module.roles.size(), 1);
+    auto fill_name = [&](std::size_t k) {
+        return by != nullptr ? fmt::format("{} = {}", by->name,
+                                           value_name(*by, by->low + static_cast<std::int32_t>(k)))
+                             : role_name(p, static_cast<int>(k));
+    };
+    auto fill_of = [&](int a) {
+        return by != nullptr ? static_cast<std::size_t>(world.agent(a).slot(colour_slot) - by->low)
+                             : static_cast<std::size_t>(world.role(a));
+    };
     // The legend, right of the arena: a row per role, then a row per port.
-    const double row = std::max(w, h) / 24, legend_w = 8 * row;
+    const double row = std::max(w, h) / 24, legend_w = (by != nullptr ? 11 : 8) * row;
     std::string out = fmt::format(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"{} {} {} {}\" width=\"900\" "
         "height=\"{}\">\n",
@@ -1105,22 +1165,23 @@ std::string picture_svg(const PreparedExperiment& p, const World& world) {
         }
     }
     for (int a = 0; a < world.size(); ++a) {
-        const int role = world.role(a);
+        const std::size_t fill = fill_of(a);
         out += fmt::format(
             "<circle cx=\"{:.3f}\" cy=\"{:.3f}\" r=\"{:.3f}\" fill=\"{}\" fill-opacity=\"0.8\" "
-            "stroke=\"black\" stroke-width=\"{:.3f}\"><title>agent {} ({})</title></circle>\n",
-            world.x(a), -world.y(a), r, role_colours[role % 6], w / 800, a, role_name(p, role));
+            "stroke=\"black\" stroke-width=\"{:.3f}\"><title>agent {} ({}{})</title></circle>\n",
+            world.x(a), -world.y(a), r, role_colours[fill % colour_values], w / 800, a,
+            role_name(p, world.role(a)), by != nullptr ? ", " + fill_name(fill) : "");
     }
     // The legend.
     const double lx = w / 2 + row, font = row * 0.6;
     double ly = -h / 2 + row;
     out += fmt::format("<g font-family=\"sans-serif\" font-size=\"{:.3f}\">\n", font);
-    for (std::size_t k = 0; k < roles; ++k, ly += row) {
+    for (std::size_t k = 0; k < fills; ++k, ly += row) {
         out += fmt::format("<circle cx=\"{:.3f}\" cy=\"{:.3f}\" r=\"{:.3f}\" fill=\"{}\" "
                            "stroke=\"black\" stroke-width=\"{:.3f}\"/><text x=\"{:.3f}\" "
                            "y=\"{:.3f}\">{}</text>\n",
-                           lx, ly, row / 3, role_colours[k % 6], w / 800, lx + row / 2 + row / 4,
-                           ly + font / 3, role_name(p, static_cast<int>(k)));
+                           lx, ly, row / 3, role_colours[k % colour_values], w / 800,
+                           lx + row / 2 + row / 4, ly + font / 3, fill_name(k));
     }
     for (std::size_t k = 0; k < ports; ++k, ly += row) {
         out += fmt::format("<line x1=\"{:.3f}\" y1=\"{:.3f}\" x2=\"{:.3f}\" y2=\"{:.3f}\" "

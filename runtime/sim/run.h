@@ -124,6 +124,13 @@ std::string trace_line(const PreparedExperiment& prepared, const World& world, s
 // The JSON summary of a finished run and the SVG picture of its final state.
 std::string summary_json(const PreparedExperiment& prepared, const World& world,
                          const RunResult& run);
-std::string picture_svg(const PreparedExperiment& prepared, const World& world);
+// Robots are filled by role, or with `colour_slot` >= 0 by the value of that state slot (see
+// colour_slot).
+std::string picture_svg(const PreparedExperiment& prepared, const World& world,
+                        int colour_slot = -1);
+
+// The state slot named `name` for picture_svg to colour robots by: a state (enum, bool or int)
+// of at most 10 values. -1 with the reason in `error` otherwise.
+int colour_slot(const PreparedExperiment& prepared, const std::string& name, std::string& error);
 
 } // namespace devo::sim

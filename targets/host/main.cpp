@@ -199,6 +199,7 @@ struct SimOptions {
     std::string out = "devo-out";
     std::int64_t trace_every = 10;
     std::string engine = "vm";
+    std::string colour_by; // a state to colour the picture's robots by; empty: by role
 };
 
 const std::map<std::string, devo::sim::Engine> engine_names = {{"vm", devo::sim::Engine::Vm},
@@ -247,6 +248,15 @@ int run_sim(const SimOptions& options) {
     }
     std::uint64_t seed = options.seed ? static_cast<std::uint64_t>(*options.seed)
                                       : prepared->experiment.seeds.front();
+    int colour_slot = -1;
+    if (!options.colour_by.empty()) {
+        std::string error;
+        colour_slot = devo::sim::colour_slot(*prepared, options.colour_by, error);
+        if (colour_slot < 0) {
+            std::fputs(fmt::format("devo: {}\n", error).c_str(), stderr);
+            return exit_usage;
+        }
+    }
     // The outputs are opened before the run, so that an unwritable directory costs nothing.
     std::error_code ec;
     std::filesystem::create_directories(options.out, ec);
@@ -303,7 +313,7 @@ int run_sim(const SimOptions& options) {
         std::fputs("\r\x1b[K", stderr); // clear the progress line
     }
     json << devo::sim::summary_json(*prepared, *world, run);
-    svg << devo::sim::picture_svg(*prepared, *world);
+    svg << devo::sim::picture_svg(*prepared, *world, colour_slot);
     json.close();
     svg.close();
     trace.close();
@@ -528,6 +538,9 @@ int main(int argc, char** argv) {
         ->add_option("--trace-every", sim.trace_every,
                      "Steps between trace lines (0: no trace file); default 10")
         ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
+    sim_command->add_option("--colour-by", sim.colour_by,
+                            "Colour the picture's robots by this state (enum, bool, or int of "
+                            "at most 10 values) rather than by role");
     const std::string engine_help =
         "Engine: vm (bytecode, the default) or cpp (generated C++, compiled once and cached)";
     sim_command->add_option("--engine", sim.engine, engine_help)

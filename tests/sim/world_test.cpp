@@ -943,6 +943,37 @@ TEST(Run, ACrowdedPlacementIsReportedNotOverlapped) {
     }
 }
 
+TEST(Run, PictureColoursRobotsByAState) {
+    auto prepared = prepared_experiment("body_limbs.experiment");
+    ASSERT_TRUE(prepared);
+    prepared->experiment.steps = 1;
+    std::string error;
+    const int kind = devo::sim::colour_slot(*prepared, "kind", error);
+    ASSERT_GE(kind, 0) << error;
+    std::unique_ptr<devo::sim::World> world;
+    devo::sim::run_experiment(*prepared, 1, world);
+    std::string svg = devo::sim::picture_svg(*prepared, *world, kind);
+    for (const char* member : {"none", "north", "south", "east", "west"}) {
+        EXPECT_NE(svg.find(fmt::format(">kind = {}</text>", member)), std::string::npos) << member;
+    }
+    EXPECT_EQ(svg.find(">body_bot</text>"), std::string::npos)
+        << "the legend is of kinds, not roles";
+    // Every robot is filled with its kind's colour, and its title says which.
+    EXPECT_EQ(count_of(svg, ", kind = none)</title>"), static_cast<std::size_t>(world->size()))
+        << "after one step no agent has differentiated";
+    EXPECT_EQ(count_of(svg, "fill=\"#d62728\" fill-opacity"),
+              static_cast<std::size_t>(world->size()));
+    // A bool, and the refusals.
+    EXPECT_GE(devo::sim::colour_slot(*prepared, "recruited", error), 0);
+    EXPECT_LT(devo::sim::colour_slot(*prepared, "regin", error), 0);
+    EXPECT_EQ(error, "--colour-by regin: genome 'body_limbs' has no state 'regin'; did you mean "
+                     "'region'?");
+    EXPECT_LT(devo::sim::colour_slot(*prepared, "recruit_wait", error), 0);
+    EXPECT_EQ(error,
+              "--colour-by recruit_wait: 'recruit_wait' is not a state of at most 10 values; "
+              "it can colour by super_type, kind, region, recruited, hook");
+}
+
 TEST(Run, BadOverridesAreErrors) {
     auto load = devo::sim::load_experiment_file(std::string(DEVO_SOURCE_DIR) +
                                                 "/genomes/chain_9.experiment");
