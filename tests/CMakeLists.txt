@@ -46,6 +46,23 @@ else()
                    ${CMAKE_CURRENT_SOURCE_DIR}/golden/check ${PROJECT_SOURCE_DIR}/genomes)
 endif()
 
+# The experiment loader's fuzz target, likewise: the corpus runner runs the shipped
+# experiments, the test data and every golden experiment (each refused with a reason).
+add_library(devo_fuzz_experiment OBJECT fuzz/fuzz_experiment.cpp)
+target_link_libraries(devo_fuzz_experiment PUBLIC devo_sim_experiment)
+target_compile_options(devo_fuzz_experiment PRIVATE ${DEVO_WARNINGS})
+if(DEVO_FUZZ)
+  add_executable(fuzz_experiment $<TARGET_OBJECTS:devo_fuzz_experiment>)
+  target_link_libraries(fuzz_experiment PRIVATE devo_sim_experiment -fsanitize=fuzzer)
+else()
+  add_executable(fuzz_corpus_experiment fuzz/run_corpus.cpp $<TARGET_OBJECTS:devo_fuzz_experiment>)
+  target_link_libraries(fuzz_corpus_experiment PRIVATE devo_sim_experiment)
+  target_compile_options(fuzz_corpus_experiment PRIVATE ${DEVO_WARNINGS})
+  add_test(NAME fuzz_corpus.experiment
+           COMMAND fuzz_corpus_experiment ${CMAKE_CURRENT_SOURCE_DIR}/golden/experiment
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/genomes)
+endif()
+
 # The shipped genomes check clean, warnings included.
 file(GLOB shipped_genomes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/genomes/*.genome)
 add_test(NAME shipped_genomes_check_clean COMMAND devo check --werror ${shipped_genomes})
