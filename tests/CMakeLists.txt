@@ -175,6 +175,8 @@ devo_exit_test(cli.sim_set_hex_value 2 "--set x_N=0x10: '0x10' is not a decimal 
                $<TARGET_FILE:devo> sim ${chain9} --set x_N=0x10)
 devo_exit_test(cli.sim_set_nan_value 2 "'nan' is not a decimal number"
                $<TARGET_FILE:devo> sim ${chain9} --set k_att=nan)
+devo_exit_test(cli.sim_set_two_signs 2 "'\\+-3' is not a decimal number"
+               $<TARGET_FILE:devo> sim ${chain9} --set x_N=+-3)
 devo_exit_test(cli.sim_set_trailing_junk 2 "'3abc' is not a decimal number"
                $<TARGET_FILE:devo> sim ${chain9} --set x_N=3abc)
 devo_exit_test(cli.sim_set_out_of_range 2 "-4 is outside the range 1..64 of 'x_N'"

@@ -33,7 +33,8 @@ std::optional<std::variant<std::int64_t, double, bool>> set_value(const std::str
     }
     const char* first = text.data() + (text.size() > 1 && text[0] == '+' ? 1 : 0);
     const char* last = text.data() + text.size();
-    if (first == last ||
+    const bool signed_twice = first != text.data() && *first == '-'; // "+-3"
+    if (first == last || signed_twice ||
         !(std::isdigit(static_cast<unsigned char>(*first)) || *first == '-' || *first == '.')) {
         return std::nullopt;
     }
