@@ -206,6 +206,12 @@ add_test(NAME cli.sim_failure_keeps_earlier_outputs
 devo_exit_test(cli.sim_colour_by_unknown_state 2
                "devo: --colour-by regin: genome 'body_limbs' has no state 'regin'; did you mean 'region'\\?"
                $<TARGET_FILE:devo> sim ${PROJECT_SOURCE_DIR}/genomes/body_limbs.experiment --colour-by regin)
+# devo test --seeds N runs seeds 1..N in place of the file's, the block's share applied to N.
+devo_exit_test(cli.test_seeds_override 1
+               "FAIL too-short: 0 of 3 seeds passed \\(need 2\\); settle step median -; failed seeds 1, 2, 3\n0 passed, 1 failed"
+               $<TARGET_FILE:devo> test --seeds 3 ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)
+devo_exit_test(cli.test_seeds_zero 2 "devo: --seeds: Value 0 not in range 1 to 100000"
+               $<TARGET_FILE:devo> test --seeds 0 ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)
 # A failing experiment names its failing seeds (the first ten), and devo test exits 1.
 add_test(NAME cli.test_names_failing_seeds
          COMMAND devo test ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)

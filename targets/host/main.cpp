@@ -22,6 +22,7 @@
 #include <iterator>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <optional>
 #include <string>
 #include <thread>
@@ -347,8 +348,10 @@ int run_sim(const SimOptions& options) {
     return 0; // the run happened; whether its expectations held is reported, `devo test` asserts
 }
 
-// devo test: every experiment over its seeds; a line per experiment and a final tally.
-int run_tests(const std::vector<std::string>& paths, const std::string& engine, int jobs) {
+// devo test: every experiment over its seeds (or seeds 1..`seed_count`, when given, in place of
+// every block's); a line per expectation block and a final tally.
+int run_tests(const std::vector<std::string>& paths, const std::string& engine, int jobs,
+              std::optional<std::int64_t> seed_count) {
     std::vector<std::string> files;
     for (const std::string& path : paths) {
         std::error_code ec;
@@ -382,6 +385,14 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
             ++failed;
             std::fputs(fmt::format("FAIL {}: does not load\n", file).c_str(), stdout);
             continue;
+        }
+        if (seed_count) {
+            std::vector<std::uint64_t> first_seeds(static_cast<std::size_t>(*seed_count));
+            std::iota(first_seeds.begin(), first_seeds.end(), std::uint64_t{1});
+            prepared->experiment.seeds = first_seeds;
+            for (auto& expectation : prepared->experiment.expectations) {
+                expectation.seeds = first_seeds;
+            }
         }
         // Every seed any block names runs once; runs are independent, so they share `jobs`
         // threads, and the tallies do not depend on which thread ran what.
@@ -561,6 +572,12 @@ int main(int argc, char** argv) {
                      "Seeds run in parallel (default: the machine's cores); results do not "
                      "depend on it")
         ->check(CLI::Range(1, 256));
+    std::optional<std::int64_t> test_seeds;
+    test_command
+        ->add_option("--seeds", test_seeds,
+                     "Run seeds 1..N in place of every expectation block's seeds (the blocks' "
+                     "shares apply to N)")
+        ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000}));
 
     try {
         app.parse(argc, argv);
@@ -587,7 +604,7 @@ int main(int argc, char** argv) {
     }
     if (test_command->parsed()) {
         return run_tests(test_paths.empty() ? std::vector<std::string>{"."} : test_paths,
-                         test_engine, test_jobs);
+                         test_engine, test_jobs, test_seeds);
     }
     if (isa_command->parsed()) {
         std::fputs(fmt::format("{:<4} {:<16} {:<7} {:>4} {:>6}  {}\n", "byte", "opcode", "format",
