@@ -11,7 +11,8 @@
 
 namespace devo {
 
-std::unique_ptr<SourceFile> read_source(const std::string& path, std::string& error) {
+std::unique_ptr<SourceFile> read_source(const std::string& path, std::string& error,
+                                        const char* kind) {
     std::error_code ec;
     auto status = std::filesystem::status(path, ec);
     if (ec || !std::filesystem::exists(status)) {
@@ -19,7 +20,7 @@ std::unique_ptr<SourceFile> read_source(const std::string& path, std::string& er
         return nullptr;
     }
     if (std::filesystem::is_directory(status)) {
-        error = "is a directory, not a genome file";
+        error = fmt::format("is a directory, not {} file", kind);
         return nullptr;
     }
     std::ifstream in(path, std::ios::binary);
@@ -32,7 +33,7 @@ std::unique_ptr<SourceFile> read_source(const std::string& path, std::string& er
     while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
         text.append(buffer, static_cast<std::size_t>(in.gcount()));
         if (text.size() > max_source_bytes) {
-            error = fmt::format("larger than {} MB; not a genome", max_source_bytes >> 20);
+            error = fmt::format("larger than {} MB; not {}", max_source_bytes >> 20, kind);
             return nullptr;
         }
     }

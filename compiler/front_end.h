@@ -24,7 +24,9 @@ struct FrontEndResult {
 };
 
 // Reads `path`; a missing, unreadable or oversized file becomes a diagnostic, never a throw.
-std::unique_ptr<SourceFile> read_source(const std::string& path, std::string& error);
+// `kind` names what the file should hold, for the reasons ("a genome", "an experiment").
+std::unique_ptr<SourceFile> read_source(const std::string& path, std::string& error,
+                                        const char* kind = "a genome");
 
 // Parses and checks text already in memory (named `name` in diagnostics).
 FrontEndResult check_text(std::string name, std::string text);

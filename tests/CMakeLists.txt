@@ -212,6 +212,11 @@ devo_exit_test(cli.test_seeds_override 1
                $<TARGET_FILE:devo> test --seeds 3 ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)
 devo_exit_test(cli.test_seeds_zero 2 "devo: --seeds: Value 0 not in range 1 to 100000"
                $<TARGET_FILE:devo> test --seeds 0 ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)
+devo_exit_test(cli.sim_on_a_genome 1
+               "chain.genome: error: this is a genome; devo sim and devo test take an experiment \\(.experiment\\) that names its genome"
+               $<TARGET_FILE:devo> sim ${PROJECT_SOURCE_DIR}/genomes/chain.genome)
+devo_exit_test(cli.sim_on_a_directory 1 "genomes: error: is a directory, not an experiment file \\[unreadable-file\\]"
+               $<TARGET_FILE:devo> sim ${PROJECT_SOURCE_DIR}/genomes)
 # A failing experiment names its failing seeds (the first ten), and devo test exits 1.
 add_test(NAME cli.test_names_failing_seeds
          COMMAND devo test ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)

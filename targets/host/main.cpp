@@ -543,8 +543,10 @@ int main(int argc, char** argv) {
     sim_command->add_option("--seed", sim.seed, "Seed (default: the experiment's first)")
         ->check(CLI::Range(std::int64_t{0}, std::int64_t{4294967295}));
     sim_command->add_option("--set", sim.sets, "Override a genome parameter: NAME=VALUE");
-    sim_command->add_option("--out", sim.out,
-                            "Output directory (JSON summary, trace, SVG picture)");
+    sim_command->add_option("--out", sim.out, "Output directory (JSON summary, trace, SVG picture)")
+        ->check(CLI::Validator(
+            [](const std::string& dir) { return dir.empty() ? "an empty directory name" : ""; },
+            "DIR"));
     sim_command
         ->add_option("--trace-every", sim.trace_every,
                      "Steps between trace lines (0: no trace file); default 10")
