@@ -947,6 +947,22 @@ std::string phase_name(const PreparedExperiment& p, int phase) {
                : std::string("main");
 }
 
+// Every link, from the agent that grew it (on its P.out) to the one it recruited.
+nlohmann::json links_json(const PreparedExperiment& p, const World& world) {
+    nlohmann::json links = nlohmann::json::array();
+    for (int a = 0; a < world.size(); ++a) {
+        const core::Agent& core = world.agent(a);
+        for (int l = 0; l < core.link_count(); ++l) {
+            if (core.link(l).end == 1) {
+                links.push_back({{"port", p.module.ports[core.link(l).port].name},
+                                 {"from", a},
+                                 {"to", core.link(l).peer}});
+            }
+        }
+    }
+    return links;
+}
+
 } // namespace
 
 std::string summary_json(const PreparedExperiment& p, const World& world, const RunResult& run) {
@@ -975,7 +991,6 @@ std::string summary_json(const PreparedExperiment& p, const World& world, const 
     }
     out["expectations"] = nlohmann::json::array();
     out["agents"] = nlohmann::json::array();
-    out["links"] = nlohmann::json::array();
     for (const auto& c : run.checks) {
         out["expectations"].push_back(
             {{"check", c.what}, {"passed", c.passed}, {"detail", c.detail}});
@@ -999,15 +1014,8 @@ std::string summary_json(const PreparedExperiment& p, const World& world, const 
         }
         agent["state"] = state;
         out["agents"].push_back(agent);
-        const core::Agent& core = world.agent(a);
-        for (int l = 0; l < core.link_count(); ++l) {
-            if (core.link(l).end == 1) {
-                out["links"].push_back({{"port", p.module.ports[core.link(l).port].name},
-                                        {"from", a},
-                                        {"to", core.link(l).peer}});
-            }
-        }
     }
+    out["links"] = links_json(p, world);
     return out.dump(2) + "\n";
 }
 
@@ -1047,6 +1055,7 @@ std::string trace_line(const PreparedExperiment& p, const World& world, std::int
                                   {"links", core.link_count()},
                                   {"slots", slots}});
     }
+    line["links"] = links_json(p, world);
     return line.dump() + "\n";
 }
 

@@ -804,6 +804,15 @@ TEST(Run, SummaryDescribesTheFinalWorld) {
     }
     EXPECT_EQ(recruits.size(), 8u);
     EXPECT_EQ(recruits.count(0), 0u) << "the seed recruits, it is not recruited";
+    // The trace's line of the final world lists the same links, and each agent's link count.
+    nlohmann::json line =
+        nlohmann::json::parse(devo::sim::trace_line(*prepared, *world, run.steps));
+    EXPECT_EQ(line["links"], summary["links"]);
+    int ends = 0;
+    for (const auto& agent : line["agents"]) {
+        ends += agent["links"].get<int>();
+    }
+    EXPECT_EQ(ends, 16) << "8 links, two ends each";
     ASSERT_EQ(summary["expectations"].size(), run.checks.size());
     for (std::size_t c = 0; c < run.checks.size(); ++c) {
         EXPECT_EQ(summary["expectations"][c]["check"], run.checks[c].what);
