@@ -217,6 +217,10 @@ devo_exit_test(cli.sim_on_a_genome 1
                $<TARGET_FILE:devo> sim ${PROJECT_SOURCE_DIR}/genomes/chain.genome)
 devo_exit_test(cli.sim_on_a_directory 1 "genomes: error: is a directory, not an experiment file \\[unreadable-file\\]"
                $<TARGET_FILE:devo> sim ${PROJECT_SOURCE_DIR}/genomes)
+devo_exit_test(cli.sim_steps_override 0 "chain-9 seed 1: FAILED after 5 steps"
+               $<TARGET_FILE:devo> sim ${chain9} --steps 5 --out ${CMAKE_CURRENT_BINARY_DIR}/sim-steps)
+devo_exit_test(cli.sim_steps_zero 2 "devo: --steps: Value 0 not in range 1 to 1000000000"
+               $<TARGET_FILE:devo> sim ${chain9} --steps 0)
 # A failing experiment names its failing seeds (the first ten), and devo test exits 1.
 add_test(NAME cli.test_names_failing_seeds
          COMMAND devo test ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)

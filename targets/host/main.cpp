@@ -200,7 +200,8 @@ struct SimOptions {
     std::string out = "devo-out";
     std::int64_t trace_every = 10;
     std::string engine = "vm";
-    std::string colour_by; // a state to colour the picture's robots by; empty: by role
+    std::string colour_by;             // a state to colour the picture's robots by; empty: by role
+    std::optional<std::int64_t> steps; // in place of the experiment's
 };
 
 const std::map<std::string, devo::sim::Engine> engine_names = {{"vm", devo::sim::Engine::Vm},
@@ -249,6 +250,9 @@ int run_sim(const SimOptions& options) {
     }
     std::uint64_t seed = options.seed ? static_cast<std::uint64_t>(*options.seed)
                                       : prepared->experiment.seeds.front();
+    if (options.steps) {
+        prepared->experiment.steps = *options.steps;
+    }
     int colour_slot = -1;
     if (!options.colour_by.empty()) {
         std::string error;
@@ -543,6 +547,11 @@ int main(int argc, char** argv) {
     sim_command->add_option("--seed", sim.seed, "Seed (default: the experiment's first)")
         ->check(CLI::Range(std::int64_t{0}, std::int64_t{4294967295}));
     sim_command->add_option("--set", sim.sets, "Override a genome parameter: NAME=VALUE");
+    sim_command
+        ->add_option("--steps", sim.steps,
+                     "Run at most N steps, in place of the experiment's (its overseer may still "
+                     "end the run sooner)")
+        ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}));
     sim_command->add_option("--out", sim.out, "Output directory (JSON summary, trace, SVG picture)")
         ->check(CLI::Validator(
             [](const std::string& dir) { return dir.empty() ? "an empty directory name" : ""; },
