@@ -29,39 +29,36 @@ target_compile_options(core_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(core_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 devo_discover_on_every_engine(core_tests)
 
-# The fuzz target's entry point, built into a plain corpus runner for every build.
-add_library(devo_fuzz_front_end OBJECT fuzz/fuzz_front_end.cpp)
-target_link_libraries(devo_fuzz_front_end PUBLIC devo_front)
-target_compile_options(devo_fuzz_front_end PRIVATE ${DEVO_WARNINGS})
+# A fuzz target, tests/fuzz/fuzz_NAME.cpp over LIBRARY: with DEVO_FUZZ the libFuzzer binary
+# fuzz_NAME, else a plain runner of its CORPUS directories as the test fuzz_corpus.NAME.
+function(devo_fuzz_target name library)
+  cmake_parse_arguments(FUZZ "" "" "COMPILE_OPTIONS;CORPUS;ENVIRONMENT" ${ARGN})
+  add_library(devo_fuzz_${name} OBJECT fuzz/fuzz_${name}.cpp)
+  target_link_libraries(devo_fuzz_${name} PUBLIC ${library})
+  target_compile_options(devo_fuzz_${name} PRIVATE ${DEVO_WARNINGS} ${FUZZ_COMPILE_OPTIONS})
+  if(DEVO_FUZZ)
+    add_executable(fuzz_${name} $<TARGET_OBJECTS:devo_fuzz_${name}>)
+    target_link_libraries(fuzz_${name} PRIVATE ${library} -fsanitize=fuzzer)
+  else()
+    add_executable(fuzz_corpus_${name} fuzz/run_corpus.cpp $<TARGET_OBJECTS:devo_fuzz_${name}>)
+    target_link_libraries(fuzz_corpus_${name} PRIVATE ${library})
+    target_compile_options(fuzz_corpus_${name} PRIVATE ${DEVO_WARNINGS})
+    add_test(NAME fuzz_corpus.${name} COMMAND fuzz_corpus_${name} ${FUZZ_CORPUS})
+    if(FUZZ_ENVIRONMENT)
+      set_tests_properties(fuzz_corpus.${name} PROPERTIES ENVIRONMENT "${FUZZ_ENVIRONMENT}")
+    endif()
+  endif()
+endfunction()
 
-if(DEVO_FUZZ)
-  add_executable(fuzz_front_end $<TARGET_OBJECTS:devo_fuzz_front_end>)
-  target_link_libraries(fuzz_front_end PRIVATE devo_front -fsanitize=fuzzer)
-else()
-  add_executable(fuzz_corpus_front_end fuzz/run_corpus.cpp $<TARGET_OBJECTS:devo_fuzz_front_end>)
-  target_link_libraries(fuzz_corpus_front_end PRIVATE devo_front)
-  target_compile_options(fuzz_corpus_front_end PRIVATE ${DEVO_WARNINGS})
-  add_test(NAME fuzz_corpus.front_end
-           COMMAND fuzz_corpus_front_end ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/front_end
-                   ${CMAKE_CURRENT_SOURCE_DIR}/golden/check ${PROJECT_SOURCE_DIR}/genomes)
-endif()
-
-# The experiment loader's fuzz target, likewise: the corpus runner runs the shipped
-# experiments, the test data and every golden experiment (each refused with a reason).
-add_library(devo_fuzz_experiment OBJECT fuzz/fuzz_experiment.cpp)
-target_link_libraries(devo_fuzz_experiment PUBLIC devo_sim_experiment)
-target_compile_options(devo_fuzz_experiment PRIVATE ${DEVO_WARNINGS})
-if(DEVO_FUZZ)
-  add_executable(fuzz_experiment $<TARGET_OBJECTS:devo_fuzz_experiment>)
-  target_link_libraries(fuzz_experiment PRIVATE devo_sim_experiment -fsanitize=fuzzer)
-else()
-  add_executable(fuzz_corpus_experiment fuzz/run_corpus.cpp $<TARGET_OBJECTS:devo_fuzz_experiment>)
-  target_link_libraries(fuzz_corpus_experiment PRIVATE devo_sim_experiment)
-  target_compile_options(fuzz_corpus_experiment PRIVATE ${DEVO_WARNINGS})
-  add_test(NAME fuzz_corpus.experiment
-           COMMAND fuzz_corpus_experiment ${CMAKE_CURRENT_SOURCE_DIR}/golden/experiment
-                   ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/genomes)
-endif()
+# The front end: any bytes through screen, lex, parse, check and render.
+devo_fuzz_target(front_end devo_front
+                 CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/front_end
+                        ${CMAKE_CURRENT_SOURCE_DIR}/golden/check ${PROJECT_SOURCE_DIR}/genomes)
+# The experiment loader: the shipped experiments, the test data and every golden experiment
+# (each refused with a reason).
+devo_fuzz_target(experiment devo_sim_experiment
+                 CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/golden/experiment
+                        ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/genomes)
 
 # The shipped genomes check clean, warnings included.
 file(GLOB shipped_genomes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/genomes/*.genome)
@@ -98,21 +95,9 @@ set(DEVO_NO_VPTR_CHECK -fno-sanitize=vptr)
 target_compile_options(image_tests PRIVATE ${DEVO_NO_VPTR_CHECK})
 
 # The image fuzz target (load + verify + run), and its corpus as a test in every other build.
-add_library(devo_fuzz_image OBJECT fuzz/fuzz_image.cpp)
-target_link_libraries(devo_fuzz_image PUBLIC devo_core)
-target_compile_options(devo_fuzz_image PRIVATE ${DEVO_WARNINGS} ${DEVO_NO_VPTR_CHECK})
-
-if(DEVO_FUZZ)
-  add_executable(fuzz_image $<TARGET_OBJECTS:devo_fuzz_image>)
-  target_link_libraries(fuzz_image PRIVATE devo_core -fsanitize=fuzzer)
-else()
-  add_executable(fuzz_corpus_image fuzz/run_corpus.cpp $<TARGET_OBJECTS:devo_fuzz_image>)
-  target_link_libraries(fuzz_corpus_image PRIVATE devo_core)
-  target_compile_options(fuzz_corpus_image PRIVATE ${DEVO_WARNINGS})
-  add_test(NAME fuzz_corpus.image
-           COMMAND fuzz_corpus_image ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/image)
-  set_tests_properties(fuzz_corpus.image PROPERTIES ENVIRONMENT "${DEVO_SANITIZER_ENV}")
-endif()
+devo_fuzz_target(image devo_core COMPILE_OPTIONS ${DEVO_NO_VPTR_CHECK}
+                 CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/image
+                 ENVIRONMENT "${DEVO_SANITIZER_ENV}")
 
 # The host simulator (issue 4).
 add_executable(sim_tests sim/world_test.cpp sim/overseer_test.cpp sim/engines_test.cpp)

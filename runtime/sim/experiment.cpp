@@ -2127,11 +2127,12 @@ std::optional<Experiment> load_experiment(const SourceFile& source, Diagnostics&
 ExperimentLoad load_experiment_file(const std::string& path) {
     ExperimentLoad load;
     std::string reason;
-    load.source = read_source(path, reason, "an experiment");
-    if (load.source && std::filesystem::path(path).extension() == ".genome") {
-        load.source = nullptr; // its YAML errors would not tell what went wrong
+    if (std::filesystem::path(path).extension() == ".genome") {
+        // Read as YAML, a genome's errors would not tell what went wrong.
         reason = "this is a genome; devo sim and devo test take an experiment (.experiment) "
                  "that names its genome (docs/experiments.md), and devo check checks a genome";
+    } else {
+        load.source = read_source(path, reason, "an experiment");
     }
     if (!load.source) {
         load.source = std::make_unique<SourceFile>(path, "");

@@ -98,6 +98,8 @@ std::optional<std::int32_t> param_value(const ir::Param& p,
 }
 
 std::string did_you_mean(const std::string& wrong, const std::vector<std::string>& names);
+std::string did_you_mean_or_list(const std::string& wrong, const std::vector<std::string>& names,
+                                 const char* listing, const char* none);
 
 // The value a state count asks for: an enum member by name, true/false or a whole number.
 std::optional<std::int32_t> state_value(const ir::Slot& slot, const std::string& text,
@@ -127,6 +129,15 @@ std::string did_you_mean(const std::string& wrong, const std::vector<std::string
     std::vector<std::string_view> candidates(names.begin(), names.end());
     std::string best = closest_name(wrong, candidates);
     return best.empty() ? "" : fmt::format("; did you mean '{}'?", best);
+}
+
+// did_you_mean, or else "; LISTING a, b, c" of every name ("; NONE" when there are none).
+std::string did_you_mean_or_list(const std::string& wrong, const std::vector<std::string>& names,
+                                 const char* listing, const char* none) {
+    std::string close = did_you_mean(wrong, names);
+    return !close.empty()  ? close
+           : names.empty() ? fmt::format("; {}", none)
+                           : fmt::format("; {} {}", listing, fmt::join(names, ", "));
 }
 
 // The overseer's events name gradients, messages, ports and roles of the genome.
@@ -248,14 +259,9 @@ std::optional<PreparedExperiment> prepare_experiment(const Experiment& experimen
             continue;
         }
         if (index < 0) {
-            std::vector<std::string_view> candidates(param_names.begin(), param_names.end());
-            std::string close = closest_name(name, candidates);
             diagnostics.error({}, "bad-set", "--set {}: genome '{}' has no parameter '{}'{}", o,
                               out.module.name, name,
-                              !close.empty() ? fmt::format("; did you mean '{}'?", close)
-                              : param_names.empty()
-                                  ? std::string("; it has none")
-                                  : fmt::format("; it has {}", fmt::join(param_names, ", ")));
+                              did_you_mean_or_list(name, param_names, "it has", "it has none"));
             continue;
         }
         std::string text = o.substr(eq + 1);
@@ -1092,15 +1098,11 @@ int colour_slot(const PreparedExperiment& p, const std::string& name, std::strin
     }
     const bool exists = std::any_of(p.module.slots.begin(), p.module.slots.end(),
                                     [&](const ir::Slot& slot) { return slot.name == name; });
-    std::string close =
-        closest_name(name, std::vector<std::string_view>(states.begin(), states.end()));
     error = fmt::format(
         "--colour-by {}: {}{}", name,
         exists ? fmt::format("'{}' is not a state of at most {} values", name, colour_values)
                : fmt::format("genome '{}' has no state '{}'", p.module.name, name),
-        !close.empty()   ? fmt::format("; did you mean '{}'?", close)
-        : states.empty() ? std::string("; it has no state to colour by")
-                         : fmt::format("; it can colour by {}", fmt::join(states, ", ")));
+        did_you_mean_or_list(name, states, "it can colour by", "it has no state to colour by"));
     return -1;
 }
 
