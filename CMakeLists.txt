@@ -9,6 +9,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(DEVO_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(DEVO_WERROR "Treat warnings as errors" OFF)
+option(DEVO_NATIVE "Compile for this machine's processor (-march=native)" ON)
+
+# Floating-point results must not depend on the processor: no fused multiply-adds, which
+# -march=native would otherwise let the compiler contract a * b + c into (the simulator's runs
+# and hashes are the same on every x86-64 machine). -march=native only picks the instructions
+# (AVX, BMI): 7-12% more robot-steps per second on the simulator benchmark (README, Speed).
+add_compile_options(-ffp-contract=off)
+if(DEVO_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 set(DEVO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 if(DEVO_WERROR)

@@ -61,7 +61,11 @@ void agent_steps(benchmark::State& state, const std::string& file, Engine engine
     std::vector<std::vector<devo::core::Neighbour>> tables(agents.size());
     for (std::size_t a = 0; a < agents.size(); ++a) {
         for (int n = 0; n < agents[a].neighbour_count(); ++n) {
-            tables[a].push_back(agents[a].neighbour(n));
+            const devo::core::NeighbourEntry& entry = agents[a].neighbour(n);
+            devo::core::Neighbour& kept = tables[a].emplace_back();
+            kept = {entry.id, entry.neighbour_class, entry.angle, entry.distance, {}};
+            devo::core::copy_record(kept.record, agents[a].neighbour_record(n),
+                                    agents[a].program().broadcast_bytes());
         }
     }
     std::int64_t steps = 0;

@@ -46,4 +46,5 @@ add_library(devo_cpp_engine STATIC cpp_engine.cpp)
 target_link_libraries(devo_cpp_engine PUBLIC devo_front PRIVATE ${CMAKE_DL_LIBS})
 target_compile_options(devo_cpp_engine PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(devo_cpp_engine PRIVATE DEVO_HOST_CXX="${CMAKE_CXX_COMPILER}"
-                                                   DEVO_INCLUDE_DIR="${PROJECT_SOURCE_DIR}")
+                                                   DEVO_INCLUDE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   DEVO_HOST_NATIVE=$<BOOL:${DEVO_NATIVE}>)

@@ -24,6 +24,9 @@
 #ifndef DEVO_INCLUDE_DIR
 #define DEVO_INCLUDE_DIR "."
 #endif
+#ifndef DEVO_HOST_NATIVE
+#define DEVO_HOST_NATIVE 0
+#endif
 
 namespace devo {
 
@@ -119,6 +122,9 @@ std::unique_ptr<CppEngine> CppEngine::load(const core::Program& program,
                             : from_env("DEVO_CACHE_DIR", default_cache_dir());
     std::vector<std::string> flags = {"-std=c++20",      "-O2",       "-fPIC", "-shared",
                                       "-fno-exceptions", "-fno-rtti", "-w",    "-I" + include};
+    if (DEVO_HOST_NATIVE) { // as the executables are built (CMakeLists.txt, DEVO_NATIVE)
+        flags.emplace_back("-march=native");
+    }
     std::string source = emit_cpp(program, symbol);
     // The key covers what the object is built from: the source, the compiler and its flags,
     // and the core headers the source includes (their inline code is compiled into it).

@@ -139,7 +139,7 @@ class FunctionWriter {
             line(fmt::format("{0} = a.neighbour_field({0}, {1});", v(at), slot));
             return;
         }
-        line(fmt::format("{0} = a.is_neighbour({0}) ? read_field(a.neighbour({0}).record, {1}, "
+        line(fmt::format("{0} = a.is_neighbour({0}) ? read_field(a.neighbour_record({0}), {1}, "
                          "{2}, {3}, {4}) : {5};",
                          v(at), s.bit_offset, s.bit_width, constant(s.low),
                          gradient ? "true" : "false", gradient ? constant(INT32_MIN) : "0"));

@@ -257,8 +257,11 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
         locals_[i] = 0;
     }
     // Records are read 8 bytes at a time (record.h): no byte of them is ever indeterminate.
-    for (Neighbour& n : neighbours_) {
-        n = Neighbour{};
+    for (NeighbourEntry& n : neighbours_) {
+        n = NeighbourEntry{};
+    }
+    for (uint8_t& byte : neighbour_records_) {
+        byte = 0;
     }
     for (uint8_t& byte : record_) {
         byte = 0;
@@ -278,9 +281,11 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
 }
 
 void Agent::set_neighbours(const Neighbour* neighbours, int count) {
-    Neighbour* table = replace_neighbours(count);
+    NeighbourEntry* table = replace_neighbours(count);
     for (int i = 0; i < neighbour_count_; ++i) {
-        table[i] = neighbours[i];
+        const Neighbour& n = neighbours[i];
+        table[i] = {n.id, n.neighbour_class, n.angle, n.distance};
+        copy_record(replace_record(i), n.record, program_->broadcast_bytes());
     }
 }
 
@@ -304,7 +309,8 @@ void Agent::prefetch_step() const {
     lines(slots_, 4 * p.slot_count);
     lines(params_, 4 * p.param_count);
     lines(links_, static_cast<int>(sizeof(Link)) * link_count_);
-    lines(neighbours_, static_cast<int>(sizeof(Neighbour)) * neighbour_count_);
+    lines(neighbours_, static_cast<int>(sizeof(NeighbourEntry)) * neighbour_count_);
+    lines(neighbour_records_, 8 * p.broadcast_words() * neighbour_count_);
 #if DEVO_PUBLISH_CACHE
     lines(published_, 4 * p.slot_count);
 #endif
@@ -453,7 +459,7 @@ void Agent::remember_inputs() {
         rest_ids_[n] = neighbours_[n].id;
         rest_classes_[n] = neighbours_[n].neighbour_class;
         for (int w = 0; w < words; ++w) {
-            rest_records_[n * words + w] = detail::load_le64(neighbours_[n].record + 8 * w);
+            rest_records_[n * words + w] = detail::load_le64(neighbour_record(n) + 8 * w);
         }
         rest_angles_[n] = neighbours_[n].angle;
         rest_distances_[n] = neighbours_[n].distance;
@@ -469,7 +475,7 @@ bool Agent::same_inputs() const {
     for (int n = 0; n < neighbour_count_; ++n) {
         diff |= static_cast<uint64_t>(neighbours_[n].id ^ rest_ids_[n]);
         for (int w = 0; w < words; ++w) {
-            diff |= detail::load_le64(neighbours_[n].record + 8 * w) ^ rest_records_[n * words + w];
+            diff |= detail::load_le64(neighbour_record(n) + 8 * w) ^ rest_records_[n * words + w];
         }
     }
     if (rest_geometry_) {
@@ -516,14 +522,14 @@ int Agent::remember_classes(bool self_same, uint8_t* unknown) {
     int unknown_count = 0;
     int cursor = 0;
     for (int n = 0; n < count; ++n) {
-        Neighbour& neighbour = neighbours_[n];
+        NeighbourEntry& neighbour = neighbours_[n];
         const AgentId id = neighbour.id;
         while (last[cursor].id < id) {
             ++cursor;
         }
         uint64_t* record = next_records + n * words;
         for (int w = 0; w < words; ++w) {
-            record[w] = detail::load_le64(neighbour.record + 8 * w) & mask[w];
+            record[w] = detail::load_le64(neighbour_record(n) + 8 * w) & mask[w];
         }
         next[n].id = id;
         const int at = cursor;
@@ -620,7 +626,7 @@ int Agent::carried_index(uint8_t port, uint8_t gradient) const {
 int32_t Agent::link_offer(Link& link, const GradientInfo& gradient, int carried) {
     int n = find_neighbour(link.peer);
     if (n >= 0 && carried >= 0) {
-        link.carried[carried] = read_record(*program_, neighbours_[n].record, gradient.value_slot);
+        link.carried[carried] = read_record(*program_, neighbour_record(n), gradient.value_slot);
     }
     return carried >= 0 ? link.carried[carried] : isa::undefined_value;
 }
@@ -661,7 +667,7 @@ void Agent::update_gradient(const GradientInfo& g) {
         if (g.filter == isa::no_function) { // the common case: a loop without calls
             for (int n = 0; n < count; ++n) {
                 if (in_classes(n)) {
-                    offer(reader.read(neighbours_[n].record));
+                    offer(reader.read(neighbour_record(n)));
                 }
             }
         } else {
@@ -669,7 +675,7 @@ void Agent::update_gradient(const GradientInfo& g) {
                 if (in_classes(n)) {
                     current_[0] = n;
                     if (code_->call(*this, g.filter) != 0) {
-                        offer(reader.read(neighbours_[n].record));
+                        offer(reader.read(neighbour_record(n)));
                     }
                 }
             }
@@ -692,7 +698,7 @@ void Agent::update_relay(const RelayInfo& r) {
             continue;
         }
         // Clamped: a record that came over the radio may hold anything its bits can.
-        int32_t other = semantics::clamp(reader.read(neighbours_[n].record), s.low, s.high);
+        int32_t other = semantics::clamp(reader.read(neighbour_record(n)), s.low, s.high);
         value = r.by_max ? semantics::max(value, other) : semantics::min(value, other);
     }
 }
@@ -854,11 +860,11 @@ void Agent::request_links(uint8_t port) {
     int chosen = -1;
     int first = -1;
     for (int n = 0; n < neighbour_count_; ++n) {
-        const Neighbour& nb = neighbours_[n];
-        bool eligible =
-            nb.neighbour_class != no_class && p.classes[nb.neighbour_class].messages &&
-            read_record(p, nb.record, info.in_slot) == static_cast<int32_t>(PortState::Open) &&
-            !linked_with(n, isa::any_port);
+        const NeighbourEntry& nb = neighbours_[n];
+        bool eligible = nb.neighbour_class != no_class && p.classes[nb.neighbour_class].messages &&
+                        read_record(p, neighbour_record(n), info.in_slot) ==
+                            static_cast<int32_t>(PortState::Open) &&
+                        !linked_with(n, isa::any_port);
         if (!eligible) {
             continue;
         }

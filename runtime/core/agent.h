@@ -76,14 +76,22 @@ using AgentId = uint16_t;
 inline constexpr AgentId no_agent = 0xFFFF;
 
 // What a neighbour looks like to this agent: given by the world each step.
-// What a step reads of it comes first: the record's first bytes share a cache line with the
-// rest, and the class fills what would otherwise be padding.
 struct Neighbour {
     AgentId id;
     uint8_t neighbour_class; // set in the sense stage; 0xFF none
     int32_t angle;           // bearing in bau (1/65536 turn), relative to this agent's heading
     int32_t distance;        // thousandths of a world unit
     uint8_t record[ProgramLimits::broadcast_bytes]; // its last broadcast
+};
+
+// A neighbour as the agent keeps it in its table: the record apart, in an array of its own
+// where each takes only the program's broadcast bytes (a whole ProgramLimits::broadcast_bytes
+// per entry would spread a table of small records over many cache lines).
+struct NeighbourEntry {
+    AgentId id;
+    uint8_t neighbour_class;
+    int32_t angle;
+    int32_t distance;
 };
 
 enum class MessageKind : uint8_t {
@@ -167,10 +175,15 @@ class Agent {
     // Replaces the neighbour table (sorted by id; at most CoreLimits::neighbours entries).
     void set_neighbours(const Neighbour* neighbours, int count);
     // The same, written in place: the caller fills the `count` entries returned (sorted by id;
-    // `count` at most CoreLimits::neighbours).
-    Neighbour* replace_neighbours(int count) {
+    // `count` at most CoreLimits::neighbours) and each entry's record, replace_record(n).
+    NeighbourEntry* replace_neighbours(int count) {
         neighbour_count_ = count < CoreLimits::neighbours ? count : CoreLimits::neighbours;
         return neighbours_;
+    }
+    // Where entry n's record goes: the program's broadcast bytes, rounded up to 8-byte words
+    // (copy_record with program().broadcast_bytes() writes exactly those).
+    uint8_t* replace_record(int n) {
+        return neighbour_records_ + 8 * program_->broadcast_words() * n;
     }
     bool deliver(const Message& message); // false: the inbox is full and the message is lost
     void set_phase(uint8_t phase);
@@ -190,7 +203,11 @@ class Agent {
     int32_t slot(int index) const { return slots_[index]; }
     uint8_t phase() const { return phase_; }
     int neighbour_count() const { return neighbour_count_; }
-    const Neighbour& neighbour(int i) const { return neighbours_[i]; }
+    const NeighbourEntry& neighbour(int i) const { return neighbours_[i]; }
+    // Neighbour i's last broadcast (read_record reads its slots).
+    const uint8_t* neighbour_record(int i) const {
+        return neighbour_records_ + 8 * program_->broadcast_words() * i;
+    }
     int link_count() const { return link_count_; }
 #if DEVO_CLASS_MEMO
     // Whether this agent remembers neighbours' classes (its engine wants it, and every class
@@ -403,7 +420,11 @@ class Agent {
     bool same_inputs() const;
     void remember_inputs();
 #endif
-    Neighbour neighbours_[CoreLimits::neighbours];
+    NeighbourEntry neighbours_[CoreLimits::neighbours];
+    // Entry n's record at 8 * program_->broadcast_words() * n. A field is read with an 8-byte
+    // access when it starts 8 bytes before ProgramLimits::broadcast_bytes (record.h): past a record
+    // of fewer words that reads into the next ones, or into the rest of the array, never out of it.
+    uint8_t neighbour_records_[CoreLimits::neighbours * ProgramLimits::broadcast_bytes];
     int32_t locals_[ProgramLimits::locals];
     Message inbox_[CoreLimits::inbox];
     Message outbox_[CoreLimits::outbox];
@@ -428,7 +449,7 @@ inline int32_t Agent::neighbour_field(int32_t neighbour, uint16_t slot) const {
     if (!is_neighbour(neighbour)) {
         return program_->slots[slot].kind == SlotKind::GradientValue ? isa::undefined_value : 0;
     }
-    return read_record(*program_, neighbours_[neighbour].record, slot);
+    return read_record(*program_, neighbour_record(neighbour), slot);
 }
 
 } // namespace devo::core

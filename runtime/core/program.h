@@ -239,6 +239,8 @@ struct Program {
     uint32_t code_bytes = 0;
 
     uint16_t broadcast_bytes() const { return static_cast<uint16_t>((broadcast_bits + 7) / 8); }
+    // The same in whole 8-byte words (as records are copied and compared).
+    uint16_t broadcast_words() const { return static_cast<uint16_t>((broadcast_bits + 63) / 64); }
     // The initial value of slot `s`, read from the image.
     int32_t slot_init(int s) const { return read_i32(image + slot_table + 17 * s + 10); }
     // The line of the instruction at `pc` in function `f`, 0 if unknown.

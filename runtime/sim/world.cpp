@@ -214,13 +214,10 @@ void World::sense() {
         const auto count = static_cast<std::size_t>(adjacency_start_[i + 1]) - first;
         const std::int32_t heading = to_bau(heading_[i]);
         const bool over = count > static_cast<std::size_t>(core::CoreLimits::neighbours);
-        // Within capacity the table is written in place; over it, sorted here first.
-        core::Neighbour* table = over ? (table_.resize(count), table_.data())
-                                      : agents_[i].replace_neighbours(static_cast<int>(count));
-        for (std::size_t k = 0; k < count; ++k) {
+        // Entry k of the table (and its record) as adjacency k of agent i.
+        auto fill = [&](auto& n, std::uint8_t* record, std::size_t k) {
             const Adjacent& adjacent = adjacency_[first + k];
             const auto e = static_cast<std::size_t>(adjacent.edge);
-            core::Neighbour& n = table[k]; // the core reads only the record's first bytes
             n.id = static_cast<core::AgentId>(adjacent.agent);
             if (geometry_) {
                 n.angle = fixed::wrap_angle(edge_angle_[e] +
@@ -230,20 +227,31 @@ void World::sense() {
                 n.angle = 0;
                 n.distance = over ? edge_geometry(e).distance : 0;
             }
-            core::copy_record(n.record,
+            core::copy_record(record,
                               reinterpret_cast<const std::uint8_t*>(
                                   records_.data() + static_cast<std::size_t>(adjacent.agent) *
                                                         static_cast<std::size_t>(record_words_)),
                               record_bytes);
+        };
+        if (!over) { // written in place
+            core::Agent& agent = agents_[i];
+            core::NeighbourEntry* table = agent.replace_neighbours(static_cast<int>(count));
+            for (std::size_t k = 0; k < count; ++k) {
+                fill(table[k], agent.replace_record(static_cast<int>(k)), k);
+            }
+            continue;
         }
-        if (over) {
-            std::stable_sort(table_.begin(), table_.end(),
-                             [](const auto& a, const auto& b) { return a.distance < b.distance; });
-            table_.resize(core::CoreLimits::neighbours);
-            std::sort(table_.begin(), table_.end(),
-                      [](const auto& a, const auto& b) { return a.id < b.id; });
-            agents_[i].set_neighbours(table_.data(), static_cast<int>(table_.size()));
+        // Over capacity: the nearest, sorted here first.
+        table_.resize(count);
+        for (std::size_t k = 0; k < count; ++k) {
+            fill(table_[k], table_[k].record, k);
         }
+        std::stable_sort(table_.begin(), table_.end(),
+                         [](const auto& a, const auto& b) { return a.distance < b.distance; });
+        table_.resize(core::CoreLimits::neighbours);
+        std::sort(table_.begin(), table_.end(),
+                  [](const auto& a, const auto& b) { return a.id < b.id; });
+        agents_[i].set_neighbours(table_.data(), static_cast<int>(table_.size()));
     }
     // Genome messages and link requests need contact; link answers and handovers do not
     // (agent.h).

@@ -557,7 +557,7 @@ rule go {
             config.linked_always = always;
             devo::sim::World world(*genome.program, *genome.code, config,
                                    {{0, 0, 0, 0}, {1, 0.8, 0, 0}});
-            auto walker_in_table = [&]() -> const devo::core::Neighbour* {
+            auto walker_in_table = [&]() -> const devo::core::NeighbourEntry* {
                 const auto& anchor = world.agent(0);
                 for (int k = 0; k < anchor.neighbour_count(); ++k) {
                     if (anchor.neighbour(k).id == 1) {
@@ -579,7 +579,7 @@ rule go {
                 far = away > 3 * config.cutoff;
                 ASSERT_EQ(world.agent(0).link_count(), 1) << "the link holds";
                 if (always) {
-                    const devo::core::Neighbour* walker = walker_in_table();
+                    const devo::core::NeighbourEntry* walker = walker_in_table();
                     ASSERT_NE(walker, nullptr) << "step " << step << ", " << away << " away";
                     EXPECT_EQ(walker->distance, devo::sim::geometry::round_to_int(away * 1000));
                 } else if (away > config.cutoff) {
