@@ -70,6 +70,7 @@ void whole_step(benchmark::State& state, Workload workload, devo::testing::Engin
         return total;
     };
     const std::uint64_t replayed_before = replayed();
+    const std::uint64_t unchanged_before = world.unchanged_steps();
     for (auto _ : state) {
         world.step();
         steps += robots;
@@ -79,6 +80,9 @@ void whole_step(benchmark::State& state, Workload workload, devo::testing::Engin
     // The share of agent steps replayed at rest (DEVO_STEP_MEMO).
     state.counters["replayed"] = static_cast<double>(replayed() - replayed_before) /
                                  static_cast<double>(std::max<std::int64_t>(steps, 1));
+    // Of which replayed as known unchanged, without their inputs compared (World::unchanged_steps).
+    state.counters["unchanged"] = static_cast<double>(world.unchanged_steps() - unchanged_before) /
+                                  static_cast<double>(std::max<std::int64_t>(steps, 1));
     // Where the time goes: nanoseconds per robot-step in each stage of World::step.
     const auto& after = world.stage_nanoseconds();
     for (int s = 0; s < static_cast<int>(devo::sim::Stage::Count); ++s) {

@@ -385,6 +385,40 @@ void Agent::step() {
     run_step();
 }
 
+#if DEVO_STEP_MEMO
+void Agent::replay_unchanged() {
+#ifndef NDEBUG
+    // The caller's word, checked in debug builds.
+    if (!steps_memoisable_ || !resting_ || inbox_count_ != 0 || rest_geometry_ || !same_inputs()) {
+        __builtin_trap();
+    }
+    for (int n = 0; n < neighbour_count_; ++n) {
+        if (neighbours_[n].neighbour_class != rest_classes_[n]) {
+            __builtin_trap();
+        }
+    }
+#endif
+    // The table's classes are last step's, which are the step at rest's; a step at rest sent
+    // nothing (so the outbox is empty) and changed nothing.
+    compute_motion();
+    ++replayed_steps_;
+}
+
+void Agent::prefetch_replay() const {
+    // The members before record_ (the counts, the motion, the memo's flags), and for the springs
+    // the table's entries and the springs' constants.
+    __builtin_prefetch(this);
+    if (motion_.motion == isa::Motion::Springs) {
+        const char* first = reinterpret_cast<const char*>(neighbours_);
+        const char* last = first + sizeof(NeighbourEntry) * neighbour_count_;
+        for (const char* at = first; at < last; at += 64) {
+            __builtin_prefetch(at);
+        }
+        __builtin_prefetch(springs_);
+    }
+}
+#endif
+
 void Agent::run_step() {
     outbox_count_ = 0;
     motion_ = {isa::Motion::Springs, 0, 0};

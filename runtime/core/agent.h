@@ -225,7 +225,22 @@ class Agent {
     uint64_t replayed_steps() const {
         return replayed_steps_;
     }
+    // Whether the agent's last step was at rest: the next one is replayed if its inputs are
+    // those of the last step.
+    bool resting() const {
+        return resting_;
+    }
+    // The step of an agent at rest whose inputs the caller knows to be those of its last step,
+    // for a genome that reads no distance or bearing: the same neighbours with the same records
+    // (the table left as it was, but for distances and bearings), and no mail. It is replayed
+    // without comparing them: the springs are recomputed from the table's geometry.
+    void replay_unchanged();
+    // What replay_unchanged touches, asked of the cache as prefetch_step does.
+    void prefetch_replay() const;
 #endif
+    int inbox_size() const {
+        return inbox_count_;
+    }
     const Link& link(int i) const {
         return links_[i];
     }

@@ -83,9 +83,12 @@ inline SineCosine turn_sin_cos(double t) {
     return {sine, cosine};
 }
 
-// Rounds to the nearest integer, halves away from zero (as std::lround), without the libm call.
+// Rounds to the nearest integer, halves away from zero (as std::lround), without the libm call,
+// and without a branch: a heading's or a bearing's sign is data, and a mispredicted branch per
+// robot costs more than the rounding. (value + -0.5 is value - 0.5, bit for bit; -0.0 and
+// +0.0 both round to 0.)
 inline std::int32_t round_to_int(double value) {
-    return static_cast<std::int32_t>(value < 0 ? value - 0.5 : value + 0.5);
+    return static_cast<std::int32_t>(value + std::copysign(0.5, value));
 }
 
 // Radians to bau (1/65536 turn), and back.

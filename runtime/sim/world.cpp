@@ -78,6 +78,9 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
     }
     record_words_ = (program.broadcast_bytes() + 7) / 8;
     records_.assign(agents_.size() * static_cast<std::size_t>(record_words_), 0);
+    record_changed_in_.assign(agents_.size(), 0);
+    unchanged_.assign(agents_.size(), 0);
+    replays_unchanged_ = DEVO_STEP_MEMO && !core::reads_neighbour_geometry(program);
     links_above_.assign(agents_.size() * core::CoreLimits::links, 0);
     links_above_count_.assign(agents_.size(), 0);
     for (std::size_t i = 0; i < agents_.size(); ++i) {
@@ -87,8 +90,17 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
 }
 
 void World::keep_record(std::size_t i) {
-    core::copy_record(reinterpret_cast<std::uint8_t*>(records_.data() + i * record_words_),
-                      agents_[i].record(), 8 * record_words_);
+    std::uint64_t* kept = records_.data() + i * static_cast<std::size_t>(record_words_);
+    const std::uint8_t* record = agents_[i].record();
+    std::uint64_t diff = 0;
+    for (int w = 0; w < record_words_; ++w) {
+        const std::uint64_t word = core::detail::load_le64(record + 8 * w);
+        diff |= word ^ kept[w];
+        kept[w] = word;
+    }
+    if (diff != 0) {
+        record_changed_in_[i] = steps_;
+    }
 }
 
 // The peers of agent i's links with higher ids (each link once, for refresh_neighbourhood).
@@ -208,12 +220,48 @@ void World::sense() {
         edge_angle_[at] = out.angle;
         edge_distance_[at] = out.distance;
     }
+    // Genome messages and link requests need contact; link answers and handovers do not
+    // (agent.h). Delivered first: an agent with mail is not unchanged.
+    for (const auto& m : mail_) {
+        bool relayed = core::delivered_out_of_contact(m.kind);
+        if (m.to < agents_.size() && (relayed || adjacent(m.from, m.to))) {
+            agents_[m.to].deliver(m);
+        }
+    }
     const int record_bytes = program_.broadcast_bytes();
     for (std::size_t i = 0; i < agents_.size(); ++i) {
         const auto first = static_cast<std::size_t>(adjacency_start_[i]);
         const auto count = static_cast<std::size_t>(adjacency_start_[i + 1]) - first;
         const std::int32_t heading = to_bau(heading_[i]);
         const bool over = count > static_cast<std::size_t>(core::CoreLimits::neighbours);
+        core::Agent& agent = agents_[i];
+#if DEVO_STEP_MEMO
+        unchanged_[i] = 0;
+        if (replays_unchanged_ && !refreshed_ && !over && agent.resting() &&
+            agent.inbox_size() == 0) {
+            // Last step's table is this step's if no neighbour's record changed in last step
+            // (steps_ - 1): between refreshes the neighbours are the same, in the same order.
+            bool changed = false; // without a branch per neighbour
+            for (std::size_t k = 0; k < count; ++k) {
+                const auto j = static_cast<std::size_t>(adjacency_[first + k].agent);
+                changed = changed | (record_changed_in_[j] + 1 == steps_);
+            }
+            if (!changed) {
+                unchanged_[i] = 1;
+                if (geometry_ && agent.motion().motion == isa::Motion::Springs) {
+                    core::NeighbourEntry* table = agent.replace_neighbours(static_cast<int>(count));
+                    for (std::size_t k = 0; k < count; ++k) {
+                        const Adjacent& adjacent = adjacency_[first + k];
+                        const auto e = static_cast<std::size_t>(adjacent.edge);
+                        table[k].angle = fixed::wrap_angle(
+                            edge_angle_[e] + (adjacent.reversed ? fixed::half_turn : 0) - heading);
+                        table[k].distance = edge_distance_[e];
+                    }
+                }
+                continue;
+            }
+        }
+#endif
         // Entry k of the table (and its record) as adjacency k of agent i.
         auto fill = [&](auto& n, std::uint8_t* record, std::size_t k) {
             const Adjacent& adjacent = adjacency_[first + k];
@@ -234,10 +282,10 @@ void World::sense() {
                               record_bytes);
         };
         if (!over) { // written in place
-            core::Agent& agent = agents_[i];
             core::NeighbourEntry* table = agent.replace_neighbours(static_cast<int>(count));
+            std::uint8_t* records = agent.replace_record(0); // then 8 * record_words_ each
             for (std::size_t k = 0; k < count; ++k) {
-                fill(table[k], agent.replace_record(static_cast<int>(k)), k);
+                fill(table[k], records + 8 * static_cast<std::size_t>(record_words_) * k, k);
             }
             continue;
         }
@@ -251,15 +299,7 @@ void World::sense() {
         table_.resize(core::CoreLimits::neighbours);
         std::sort(table_.begin(), table_.end(),
                   [](const auto& a, const auto& b) { return a.id < b.id; });
-        agents_[i].set_neighbours(table_.data(), static_cast<int>(table_.size()));
-    }
-    // Genome messages and link requests need contact; link answers and handovers do not
-    // (agent.h).
-    for (const auto& m : mail_) {
-        bool relayed = core::delivered_out_of_contact(m.kind);
-        if (m.to < agents_.size() && (relayed || adjacent(m.from, m.to))) {
-            agents_[m.to].deliver(m);
-        }
+        agent.set_neighbours(table_.data(), static_cast<int>(table_.size()));
     }
 }
 
@@ -283,10 +323,27 @@ void World::run_genomes() {
     constexpr std::size_t ahead = 3;
     mail_.clear();
     for (std::size_t i = 0; i < agents_.size(); ++i) {
+        core::Agent& agent = agents_[i];
+#if DEVO_STEP_MEMO
+        if (i + ahead < agents_.size()) {
+            if (unchanged_[i + ahead] != 0) {
+                agents_[i + ahead].prefetch_replay();
+            } else {
+                agents_[i + ahead].prefetch_step();
+            }
+        }
+        if (unchanged_[i] != 0) {
+            // The same step as the last: its record, links and (empty) outbox are as they were.
+            agent.replay_unchanged();
+            ++unchanged_steps_;
+            commands_[i] = agent.motion();
+            continue;
+        }
+#else
         if (i + ahead < agents_.size()) {
             agents_[i + ahead].prefetch_step();
         }
-        core::Agent& agent = agents_[i];
+#endif
         agent.step();
         // What the world needs of the step, taken while the agent is in the cache: its motion
         // command, its record, and its outbox (in agent order, so the mail is sorted by sender).
@@ -565,8 +622,9 @@ void World::step() {
         stage_ns_[static_cast<int>(stage)] += static_cast<std::uint64_t>(
             std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start).count());
     };
-    if (config_.refresh_period > 0 &&
-        steps_ % static_cast<std::uint64_t>(config_.refresh_period) == 0) {
+    refreshed_ = config_.refresh_period > 0 &&
+                 steps_ % static_cast<std::uint64_t>(config_.refresh_period) == 0;
+    if (refreshed_) {
         timed(Stage::Neighbourhood, [&] { refresh_neighbourhood(); });
     }
     timed(Stage::Sense, [&] { sense(); });

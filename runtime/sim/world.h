@@ -60,6 +60,9 @@ class World {
     const core::Agent& agent(int i) const { return agents_[static_cast<std::size_t>(i)]; }
     int role(int i) const { return roles_[static_cast<std::size_t>(i)]; } // as placed
     const std::vector<std::pair<int, int>>& edges() const { return edges_; }
+    // Agent steps so far replayed as known unchanged (no refresh, no neighbour's record changed,
+    // no mail), without comparing their inputs: a part of the agents' replayed_steps().
+    std::uint64_t unchanged_steps() const { return unchanged_steps_; }
     // Nanoseconds spent in each stage so far (profiling on).
     const std::array<std::uint64_t, static_cast<int>(Stage::Count)>& stage_nanoseconds() const {
         return stage_ns_;
@@ -133,6 +136,17 @@ class World {
     std::vector<std::uint64_t> records_;
     int record_words_ = 0;
     void keep_record(std::size_t i);
+    // The step in which each agent's record last changed (records_ was different before it).
+    std::vector<std::uint64_t> record_changed_in_;
+    // Agents whose inputs this step are those of their last step, which was at rest: no
+    // refresh, the same neighbours (within capacity) with the same records, no mail. Their
+    // tables are left as they are, but for distances and bearings where the springs need them,
+    // and their steps replayed (core::Agent::replay_unchanged) without comparing the inputs.
+    // Only for a genome that reads no distance or bearing (its geometry is then no input).
+    std::vector<std::uint8_t> unchanged_;
+    bool replays_unchanged_ = false;
+    bool refreshed_ = false; // the neighbourhood was refreshed this step
+    std::uint64_t unchanged_steps_ = 0;
     // Each agent's links to agents with higher ids, as its last step left them: links_above_[i *
     // CoreLimits::links ..], links_above_count_[i] of them (with config_.linked_always).
     std::vector<int> links_above_;

@@ -48,7 +48,8 @@ prepare_shipped(const std::string& name, std::int64_t steps, std::string& error)
 std::vector<std::uint64_t> hashes_of_run(const devo::sim::PreparedExperiment& prepared,
                                          std::uint64_t seed, std::int64_t every,
                                          devo::sim::RunResult* result = nullptr,
-                                         std::uint64_t* replayed = nullptr) {
+                                         std::uint64_t* replayed = nullptr,
+                                         std::uint64_t* unchanged = nullptr) {
     std::vector<std::uint64_t> hashes;
     devo::sim::RunObserver observer;
     observer.every = every;
@@ -59,6 +60,9 @@ std::vector<std::uint64_t> hashes_of_run(const devo::sim::PreparedExperiment& pr
     devo::sim::RunResult run = devo::sim::run_experiment(prepared, seed, world, observer);
     if (result != nullptr) {
         *result = run;
+    }
+    if (unchanged != nullptr) {
+        *unchanged = world->unchanged_steps();
     }
     for (int i = 0; replayed != nullptr && i < world->size(); ++i) {
 #if DEVO_STEP_MEMO
@@ -117,6 +121,38 @@ TEST_P(MemosAgree, SameWorldEveryFiftySteps) {
     EXPECT_EQ(plain, memoised) << GetParam();
 #if DEVO_STEP_MEMO
     EXPECT_GT(replayed, 0u) << "some steps were at rest";
+#endif
+}
+
+// The same with the neighbourhood refreshed every 10 steps, as a lab's camera: between refreshes
+// the world replays the agents it knows to be unchanged (World::unchanged_steps) without their
+// inputs compared, and that too must be the run without any memo.
+TEST_P(MemosAgree, SameWorldWithASlowRefresh) {
+    std::string error;
+    auto prepared = prepare_shipped(GetParam(), 600, error);
+    ASSERT_TRUE(prepared) << error;
+    ASSERT_TRUE(use_test_engine(*prepared, error)) << error;
+    prepared->world.refresh_period = 10;
+    const devo::core::GenomeCode* engine = prepared->code;
+    devo::testing::WithoutMemo without(*engine);
+    prepared->code = &without;
+    std::uint64_t unchanged = 0;
+    std::vector<std::uint64_t> plain =
+        hashes_of_run(*prepared, 1, 50, nullptr, nullptr, &unchanged);
+    EXPECT_EQ(unchanged, 0u) << "nothing is at rest without the memo";
+    prepared->code = engine;
+    std::uint64_t replayed = 0;
+    std::vector<std::uint64_t> memoised =
+        hashes_of_run(*prepared, 1, 50, nullptr, &replayed, &unchanged);
+    ASSERT_EQ(plain.size(), 13u) << "as placed, and every 50 steps";
+    EXPECT_EQ(plain, memoised) << GetParam();
+#if DEVO_STEP_MEMO
+    if (devo::core::reads_neighbour_geometry(*prepared->program)) {
+        EXPECT_EQ(unchanged, 0u) << "its distances and bearings are inputs, compared every step";
+    } else {
+        EXPECT_GT(unchanged, 0u) << "some agents were known unchanged";
+    }
+    EXPECT_LE(unchanged, replayed);
 #endif
 }
 
