@@ -388,8 +388,8 @@ constexpr Direction cone_edge[9] = {
 // axis u when the angle between them is at most a + asin(r / d), that is when its projection
 // on u is at least cos(a) sqrt(d^2 - r^2) - sin(a) r. A sensor sees a wall if the farthest
 // point of its cone within reach is beyond it. `bodies` calls its argument with each robot
-// that may be near.
-template <typename Bodies>
+// that may be near. Only the sensors in `Sensors` (a mask) are computed; the others read 0.
+template <unsigned Sensors, typename Bodies>
 unsigned World::proximity_sensors(int i, double c, double s, Bodies&& bodies) const {
     const auto idx = static_cast<std::size_t>(i);
     const double radius = config_.robot.radius;
@@ -408,6 +408,9 @@ unsigned World::proximity_sensors(int i, double c, double s, Bodies&& bodies) co
         unsigned sensors = 0;
 #pragma GCC unroll 8
         for (int k = 0; k < 8; ++k) {
+            if ((Sensors >> k & 1) == 0) {
+                continue; // unrolled: a constant test, no code
+            }
             const double along = p * sensor_axis[k].along + q * sensor_axis[k].left;
             sensors |= static_cast<unsigned>(along >= rim) << k;
         }
@@ -424,6 +427,9 @@ unsigned World::proximity_sensors(int i, double c, double s, Bodies&& bodies) co
     auto world_x = [&](const Direction& d) { return d.along * c - d.left * s; };
     auto world_y = [&](const Direction& d) { return d.along * s + d.left * c; };
     for (int k = 0; k < 8; ++k) {
+        if ((Sensors >> k & 1) == 0) {
+            continue;
+        }
         const Direction& a = sensor_axis[k];
         const Direction& e1 = cone_edge[k];
         const Direction& e2 = cone_edge[k + 1];
@@ -443,7 +449,7 @@ unsigned World::proximity_sensors(int i, double c, double s, Bodies&& bodies) co
 
 unsigned World::proximity(int i) const {
     const auto idx = static_cast<std::size_t>(i);
-    return proximity_sensors(i, cos_[idx], sin_[idx], [&](auto&& visit) {
+    return proximity_sensors<0xFFu>(i, cos_[idx], sin_[idx], [&](auto&& visit) {
         for (int j = 0; j < size(); ++j) {
             if (j != i) {
                 visit(j);
@@ -497,10 +503,12 @@ void World::move(int i) {
         // circles on the spot out of everything's reach). Around a flock this circles it
         // clockwise, passing every open port on its edge.
         {
-            // The front pair (sensors 7 and 0) and the right side (sensors 1 and 2).
-            const unsigned seen = proximity_sensors(i, cos_[idx], sin_[idx], [&](auto&& visit) {
-                bodies_.around(idx, sensed_cells_, visit);
-            });
+            // The front pair (sensors 7 and 0) and the right side (sensors 1 and 2), the only
+            // ones computed.
+            const unsigned seen =
+                proximity_sensors<0x87u>(i, cos_[idx], sin_[idx], [&](auto&& visit) {
+                    bodies_.around(idx, sensed_cells_, visit);
+                });
             if ((seen & 0x81u) != 0) {
                 turn = max_turn;
             } else if ((seen & 0x06u) != 0) {

@@ -85,7 +85,7 @@ class World {
     void physics();
     void move(int i);
     void resolve_collisions();
-    template <typename Bodies>
+    template <unsigned Sensors, typename Bodies>
     unsigned proximity_sensors(int i, double c, double s, Bodies&& bodies) const;
 
     const core::Program& program_;
