@@ -39,6 +39,22 @@ std::string from_env(const char* name, const std::string& fallback) {
     return value != nullptr && *value != '\0' ? std::string(value) : fallback;
 }
 
+// The processor, as far as -march=native sees it (its model and instruction-set flags), so that a
+// cache shared between machines never hands one an object built for another's instructions.
+std::string host_processor() {
+    std::ifstream in("/proc/cpuinfo");
+    std::string line, found;
+    while (std::getline(in, line)) {
+        if (line.rfind("model name", 0) == 0 || line.rfind("flags", 0) == 0) {
+            found += line + '\n';
+        }
+        if (line.rfind("flags", 0) == 0) {
+            break; // the first processor's
+        }
+    }
+    return found;
+}
+
 std::string default_cache_dir() {
     if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0') {
         return (fs::path(xdg) / "devo").string();
@@ -131,6 +147,9 @@ std::unique_ptr<CppEngine> CppEngine::load(const core::Program& program,
     std::string key_text = source + '\n' + compiler;
     for (const std::string& f : flags) {
         key_text += ' ' + f;
+    }
+    if (DEVO_HOST_NATIVE) {
+        key_text += '\n' + host_processor();
     }
     std::error_code list_error;
     std::vector<fs::path> headers;
