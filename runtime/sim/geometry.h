@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <utility>
 
 namespace devo::sim::geometry {
 
@@ -110,16 +112,32 @@ inline Edge edge(double dx, double dy) {
     return {to_bau(fast_atan2(dy, dx)), round_to_int(std::sqrt(dx * dx + dy * dy) * 1000.0)};
 }
 
-// ---- Two at a time (one SSE2 register), with GCC's vector extensions: per lane these are the
-// very IEEE operations of the scalar code above (the same operands in the same order, and a
-// selection for each branch), so every bit is the scalar code's.
+// ---- Several at a time (one SSE2 register of two, or one AVX register of four where the
+// build has AVX), with GCC's vector extensions: per lane these are the very IEEE operations of
+// the scalar code above (the same operands in the same order, and a selection for each branch),
+// so every bit is the scalar code's, whatever the width.
+#ifdef __AVX__
+constexpr int lanes = 4;
+#else
 constexpr int lanes = 2;
+#endif
 using Doubles = double __attribute__((vector_size(8 * lanes)));
 using Masks = long long __attribute__((vector_size(8 * lanes)));
 using Ints = std::int32_t __attribute__((vector_size(4 * lanes)));
 
+// A vector built whole from f(0), f(1), ..: in registers, not lane by lane through memory (a
+// vector loaded right after its lanes were stored one at a time waits for every store).
+template <typename F, std::size_t... Lane>
+inline Doubles build(F&& f, std::index_sequence<Lane...>) {
+    return Doubles{f(Lane)...};
+}
+template <typename F>
+inline Doubles build(F&& f) {
+    return build(f, std::make_index_sequence<lanes>{});
+}
+
 inline Doubles splat(double v) {
-    return Doubles{v, v};
+    return build([v](std::size_t) { return v; });
 }
 
 inline Doubles absolute(Doubles v) {
@@ -158,7 +176,7 @@ inline void edges(Doubles dx, Doubles dy, Edge out[lanes]) {
     const Doubles angle = fast_atan2(dy, dx);
     const Masks within = (angle >= -two_pi / 2) & (angle < two_pi / 2);
     const Doubles squared = dx * dx + dy * dy;
-    const Doubles length = {std::sqrt(squared[0]), std::sqrt(squared[1])};
+    const Doubles length = build([&](std::size_t k) { return std::sqrt(squared[k]); });
     const Ints bau = round_to_int(angle / two_pi * 65536.0);
     const Ints thousandths = round_to_int(length * 1000.0);
     for (int k = 0; k < lanes; ++k) {

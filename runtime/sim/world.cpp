@@ -197,17 +197,20 @@ void World::sense() {
     // second end sees the first half a turn the other way).
     // A program that reads no geometry (no spring, no n.dist or n.angle) is given none.
     std::size_t at = geometry_ ? 0 : edges_.size();
-    static_assert(geometry::lanes == 2, "the vectors below are built two lanes at a time");
     for (; at + geometry::lanes <= edges_.size(); at += geometry::lanes) {
-        // Built whole, in registers: lanes written one at a time go through memory, and the
-        // vector's load then waits for both stores (a store-forwarding stall per edge pair,
-        // which cost more than the geometry itself).
-        const auto a0 = static_cast<std::size_t>(edges_[at].first);
-        const auto b0 = static_cast<std::size_t>(edges_[at].second);
-        const auto a1 = static_cast<std::size_t>(edges_[at + 1].first);
-        const auto b1 = static_cast<std::size_t>(edges_[at + 1].second);
-        const geometry::Doubles dx = {x_[b0] - x_[a0], x_[b1] - x_[a1]};
-        const geometry::Doubles dy = {y_[b0] - y_[a0], y_[b1] - y_[a1]};
+        // Built whole, in registers (geometry::build): lanes written one at a time go through
+        // memory, and the vector's load then waits for every store (a store-forwarding stall
+        // per edge pair, which cost more than the geometry itself).
+        const auto a = [&](std::size_t k) {
+            return static_cast<std::size_t>(edges_[at + k].first);
+        };
+        const auto b = [&](std::size_t k) {
+            return static_cast<std::size_t>(edges_[at + k].second);
+        };
+        const geometry::Doubles dx =
+            geometry::build([&](std::size_t k) { return x_[b(k)] - x_[a(k)]; });
+        const geometry::Doubles dy =
+            geometry::build([&](std::size_t k) { return y_[b(k)] - y_[a(k)]; });
         geometry::Edge out[geometry::lanes];
         geometry::edges(dx, dy, out);
         for (int k = 0; k < geometry::lanes; ++k) {

@@ -216,10 +216,10 @@ TEST(Neighbourhood, RepairedDelaunayIsTheRebuiltOne) {
     std::printf("repairs %ld, rebuilds %ld\n", repairs, rebuilds);
 }
 
-// The edge geometry two at a time is the scalar code's, bit for bit: on the axes and
+// The edge geometry lanes at a time (2 or 4) is the scalar code's, bit for bit: on the axes and
 // diagonals (where the scalar code branches), at zero and -0, at +-pi (which wraps), at the
 // octant boundary tan(pi/8), and on 200,000 random vectors from 1e-6 to 100 world units.
-TEST(Geometry, EdgesTwoAtATimeAreTheScalarCodeBitForBit) {
+TEST(Geometry, EdgesSeveralAtATimeAreTheScalarCodeBitForBit) {
     namespace g = devo::sim::geometry;
     std::vector<std::pair<double, double>> vectors;
     const double special[] = {0.0,    -0.0,    1.0, -1.0, 0.41421356237309503, -0.41421356237309503,
@@ -236,9 +236,11 @@ TEST(Geometry, EdgesTwoAtATimeAreTheScalarCodeBitForBit) {
                              unit(random) * std::pow(10, exponent(random)));
     }
     int wrapped = 0;
-    for (std::size_t i = 0; i + 1 < vectors.size(); i += 2) {
-        g::Doubles dx = {vectors[i].first, vectors[i + 1].first};
-        g::Doubles dy = {vectors[i].second, vectors[i + 1].second};
+    static_assert(g::lanes == 2 || g::lanes == 4, "SSE2, or AVX where the build has it");
+    const auto lanes = static_cast<std::size_t>(g::lanes);
+    for (std::size_t i = 0; i + lanes <= vectors.size(); i += lanes) {
+        g::Doubles dx = g::build([&](std::size_t k) { return vectors[i + k].first; });
+        g::Doubles dy = g::build([&](std::size_t k) { return vectors[i + k].second; });
         g::Edge two[g::lanes];
         g::edges(dx, dy, two);
         for (int k = 0; k < g::lanes; ++k) {
