@@ -222,18 +222,26 @@ std::unique_ptr<CppEngine> CppEngine::load(const core::Program& program,
     }
     auto* checksum = static_cast<const std::uint32_t*>(dlsym(handle, "devo_genome_image_checksum"));
     auto* bytes = static_cast<const std::uint32_t*>(dlsym(handle, "devo_genome_image_bytes"));
-    auto* agent_bytes = static_cast<const std::uint32_t*>(dlsym(handle, "devo_genome_agent_bytes"));
+    auto* agent_layout =
+        static_cast<const std::uint32_t*>(dlsym(handle, "devo_genome_agent_layout"));
     using Entry = const core::GenomeCode* (*)();
     auto entry = reinterpret_cast<Entry>(dlsym(handle, "devo_genome_code"));
-    if (checksum == nullptr || bytes == nullptr || agent_bytes == nullptr || entry == nullptr) {
+    if (checksum == nullptr || bytes == nullptr || agent_layout == nullptr || entry == nullptr) {
         dlclose(handle);
         error = fmt::format("{} is not a devo engine (symbols missing)", object);
         return nullptr;
     }
-    if (*checksum != image_checksum(program) || *bytes != program.image_bytes ||
-        *agent_bytes != sizeof(core::Agent)) {
+    if (*checksum != image_checksum(program) || *bytes != program.image_bytes) {
         dlclose(handle);
-        error = fmt::format("{} was built for another image or agent layout", object);
+        error = fmt::format("{} was built for another image", object);
+        return nullptr;
+    }
+    if (*agent_layout != core::Agent::layout_signature()) {
+        dlclose(handle);
+        error = fmt::format("{} was compiled against agent-core headers ({}/runtime/core) that "
+                            "lay out the agent otherwise than this devo was built with; rebuild "
+                            "devo, or set DEVO_INCLUDE_DIR to the sources it was built from",
+                            object, include);
         return nullptr;
     }
     std::unique_ptr<CppEngine> engine(new CppEngine());

@@ -401,19 +401,20 @@ std::string emit_cpp(const core::Program& program, const std::string& symbol) {
     for (std::uint16_t f = 0; f < program.function_count; ++f) {
         out += fmt::format("        case {0}: return f{0}(a);\n", f);
     }
-    out += fmt::format("        }}\n"
-                       "        return 0;\n"
-                       "    }}\n"
-                       "}};\n\n"
-                       "const Code code;\n\n"
-                       "}} // namespace\n\n"
-                       "extern \"C\" {{\n"
-                       "extern const uint32_t {0}_image_checksum = 0x{1:08x}u;\n"
-                       "extern const uint32_t {0}_image_bytes = {2}u;\n"
-                       "extern const uint32_t {0}_agent_bytes = sizeof(devo::core::Agent);\n"
-                       "const devo::core::GenomeCode* {0}_code() {{ return &code; }}\n"
-                       "}}\n",
-                       symbol, image_checksum(program), program.image_bytes);
+    out += fmt::format(
+        "        }}\n"
+        "        return 0;\n"
+        "    }}\n"
+        "}};\n\n"
+        "const Code code;\n\n"
+        "}} // namespace\n\n"
+        "extern \"C\" {{\n"
+        "extern const uint32_t {0}_image_checksum = 0x{1:08x}u;\n"
+        "extern const uint32_t {0}_image_bytes = {2}u;\n"
+        "extern const uint32_t {0}_agent_layout = devo::core::Agent::layout_signature();\n"
+        "const devo::core::GenomeCode* {0}_code() {{ return &code; }}\n"
+        "}}\n",
+        symbol, image_checksum(program), program.image_bytes);
     return out;
 }
 

@@ -16,7 +16,8 @@ namespace devo {
 //   const devo::core::GenomeCode* <symbol>_code();  the engine
 //   extern const uint32_t <symbol>_image_checksum;   the image it was generated from
 //   extern const uint32_t <symbol>_image_bytes;
-//   extern const uint32_t <symbol>_agent_bytes;      sizeof(core::Agent) it was built with
+//   extern const uint32_t <symbol>_agent_layout;     core::Agent::layout_signature() it was built
+//   with
 // A loader must refuse the engine for any image whose checksum or size differ.
 std::string emit_cpp(const core::Program& program, const std::string& symbol = "devo_genome");
 

@@ -303,6 +303,11 @@ class Agent {
         motion_.motion = static_cast<isa::Motion>(motion);
     }
 
+    // A fingerprint of this class's layout: its size and the offsets of its members. Code
+    // compiled apart from the executable (the generated C++, loaded at run time) is refused if
+    // it was compiled against another layout, which the size alone need not show.
+    static constexpr uint32_t layout_signature();
+
   private:
     // The stages of a step, in order.
     void run_step();
@@ -444,6 +449,39 @@ class Agent {
     Message inbox_[CoreLimits::inbox];
     Message outbox_[CoreLimits::outbox];
 };
+
+constexpr uint32_t Agent::layout_signature() {
+    uint32_t h = 2166136261u; // FNV-1a over 32-bit words
+    auto mix = [&h](uint32_t v) { h = (h ^ v) * 16777619u; };
+    mix(sizeof(Agent));
+    mix(__builtin_offsetof(Agent, neighbour_count_));
+    mix(__builtin_offsetof(Agent, motion_));
+    mix(__builtin_offsetof(Agent, random_state_));
+    mix(__builtin_offsetof(Agent, current_));
+    mix(__builtin_offsetof(Agent, lost_messages_));
+    mix(__builtin_offsetof(Agent, record_));
+    mix(__builtin_offsetof(Agent, slots_));
+    mix(__builtin_offsetof(Agent, params_));
+    mix(__builtin_offsetof(Agent, springs_));
+    mix(__builtin_offsetof(Agent, links_));
+    mix(__builtin_offsetof(Agent, neighbours_));
+    mix(__builtin_offsetof(Agent, neighbour_records_));
+    mix(__builtin_offsetof(Agent, locals_));
+    mix(__builtin_offsetof(Agent, inbox_));
+    mix(__builtin_offsetof(Agent, outbox_));
+#if DEVO_CLASS_MEMO
+    mix(__builtin_offsetof(Agent, memo_));
+    mix(__builtin_offsetof(Agent, memo_records_));
+#endif
+#if DEVO_STEP_MEMO
+    mix(__builtin_offsetof(Agent, rest_state_));
+    mix(__builtin_offsetof(Agent, rest_records_));
+#endif
+    mix(sizeof(NeighbourEntry));
+    mix(sizeof(Link));
+    mix(sizeof(Message));
+    return h;
+}
 
 // How slot `slot` is read from broadcast records.
 inline FieldReader slot_reader(const Program& program, uint16_t slot) {

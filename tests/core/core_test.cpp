@@ -5,6 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <unistd.h>
 
 namespace {
 
@@ -507,3 +512,55 @@ rule look {
         EXPECT_EQ(agent->slot(g.slot("any_odd")), count > 1 ? 1 : 0);
     }
 }
+
+namespace {
+
+// The generated C++ is compiled against the core headers of DEVO_INCLUDE_DIR at run time. An
+// object compiled against headers that lay the agent out otherwise than this executable (a
+// checkout edited after devo was built) is refused with a reason, not run on the wrong layout.
+TEST(CppEngine, RefusesAnObjectCompiledAgainstAnotherAgentLayout) {
+    namespace fs = std::filesystem;
+    const CompiledGenome genome = devo::testing::compile_file(
+        DEVO_SOURCE_DIR "/genomes/chain.genome", devo::testing::Engine::Vm);
+    const fs::path root =
+        fs::temp_directory_path() / ("devo-layout-test-" + std::to_string(::getpid()));
+    fs::remove_all(root);
+    fs::create_directories(root / "runtime" / "core");
+    for (const auto& entry :
+         fs::directory_iterator(fs::path(DEVO_SOURCE_DIR) / "runtime" / "core")) {
+        if (entry.path().extension() == ".h") {
+            fs::copy_file(entry.path(), root / "runtime" / "core" / entry.path().filename());
+        }
+    }
+    devo::CppEngineOptions options;
+    options.include_dir = root.string();
+    options.cache_dir = (root / "cache").string();
+    std::string error;
+    EXPECT_NE(devo::CppEngine::load(*genome.program, options, error), nullptr)
+        << "the same headers load: " << error;
+
+    // The same size, other offsets: two members swap places.
+    const fs::path header = root / "runtime" / "core" / "agent.h";
+    std::string text;
+    {
+        std::ifstream in(header);
+        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const std::string params = "    int32_t params_[ProgramLimits::params];\n";
+    const std::string slots = "    int32_t slots_[ProgramLimits::slots];\n";
+    const std::size_t at = text.find(slots + params);
+    ASSERT_NE(at, std::string::npos) << "agent.h declares slots_ then params_";
+    text.replace(at, slots.size() + params.size(), params + slots);
+    {
+        std::ofstream out(header, std::ios::trunc);
+        out << text;
+    }
+    error.clear();
+    EXPECT_EQ(devo::CppEngine::load(*genome.program, options, error), nullptr);
+    EXPECT_NE(error.find("lay out the agent otherwise than this devo was built with"),
+              std::string::npos)
+        << error;
+    fs::remove_all(root);
+}
+
+} // namespace
