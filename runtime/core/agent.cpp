@@ -493,7 +493,8 @@ void Agent::remember_inputs() {
         rest_ids_[n] = neighbours_[n].id;
         rest_classes_[n] = neighbours_[n].neighbour_class;
         for (int w = 0; w < words; ++w) {
-            rest_records_[n * words + w] = detail::load_le64(neighbour_record(n) + 8 * w);
+            rest_records_[n * words + w] =
+                detail::load_le64(neighbour_records_ + 8 * (words * n + w));
         }
         rest_angles_[n] = neighbours_[n].angle;
         rest_distances_[n] = neighbours_[n].distance;
@@ -509,7 +510,8 @@ bool Agent::same_inputs() const {
     for (int n = 0; n < neighbour_count_; ++n) {
         diff |= static_cast<uint64_t>(neighbours_[n].id ^ rest_ids_[n]);
         for (int w = 0; w < words; ++w) {
-            diff |= detail::load_le64(neighbour_record(n) + 8 * w) ^ rest_records_[n * words + w];
+            diff |= detail::load_le64(neighbour_records_ + 8 * (words * n + w)) ^
+                    rest_records_[n * words + w];
         }
     }
     if (rest_geometry_) {
@@ -563,7 +565,7 @@ int Agent::remember_classes(bool self_same, uint8_t* unknown) {
         }
         uint64_t* record = next_records + n * words;
         for (int w = 0; w < words; ++w) {
-            record[w] = detail::load_le64(neighbour_record(n) + 8 * w) & mask[w];
+            record[w] = detail::load_le64(neighbour_records_ + 8 * (words * n + w)) & mask[w];
         }
         next[n].id = id;
         const int at = cursor;
@@ -694,6 +696,7 @@ void Agent::update_gradient(const GradientInfo& g) {
         const FieldReader reader = slot_reader(*program_, g.value_slot);
         const uint32_t classes = g.classes;
         const int count = neighbour_count_;
+        const int stride = 8 * program_->broadcast_words(); // of neighbour_records_
         auto in_classes = [&](int n) {
             uint8_t c = neighbours_[n].neighbour_class;
             return c != no_class && (classes >> c & 1u) != 0;
@@ -701,7 +704,7 @@ void Agent::update_gradient(const GradientInfo& g) {
         if (g.filter == isa::no_function) { // the common case: a loop without calls
             for (int n = 0; n < count; ++n) {
                 if (in_classes(n)) {
-                    offer(reader.read(neighbour_record(n)));
+                    offer(reader.read(neighbour_records_ + stride * n));
                 }
             }
         } else {
@@ -709,7 +712,7 @@ void Agent::update_gradient(const GradientInfo& g) {
                 if (in_classes(n)) {
                     current_[0] = n;
                     if (code_->call(*this, g.filter) != 0) {
-                        offer(reader.read(neighbour_record(n)));
+                        offer(reader.read(neighbour_records_ + stride * n));
                     }
                 }
             }
@@ -726,13 +729,15 @@ void Agent::update_relay(const RelayInfo& r) {
     int32_t& value = slots_[r.slot];
     const SlotInfo& s = program_->slots[r.slot];
     const FieldReader reader = slot_reader(*program_, r.slot);
+    const int stride = 8 * program_->broadcast_words(); // of neighbour_records_
     for (int n = 0; n < neighbour_count_; ++n) {
         uint8_t c = neighbours_[n].neighbour_class;
         if (c == no_class || !(r.classes >> c & 1u)) {
             continue;
         }
         // Clamped: a record that came over the radio may hold anything its bits can.
-        int32_t other = semantics::clamp(reader.read(neighbour_record(n)), s.low, s.high);
+        int32_t other =
+            semantics::clamp(reader.read(neighbour_records_ + stride * n), s.low, s.high);
         value = r.by_max ? semantics::max(value, other) : semantics::min(value, other);
     }
 }
