@@ -211,7 +211,7 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
     }
     memo_valid_ = false;
     memo_count_ = 0;
-    memo_words_ = (program.broadcast_bytes() + 7) / 8;
+    memo_words_ = program.broadcast_words();
     memo_[0][0].id = memo_[1][0].id = no_agent; // the sentinels of the empty memo
     for (int w = 0; w < ProgramLimits::broadcast_bytes / 8; ++w) {
         memo_record_mask_[w] = keys.record[w];
@@ -227,7 +227,7 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
     steps_memoisable_ = code.memoise_steps();
     rest_geometry_ = reads_neighbour_geometry(program);
     resting_ = false;
-    rest_words_ = (program.broadcast_bytes() + 7) / 8;
+    rest_words_ = program.broadcast_words();
     replayed_steps_ = 0;
 #endif
     random_state_ = (seed ^ (0x9E3779B9u * (static_cast<uint32_t>(id) + 1))) | 1u;
@@ -289,51 +289,54 @@ void Agent::set_neighbours(const Neighbour* neighbours, int count) {
     }
 }
 
+namespace {
+// Asks the cache for every 64-byte line that [start, start + bytes) touches.
+void prefetch_lines(const void* start, int bytes) {
+    const char* first = static_cast<const char*>(start);
+    const char* last = first + bytes - 1;
+    for (const char* at = first; at <= last; at += 64) {
+        __builtin_prefetch(at);
+    }
+    if (bytes > 0) {
+        __builtin_prefetch(last);
+    }
+}
+} // namespace
+
 void Agent::prefetch_step() const {
-    // Every 64-byte line that [start, start + bytes) touches.
-    auto lines = [](const void* start, int bytes) {
-        const char* first = static_cast<const char*>(start);
-        const char* last = first + bytes - 1;
-        for (const char* at = first; at <= last; at += 64) {
-            __builtin_prefetch(at);
-        }
-        if (bytes > 0) {
-            __builtin_prefetch(last);
-        }
-    };
     const Program& p = *program_;
     // The members before record_ are what every step reads first (agent.h).
-    lines(this, static_cast<int>(reinterpret_cast<const char*>(record_) -
-                                 reinterpret_cast<const char*>(this)));
-    lines(record_, p.broadcast_bytes());
-    lines(slots_, 4 * p.slot_count);
-    lines(params_, 4 * p.param_count);
-    lines(links_, static_cast<int>(sizeof(Link)) * link_count_);
-    lines(neighbours_, static_cast<int>(sizeof(NeighbourEntry)) * neighbour_count_);
-    lines(neighbour_records_, 8 * p.broadcast_words() * neighbour_count_);
+    prefetch_lines(this, static_cast<int>(reinterpret_cast<const char*>(record_) -
+                                          reinterpret_cast<const char*>(this)));
+    prefetch_lines(record_, p.broadcast_bytes());
+    prefetch_lines(slots_, 4 * p.slot_count);
+    prefetch_lines(params_, 4 * p.param_count);
+    prefetch_lines(links_, static_cast<int>(sizeof(Link)) * link_count_);
+    prefetch_lines(neighbours_, static_cast<int>(sizeof(NeighbourEntry)) * neighbour_count_);
+    prefetch_lines(neighbour_records_, 8 * p.broadcast_words() * neighbour_count_);
 #if DEVO_PUBLISH_CACHE
-    lines(published_, 4 * p.slot_count);
+    prefetch_lines(published_, 4 * p.slot_count);
 #endif
 #if DEVO_STEP_MEMO
     if (steps_memoisable_) {
         // What deciding whether the step is at rest reads, and a step run saves.
-        lines(rest_ids_, static_cast<int>(sizeof(AgentId)) * neighbour_count_);
-        lines(rest_classes_, neighbour_count_);
-        lines(rest_records_, 8 * rest_words_ * neighbour_count_);
+        prefetch_lines(rest_ids_, static_cast<int>(sizeof(AgentId)) * neighbour_count_);
+        prefetch_lines(rest_classes_, neighbour_count_);
+        prefetch_lines(rest_records_, 8 * rest_words_ * neighbour_count_);
         if (rest_geometry_) {
-            lines(rest_angles_, 4 * neighbour_count_);
-            lines(rest_distances_, 4 * neighbour_count_);
+            prefetch_lines(rest_angles_, 4 * neighbour_count_);
+            prefetch_lines(rest_distances_, 4 * neighbour_count_);
         }
-        lines(&rest_state_, static_cast<int>(sizeof(rest_state_)));
-        lines(rest_slots_, 4 * p.slot_count);
+        prefetch_lines(&rest_state_, static_cast<int>(sizeof(rest_state_)));
+        prefetch_lines(rest_slots_, 4 * p.slot_count);
     }
 #endif
 #if DEVO_CLASS_MEMO
     if (classes_memoisable_) {
-        lines(memo_slots_, 4 * p.slot_count);
+        prefetch_lines(memo_slots_, 4 * p.slot_count);
         for (int m = 0; m < 2; ++m) {
-            lines(memo_[m], static_cast<int>(sizeof(ClassMemo)) * CoreLimits::neighbours);
-            lines(memo_records_[m], 8 * memo_words_ * neighbour_count_);
+            prefetch_lines(memo_[m], static_cast<int>(sizeof(ClassMemo)) * CoreLimits::neighbours);
+            prefetch_lines(memo_records_[m], 8 * memo_words_ * neighbour_count_);
         }
     }
 #endif
@@ -409,11 +412,7 @@ void Agent::prefetch_replay() const {
     // the table's entries and the springs' constants.
     __builtin_prefetch(this);
     if (motion_.motion == isa::Motion::Springs) {
-        const char* first = reinterpret_cast<const char*>(neighbours_);
-        const char* last = first + sizeof(NeighbourEntry) * neighbour_count_;
-        for (const char* at = first; at < last; at += 64) {
-            __builtin_prefetch(at);
-        }
+        prefetch_lines(neighbours_, static_cast<int>(sizeof(NeighbourEntry)) * neighbour_count_);
         __builtin_prefetch(springs_);
     }
 }

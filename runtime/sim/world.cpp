@@ -76,7 +76,7 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
         sensed_range_ = sensor_reach_ + r.radius + drive;
         touch_range_ = 2 * r.radius + 2 * drive;
     }
-    record_words_ = (program.broadcast_bytes() + 7) / 8;
+    record_words_ = program.broadcast_words();
     records_.assign(agents_.size() * static_cast<std::size_t>(record_words_), 0);
     record_changed_in_.assign(agents_.size(), 0);
     unchanged_.assign(agents_.size(), 0);
@@ -238,6 +238,14 @@ void World::sense() {
         const std::int32_t heading = to_bau(heading_[i]);
         const bool over = count > static_cast<std::size_t>(core::CoreLimits::neighbours);
         core::Agent& agent = agents_[i];
+        // Adjacency k's bearing, relative to this agent's heading, and length.
+        auto place = [&](std::size_t k, auto& n) {
+            const Adjacent& adjacent = adjacency_[first + k];
+            const auto e = static_cast<std::size_t>(adjacent.edge);
+            n.angle = fixed::wrap_angle(edge_angle_[e] +
+                                        (adjacent.reversed ? fixed::half_turn : 0) - heading);
+            n.distance = edge_distance_[e];
+        };
 #if DEVO_STEP_MEMO
         unchanged_[i] = 0;
         if (replays_unchanged_ && !refreshed_ && !over && agent.resting() &&
@@ -254,11 +262,7 @@ void World::sense() {
                 if (geometry_ && agent.motion().motion == isa::Motion::Springs) {
                     core::NeighbourEntry* table = agent.replace_neighbours(static_cast<int>(count));
                     for (std::size_t k = 0; k < count; ++k) {
-                        const Adjacent& adjacent = adjacency_[first + k];
-                        const auto e = static_cast<std::size_t>(adjacent.edge);
-                        table[k].angle = fixed::wrap_angle(
-                            edge_angle_[e] + (adjacent.reversed ? fixed::half_turn : 0) - heading);
-                        table[k].distance = edge_distance_[e];
+                        place(k, table[k]);
                     }
                 }
                 continue;
@@ -271,9 +275,7 @@ void World::sense() {
             const auto e = static_cast<std::size_t>(adjacent.edge);
             n.id = static_cast<core::AgentId>(adjacent.agent);
             if (geometry_) {
-                n.angle = fixed::wrap_angle(edge_angle_[e] +
-                                            (adjacent.reversed ? fixed::half_turn : 0) - heading);
-                n.distance = edge_distance_[e];
+                place(k, n);
             } else { // nothing reads them; over capacity, the nearest are kept all the same
                 n.angle = 0;
                 n.distance = over ? edge_geometry(e).distance : 0;
