@@ -45,6 +45,21 @@ target_compile_options(devo_front PRIVATE ${DEVO_WARNINGS})
 add_library(devo_cpp_engine STATIC cpp_engine.cpp)
 target_link_libraries(devo_cpp_engine PUBLIC devo_front PRIVATE ${CMAKE_DL_LIBS})
 target_compile_options(devo_cpp_engine PRIVATE ${DEVO_WARNINGS})
+# The agent-core headers it compiles genomes against: a copy taken as devo is built, so that
+# a checkout edited after the build does not change what the built devo compiles (its inline
+# code and the agent's layout must be the ones devo itself was compiled with).
+set(DEVO_ENGINE_INCLUDE_DIR ${PROJECT_BINARY_DIR}/engine-include)
+file(GLOB DEVO_CORE_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/core/*.h)
+set(DEVO_ENGINE_HEADERS)
+foreach(header ${DEVO_CORE_HEADERS})
+  get_filename_component(name ${header} NAME)
+  set(copy ${DEVO_ENGINE_INCLUDE_DIR}/runtime/core/${name})
+  add_custom_command(OUTPUT ${copy} COMMAND ${CMAKE_COMMAND} -E copy ${header} ${copy}
+                     DEPENDS ${header} COMMENT "Copying ${name} for the generated-C++ engine")
+  list(APPEND DEVO_ENGINE_HEADERS ${copy})
+endforeach()
+add_custom_target(devo_engine_headers DEPENDS ${DEVO_ENGINE_HEADERS})
+add_dependencies(devo_cpp_engine devo_engine_headers)
 target_compile_definitions(devo_cpp_engine PRIVATE DEVO_HOST_CXX="${CMAKE_CXX_COMPILER}"
-                                                   DEVO_INCLUDE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   DEVO_INCLUDE_DIR="${DEVO_ENGINE_INCLUDE_DIR}"
                                                    DEVO_HOST_NATIVE=$<BOOL:${DEVO_NATIVE}>)

@@ -125,6 +125,10 @@ std::string reason_in(const std::string& path) {
 
 } // namespace
 
+std::string CppEngine::built_include_dir() {
+    return DEVO_INCLUDE_DIR;
+}
+
 std::unique_ptr<CppEngine> CppEngine::load(const core::Program& program,
                                            const CppEngineOptions& options, std::string& error) {
     const std::string symbol = "devo_genome";
@@ -132,7 +136,7 @@ std::unique_ptr<CppEngine> CppEngine::load(const core::Program& program,
         !options.compiler.empty() ? options.compiler : from_env("DEVO_CXX", DEVO_HOST_CXX);
     std::string include = !options.include_dir.empty()
                               ? options.include_dir
-                              : from_env("DEVO_INCLUDE_DIR", DEVO_INCLUDE_DIR);
+                              : from_env("DEVO_INCLUDE_DIR", built_include_dir());
     std::string cache = !options.cache_dir.empty()
                             ? options.cache_dir
                             : from_env("DEVO_CACHE_DIR", default_cache_dir());

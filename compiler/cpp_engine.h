@@ -17,12 +17,15 @@ namespace devo {
 struct CppEngineOptions {
     std::string compiler;    // empty: $DEVO_CXX, else the compiler that built devo
     std::string cache_dir;   // empty: $DEVO_CACHE_DIR, else $XDG_CACHE_HOME/devo, ~/.cache/devo
-    std::string include_dir; // empty: $DEVO_INCLUDE_DIR, else devo's source tree
+    std::string include_dir; // empty: $DEVO_INCLUDE_DIR, else the build's copy of the headers
 };
 
 class CppEngine {
   public:
     // Null on failure, with a one-line reason (the compiler's output is kept in the cache).
+    // The tree whose runtime/core headers genomes are compiled against when neither the
+    // options nor $DEVO_INCLUDE_DIR name one: the copy the build took (BUILD/engine-include).
+    static std::string built_include_dir();
     static std::unique_ptr<CppEngine> load(const core::Program& program,
                                            const CppEngineOptions& options, std::string& error);
     ~CppEngine();

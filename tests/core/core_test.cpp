@@ -515,9 +515,32 @@ rule look {
 
 namespace {
 
-// The generated C++ is compiled against the core headers of DEVO_INCLUDE_DIR at run time. An
-// object compiled against headers that lay the agent out otherwise than this executable (a
-// checkout edited after devo was built) is refused with a reason, not run on the wrong layout.
+// The generated C++ is compiled at run time against the copy of the core headers that the build
+// took as it built devo, not against the checkout, which may have been edited since: the copy is
+// the source's as of this build, header for header.
+TEST(CppEngine, CompilesAgainstTheHeadersDevoWasBuiltWith) {
+    namespace fs = std::filesystem;
+    const fs::path built = fs::path(devo::CppEngine::built_include_dir()) / "runtime" / "core";
+    const fs::path source = fs::path(DEVO_SOURCE_DIR) / "runtime" / "core";
+    EXPECT_NE(fs::weakly_canonical(built), fs::weakly_canonical(source));
+    auto read = [](const fs::path& path) {
+        std::ifstream in(path, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    };
+    int headers = 0;
+    for (const auto& entry : fs::directory_iterator(source)) {
+        if (entry.path().extension() == ".h") {
+            ++headers;
+            const fs::path copy = built / entry.path().filename();
+            ASSERT_TRUE(fs::exists(copy)) << copy;
+            EXPECT_EQ(read(copy), read(entry.path())) << copy << " is not this build's";
+        }
+    }
+    EXPECT_GE(headers, 5);
+}
+
+// An object compiled against headers that lay the agent out otherwise than this executable
+// ($DEVO_INCLUDE_DIR naming another tree) is refused with a reason, not run on the wrong layout.
 TEST(CppEngine, RefusesAnObjectCompiledAgainstAnotherAgentLayout) {
     namespace fs = std::filesystem;
     const CompiledGenome genome = devo::testing::compile_file(
