@@ -22,10 +22,10 @@ struct CppEngineOptions {
 
 class CppEngine {
   public:
-    // Null on failure, with a one-line reason (the compiler's output is kept in the cache).
     // The tree whose runtime/core headers genomes are compiled against when neither the
     // options nor $DEVO_INCLUDE_DIR name one: the copy the build took (BUILD/engine-include).
     static std::string built_include_dir();
+    // Null on failure, with a one-line reason (the compiler's output is kept in the cache).
     static std::unique_ptr<CppEngine> load(const core::Program& program,
                                            const CppEngineOptions& options, std::string& error);
     ~CppEngine();
