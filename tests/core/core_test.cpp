@@ -515,6 +515,11 @@ rule look {
 
 namespace {
 
+std::string file_text(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 // The generated C++ is compiled at run time against the copy of the core headers that the build
 // took as it built devo, not against the checkout, which may have been edited since: the copy is
 // the source's as of this build, header for header.
@@ -523,17 +528,13 @@ TEST(CppEngine, CompilesAgainstTheHeadersDevoWasBuiltWith) {
     const fs::path built = fs::path(devo::CppEngine::built_include_dir()) / "runtime" / "core";
     const fs::path source = fs::path(DEVO_SOURCE_DIR) / "runtime" / "core";
     EXPECT_NE(fs::weakly_canonical(built), fs::weakly_canonical(source));
-    auto read = [](const fs::path& path) {
-        std::ifstream in(path, std::ios::binary);
-        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    };
     int headers = 0;
     for (const auto& entry : fs::directory_iterator(source)) {
         if (entry.path().extension() == ".h") {
             ++headers;
             const fs::path copy = built / entry.path().filename();
             ASSERT_TRUE(fs::exists(copy)) << copy;
-            EXPECT_EQ(read(copy), read(entry.path())) << copy << " is not this build's";
+            EXPECT_EQ(file_text(copy), file_text(entry.path())) << copy << " is not this build's";
         }
     }
     EXPECT_GE(headers, 5);
@@ -564,11 +565,7 @@ TEST(CppEngine, RefusesAnObjectCompiledAgainstAnotherAgentLayout) {
 
     // The same size, other offsets: two members swap places.
     const fs::path header = root / "runtime" / "core" / "agent.h";
-    std::string text;
-    {
-        std::ifstream in(header);
-        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    }
+    std::string text = file_text(header);
     const std::string params = "    int32_t params_[ProgramLimits::params];\n";
     const std::string slots = "    int32_t slots_[ProgramLimits::slots];\n";
     const std::size_t at = text.find(slots + params);
