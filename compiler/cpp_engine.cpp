@@ -243,9 +243,9 @@ std::unique_ptr<CppEngine> CppEngine::load(const core::Program& program,
     if (*agent_layout != core::Agent::layout_signature()) {
         dlclose(handle);
         error = fmt::format("{} was compiled against agent-core headers ({}/runtime/core) that "
-                            "lay out the agent otherwise than this devo was built with; rebuild "
-                            "devo, or set DEVO_INCLUDE_DIR to the sources it was built from",
-                            object, include);
+                            "lay out the agent otherwise than this devo was built with; unset "
+                            "DEVO_INCLUDE_DIR to use the headers it was built with ({})",
+                            object, include, built_include_dir());
         return nullptr;
     }
     std::unique_ptr<CppEngine> engine(new CppEngine());
