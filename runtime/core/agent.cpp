@@ -182,6 +182,37 @@ bool reads_neighbour_geometry(const Program& p) {
     return false;
 }
 
+#if DEVO_STEP_MEMO
+namespace {
+// Which slots the functions read: of a neighbour (NFIELD, NFIELD_CURRENT), and their values
+// on this agent (LOAD; not LOAD_DEFINED, which reads only whether it is defined).
+struct SlotsRead {
+    bool of_neighbours[ProgramLimits::slots];
+    bool values[ProgramLimits::slots];
+};
+
+void slots_read(const Program& p, SlotsRead& read) {
+    for (int f = 0; f < p.function_count; ++f) {
+        const FunctionInfo& info = p.functions[f];
+        const uint8_t* code = p.code + info.code_offset;
+        for (uint32_t pc = 0; pc < info.code_bytes;) {
+            auto op = static_cast<isa::Opcode>(code[pc]);
+            auto operand = [&] { // a slot (verified)
+                return static_cast<unsigned>(code[pc + 1] | code[pc + 2] << 8) %
+                       ProgramLimits::slots;
+            };
+            if (op == isa::Opcode::NFIELD || op == isa::Opcode::NFIELD_CURRENT) {
+                read.of_neighbours[operand()] = true;
+            } else if (op == isa::Opcode::LOAD) {
+                read.values[operand()] = true;
+            }
+            pc += 1 + static_cast<uint32_t>(isa::operand_bytes(isa::info(op).format));
+        }
+    }
+}
+} // namespace
+#endif
+
 bool needs_neighbour_geometry(const Program& p) {
     for (int c = 0; c < p.class_count; ++c) {
         if (p.classes[c].spring) {
@@ -229,6 +260,26 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
     resting_ = false;
     rest_words_ = program.broadcast_words();
     replayed_steps_ = 0;
+    // A gradient over classes whose neighbours' values no function reads: only its own update
+    // does (a relay, a port or a gradient over links has slots of its own).
+    SlotsRead read{};
+    slots_read(program, read);
+    for (uint64_t& word : rest_field_mask_) {
+        word = 0;
+    }
+    field_gradient_count_ = 0;
+    for (int g = 0; g < program.gradient_count; ++g) {
+        const GradientInfo& info = program.gradients[g];
+        const SlotInfo& slot = program.slots[info.value_slot];
+        if (info.over_link || !slot.broadcast || read.of_neighbours[info.value_slot]) {
+            continue;
+        }
+        field_gradients_[field_gradient_count_++] = {static_cast<uint8_t>(g),
+                                                     !read.values[info.value_slot]};
+        for (int bit = slot.bit_offset; bit < slot.bit_offset + slot.bit_width; ++bit) {
+            rest_field_mask_[bit / 64] |= uint64_t{1} << (bit % 64);
+        }
+    }
 #endif
     random_state_ = (seed ^ (0x9E3779B9u * (static_cast<uint32_t>(id) + 1))) | 1u;
     phase_ = 0;
@@ -364,16 +415,29 @@ void Agent::set_phase(uint8_t phase) {
 void Agent::step() {
 #if DEVO_STEP_MEMO
     if (steps_memoisable_) {
-        if (resting_ && inbox_count_ == 0 && same_inputs()) {
+        const InputChange change =
+            resting_ && inbox_count_ == 0 ? input_change() : InputChange::Other;
+        if (change != InputChange::Other) {
             // The step would repeat the last one, which changed nothing and sent nothing: the
-            // same classes, motion and record; only the springs see the geometry move.
+            // same classes, motion and record; only the springs see the geometry move. (When
+            // only gradients' values changed, and only their own updates read them: if each
+            // keeps its value.)
             for (int n = 0; n < neighbour_count_; ++n) {
                 neighbours_[n].neighbour_class = rest_classes_[n];
             }
-            outbox_count_ = 0;
-            compute_motion();
-            ++replayed_steps_;
-            return;
+            bool changed = false;
+            if (change == InputChange::None || fields_at_rest(changed)) {
+                if (change == InputChange::FieldsOnly) {
+                    remember_records();
+                }
+                outbox_count_ = 0;
+                compute_motion();
+                if (changed) {
+                    publish();
+                }
+                ++replayed_steps_;
+                return;
+            }
         }
         const bool quiet = inbox_count_ == 0;
         save_state();
@@ -500,26 +564,84 @@ void Agent::remember_inputs() {
     }
 }
 
-bool Agent::same_inputs() const {
+// Only the records: the ids, classes and geometry are those remembered.
+void Agent::remember_records() {
+    const int words = rest_words_;
+    for (int n = 0; n < neighbour_count_; ++n) {
+        for (int w = 0; w < words; ++w) {
+            rest_records_[n * words + w] =
+                detail::load_le64(neighbour_records_ + 8 * (words * n + w));
+        }
+    }
+}
+
+Agent::InputChange Agent::input_change() const {
     if (neighbour_count_ != rest_count_) {
-        return false;
+        return InputChange::Other;
     }
     const int words = rest_words_;
-    uint64_t diff = 0;
+    uint64_t other = 0;
+    uint64_t fields = 0;
     for (int n = 0; n < neighbour_count_; ++n) {
-        diff |= static_cast<uint64_t>(neighbours_[n].id ^ rest_ids_[n]);
+        other |= static_cast<uint64_t>(neighbours_[n].id ^ rest_ids_[n]);
         for (int w = 0; w < words; ++w) {
-            diff |= detail::load_le64(neighbour_records_ + 8 * (words * n + w)) ^
-                    rest_records_[n * words + w];
+            const uint64_t diff = detail::load_le64(neighbour_records_ + 8 * (words * n + w)) ^
+                                  rest_records_[n * words + w];
+            other |= diff & ~rest_field_mask_[w];
+            fields |= diff & rest_field_mask_[w];
         }
     }
     if (rest_geometry_) {
         for (int n = 0; n < neighbour_count_; ++n) {
-            diff |= static_cast<uint32_t>(neighbours_[n].angle ^ rest_angles_[n]) |
-                    static_cast<uint32_t>(neighbours_[n].distance ^ rest_distances_[n]);
+            other |= static_cast<uint32_t>(neighbours_[n].angle ^ rest_angles_[n]) |
+                     static_cast<uint32_t>(neighbours_[n].distance ^ rest_distances_[n]);
         }
     }
-    return diff == 0;
+    return other != 0    ? InputChange::Other
+           : fields != 0 ? InputChange::FieldsOnly
+                         : InputChange::None;
+}
+
+// With the classes of the step at rest in the table and only the bits of field_gradients_
+// changed in the records: whether the step would repeat the one at rest, but for the values of
+// those gradients, which it then takes (`changed` says if one did). Their updates are the
+// step's, in a state that is the rest's, so the answer is exact. The step repeats if each keeps
+// its value, or, for a value-free one, stays defined or undefined: the rest of the step reads
+// only that of it. (A `where` that draws a random number changes the state: the step runs.)
+bool Agent::fields_at_rest(bool& changed) {
+    const uint32_t random_before = random_state_;
+    int32_t next[ProgramLimits::gradients];
+    bool repeats = true;
+    for (int i = 0; i < field_gradient_count_ && repeats; ++i) {
+        const FieldGradient& f = field_gradients_[i];
+        const int32_t value = slots_[program_->gradients[f.gradient].value_slot];
+        next[i] = next_gradient_value(program_->gradients[f.gradient]);
+        repeats = next[i] == value || (f.value_free && (next[i] == isa::undefined_value) ==
+                                                           (value == isa::undefined_value));
+    }
+    repeats = repeats && random_state_ == random_before;
+    random_state_ = random_before;
+    if (!repeats) {
+        return false;
+    }
+    for (int i = 0; i < field_gradient_count_; ++i) {
+        int32_t& value = slots_[program_->gradients[field_gradients_[i].gradient].value_slot];
+        changed = changed || next[i] != value;
+        value = next[i];
+    }
+#ifndef NDEBUG
+    // The values taken are the update's fixed point (a defined value that moved is the best
+    // offer, which supports it), so that the next step with the same inputs repeats this one,
+    // as World::sense's replay of unchanged agents assumes.
+    for (int i = 0; i < field_gradient_count_; ++i) {
+        const GradientInfo& g = program_->gradients[field_gradients_[i].gradient];
+        if (random_state_ == random_before && next_gradient_value(g) != slots_[g.value_slot]) {
+            __builtin_trap();
+        }
+    }
+    random_state_ = random_before;
+#endif
+    return true;
 }
 #endif
 
@@ -667,10 +789,14 @@ int32_t Agent::link_offer(Link& link, const GradientInfo& gradient, int carried)
 }
 
 void Agent::update_gradient(const GradientInfo& g) {
-    int32_t& value = slots_[g.value_slot];
+    slots_[g.value_slot] = next_gradient_value(g);
+}
+
+// The value of gradient g after this step's update (section 2.4 of docs/language.md).
+int32_t Agent::next_gradient_value(const GradientInfo& g) {
+    const int32_t value = slots_[g.value_slot];
     if (slots_[g.source_slot] != 0) {
-        value = 0;
-        return;
+        return 0;
     }
     bool any_offer = false;
     bool supported = false;
@@ -718,10 +844,9 @@ void Agent::update_gradient(const GradientInfo& g) {
         }
     }
     if (!any_offer || (value != isa::undefined_value && !supported)) {
-        value = isa::undefined_value; // nothing received, or the support was lost
-    } else if (value == isa::undefined_value || value > best) {
-        value = best;
+        return isa::undefined_value; // nothing received, or the support was lost
     }
+    return value == isa::undefined_value || value > best ? best : value;
 }
 
 void Agent::update_relay(const RelayInfo& r) {

@@ -321,6 +321,7 @@ class Agent {
     void publish();
 
     void update_gradient(const GradientInfo& gradient);
+    int32_t next_gradient_value(const GradientInfo& gradient);
     void update_relay(const RelayInfo& relay);
     int32_t link_offer(Link& link, const GradientInfo& gradient, int carried_index);
     int carried_index(uint8_t port, uint8_t gradient) const;
@@ -437,8 +438,28 @@ class Agent {
     StepState step_state() const;
     void save_state();
     bool same_state() const;
-    bool same_inputs() const;
+    // How this step's inputs differ from those of the step at rest: not at all, only in bits
+    // of records that no more than their own gradient reads (rest_field_mask_), or otherwise.
+    enum class InputChange : uint8_t { None, FieldsOnly, Other };
+    InputChange input_change() const;
+    bool same_inputs() const {
+        return input_change() == InputChange::None;
+    }
     void remember_inputs();
+    void remember_records();
+    bool fields_at_rest(bool& changed);
+    // The gradients over classes whose neighbours' values nothing but the gradient itself
+    // reads (no field read of any function), and their bits of a record: when only those bits
+    // changed, the step repeats the one at rest if each such gradient keeps its value, or (if
+    // `value_free`: no function reads its value, only whether it is defined) stays defined or
+    // undefined.
+    struct FieldGradient {
+        uint8_t gradient;
+        bool value_free;
+    };
+    FieldGradient field_gradients_[ProgramLimits::gradients];
+    int field_gradient_count_ = 0;
+    uint64_t rest_field_mask_[ProgramLimits::broadcast_bytes / 8];
 #endif
     NeighbourEntry neighbours_[CoreLimits::neighbours];
     // Entry n's record at 8 * program_->broadcast_words() * n. A field is read with an 8-byte

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -470,6 +471,114 @@ rule look {
 #if DEVO_STEP_MEMO
     EXPECT_GT(memoised->replayed_steps(), 30u);
     EXPECT_EQ(plain->replayed_steps(), 0u);
+#endif
+}
+
+// Two neighbours whose `hops` values follow a script, ten steps each: the agent with the memo
+// and one without see the same, and must hold the same slots and broadcast the same record
+// every step. Returns the steps replayed with the memo.
+std::uint64_t run_hops_script(const std::string& text, const std::vector<std::string>& states) {
+    CompiledGenome g = devo::testing::compile_text("hops.genome", text);
+    devo::testing::WithoutMemo without(*g.code);
+    auto memoised = std::make_unique<devo::core::Agent>();
+    auto plain = std::make_unique<devo::core::Agent>();
+    memoised->start(*g.program, *g.code, 0, 0, 1, nullptr);
+    plain->start(*g.program, without, 0, 0, 1, nullptr);
+    // (neighbour 1's hops, neighbour 2's hops) and the agent's value that follows.
+    const struct {
+        int first, second, expected;
+    } script[] = {{2, 3, 3}, {2, 5, 3}, {2, 1, 2}, {undefined, undefined, undefined}, {2, 1, 2}};
+    const int hops = g.slot("hops");
+    devo::core::Neighbour others[2]{};
+    for (int n = 0; n < 2; ++n) {
+        others[n].id = n + 1;
+        others[n].distance = 500;
+    }
+    for (int step = 0; step < 50; ++step) {
+        const auto& phase = script[step / 10];
+        devo::core::write_record(*g.program, others[0].record, static_cast<std::uint16_t>(hops),
+                                 phase.first);
+        devo::core::write_record(*g.program, others[1].record, static_cast<std::uint16_t>(hops),
+                                 phase.second);
+        for (auto* agent : {memoised.get(), plain.get()}) {
+            agent->set_neighbours(others, 2);
+            agent->step();
+        }
+        EXPECT_EQ(memoised->slot(hops), phase.expected) << "step " << step;
+        for (int s = 0; s < g.program->slot_count; ++s) {
+            EXPECT_EQ(memoised->slot(s), plain->slot(s)) << "slot " << s << ", step " << step;
+        }
+        EXPECT_TRUE(std::equal(memoised->record(),
+                               memoised->record() + g.program->broadcast_bytes(), plain->record()))
+            << "step " << step;
+        for (const std::string& state : states) {
+            EXPECT_EQ(memoised->slot(g.slot(state)), plain->slot(g.slot(state)))
+                << state << ", step " << step;
+        }
+        if (testing::Test::HasFailure()) {
+            break;
+        }
+    }
+    EXPECT_EQ(plain->replayed_steps(), 0u);
+    return memoised->replayed_steps();
+}
+
+// A gradient whose neighbours' values nothing but its own update reads: a change of them alone
+// replays the step when the agent's value stays (step 10), or, when the genome reads only
+// whether the value is defined, when it stays defined (step 20: a shorter way while the support
+// stays, 3 to 2, broadcast as 2). A change to or from undefined (steps 30, 40) runs the step,
+// and so does the step after it.
+TEST(StepMemo, AGradientThatOnlyItsUpdateReadsReplaysWhileItStaysDefined) {
+    std::uint64_t replayed = run_hops_script(R"(genome hops;
+role a;
+state lost : bool = false;
+class anyone(n) when true { spring off; messages; }
+gradient hops over anyone;
+rule look {
+    if defined(hops) { lost = false; } else { lost = true; }
+}
+)",
+                                             {"lost"});
+#if DEVO_STEP_MEMO
+    // Steps 0 and 1 run (the value is taken, then seen to rest), 2..29 replay; 30, 31, 40, 41
+    // run; 32..39 and 42..49 replay.
+    EXPECT_EQ(replayed, 28u + 8u + 8u);
+#else
+    EXPECT_EQ(replayed, 0u);
+#endif
+}
+
+// Where the genome reads the value itself, a new value runs the step (step 20: `far` turns
+// false); where it reads the neighbours' values, every change of them runs it (step 10).
+TEST(StepMemo, AGradientWhoseValueIsReadRunsTheStepWhenItChanges) {
+    std::uint64_t value_read = run_hops_script(R"(genome hops;
+role a;
+state far : bool = false;
+class anyone(n) when true { spring off; messages; }
+gradient hops over anyone;
+rule look {
+    if hops > 2 { far = true; } else { far = false; }
+}
+)",
+                                               {"far"});
+    std::uint64_t neighbours_read = run_hops_script(R"(genome hops;
+role a;
+state higher : int in 0..16 = 0;
+class anyone(n) when true { spring off; messages; }
+gradient hops over anyone;
+rule look {
+    higher = count(m where m.hops > hops);
+}
+)",
+                                                    {"higher"});
+#if DEVO_STEP_MEMO
+    // 2..9 and 10..19 replay, 20 and 21 run, then as above.
+    EXPECT_EQ(value_read, 8u + 10u + 8u + 8u + 8u);
+    // 10 and 11 run too (and so 12..19 replay).
+    EXPECT_EQ(neighbours_read, 8u + 8u + 8u + 8u + 8u);
+#else
+    EXPECT_EQ(value_read, 0u);
+    EXPECT_EQ(neighbours_read, 0u);
 #endif
 }
 
