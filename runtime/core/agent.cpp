@@ -268,9 +268,13 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
         word = 0;
     }
     field_gradient_count_ = 0;
+    value_free_count_ = 0;
     for (int g = 0; g < program.gradient_count; ++g) {
         const GradientInfo& info = program.gradients[g];
         const SlotInfo& slot = program.slots[info.value_slot];
+        if (!info.over_link && !read.values[info.value_slot]) {
+            value_free_slots_[value_free_count_++] = info.value_slot;
+        }
         if (info.over_link || !slot.broadcast || read.of_neighbours[info.value_slot]) {
             continue;
         }
@@ -445,6 +449,17 @@ void Agent::step() {
         resting_ = quiet && outbox_count_ == 0 && same_state();
         if (resting_) {
             remember_inputs();
+#ifndef NDEBUG
+            // A value-free gradient's new value is its update's fixed point (same_state).
+            const uint32_t random_before = random_state_;
+            for (int g = 0; g < program_->gradient_count; ++g) {
+                const GradientInfo& info = program_->gradients[g];
+                if (!info.over_link && next_gradient_value(info) != slots_[info.value_slot]) {
+                    __builtin_trap();
+                }
+            }
+            random_state_ = random_before;
+#endif
         }
         return;
     }
@@ -530,7 +545,8 @@ void Agent::save_state() {
 
 bool Agent::same_state() const {
     const Program& p = *program_;
-    if (step_state() != rest_state_ || !same_slots(rest_slots_, slots_, p.slot_count)) {
+    if (step_state() != rest_state_ ||
+        (!same_slots(rest_slots_, slots_, p.slot_count) && !same_slots_but_values())) {
         return false;
     }
     for (int l = 0; l < link_count_; ++l) {
@@ -562,6 +578,23 @@ void Agent::remember_inputs() {
         rest_angles_[n] = neighbours_[n].angle;
         rest_distances_[n] = neighbours_[n].distance;
     }
+}
+
+// The slots as the step began but for value-free gradients' values that stayed defined (or
+// undefined). Such a value changed in the fields stage alone, to the best offer, which
+// supports it: with the same inputs the next update keeps it, and the rest of the step reads
+// only whether it is defined.
+bool Agent::same_slots_but_values() const {
+    const Program& p = *program_;
+    bool same = true;
+    for (int s = 0; s < p.slot_count && same; ++s) {
+        same = slots_[s] == rest_slots_[s];
+        for (int v = 0; v < value_free_count_ && !same; ++v) {
+            same = value_free_slots_[v] == s &&
+                   (slots_[s] == isa::undefined_value) == (rest_slots_[s] == isa::undefined_value);
+        }
+    }
+    return same;
 }
 
 // Only the records: the ids, classes and geometry are those remembered.

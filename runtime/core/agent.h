@@ -459,6 +459,12 @@ class Agent {
     };
     FieldGradient field_gradients_[ProgramLimits::gradients];
     int field_gradient_count_ = 0;
+    // The value slots of the gradients over classes whose value no function reads (only
+    // whether it is defined): a step that changed one of them but not whether it is defined is
+    // still at rest, since the value it took is its update's fixed point.
+    uint8_t value_free_slots_[ProgramLimits::gradients];
+    int value_free_count_ = 0;
+    bool same_slots_but_values() const;
     uint64_t rest_field_mask_[ProgramLimits::broadcast_bytes / 8];
 #endif
     NeighbourEntry neighbours_[CoreLimits::neighbours];

@@ -474,9 +474,9 @@ rule look {
 #endif
 }
 
-// Two neighbours whose `hops` values follow a script, ten steps each: the agent with the memo
-// and one without see the same, and must hold the same slots and broadcast the same record
-// every step. Returns the steps replayed with the memo.
+// Two neighbours whose `hops` values (and the second's id) follow a script, ten steps each: the
+// agent with the memo and one without see the same, and must hold the same slots and broadcast
+// the same record every step. Returns the steps replayed with the memo.
 std::uint64_t run_hops_script(const std::string& text, const std::vector<std::string>& states) {
     CompiledGenome g = devo::testing::compile_text("hops.genome", text);
     devo::testing::WithoutMemo without(*g.code);
@@ -484,18 +484,23 @@ std::uint64_t run_hops_script(const std::string& text, const std::vector<std::st
     auto plain = std::make_unique<devo::core::Agent>();
     memoised->start(*g.program, *g.code, 0, 0, 1, nullptr);
     plain->start(*g.program, without, 0, 0, 1, nullptr);
-    // (neighbour 1's hops, neighbour 2's hops) and the agent's value that follows.
+    // (neighbour 1's hops, the second neighbour's id and hops) and the agent's value that
+    // follows. At step 50 the second neighbour is another robot, with a shorter way, while the
+    // first keeps supporting the value.
     const struct {
-        int first, second, expected;
-    } script[] = {{2, 3, 3}, {2, 5, 3}, {2, 1, 2}, {undefined, undefined, undefined}, {2, 1, 2}};
+        int first, second_id, second, expected;
+    } script[] = {{2, 2, 3, 3}, {2, 2, 5, 3}, {2, 2, 1, 2}, {undefined, 2, undefined, undefined},
+                  {2, 2, 1, 2}, {1, 3, 0, 1}};
+    constexpr int steps = 10 * static_cast<int>(std::size(script));
     const int hops = g.slot("hops");
     devo::core::Neighbour others[2]{};
     for (int n = 0; n < 2; ++n) {
-        others[n].id = n + 1;
         others[n].distance = 500;
     }
-    for (int step = 0; step < 50; ++step) {
+    for (int step = 0; step < steps; ++step) {
         const auto& phase = script[step / 10];
+        others[0].id = 1;
+        others[1].id = phase.second_id;
         devo::core::write_record(*g.program, others[0].record, static_cast<std::uint16_t>(hops),
                                  phase.first);
         devo::core::write_record(*g.program, others[1].record, static_cast<std::uint16_t>(hops),
@@ -527,7 +532,8 @@ std::uint64_t run_hops_script(const std::string& text, const std::vector<std::st
 // replays the step when the agent's value stays (step 10), or, when the genome reads only
 // whether the value is defined, when it stays defined (step 20: a shorter way while the support
 // stays, 3 to 2, broadcast as 2). A change to or from undefined (steps 30, 40) runs the step,
-// and so does the step after it.
+// and so does the step after it. A new neighbour (step 50) runs the step; the value it takes
+// (2 to 1) is the update's fixed point, so the next step is at rest.
 TEST(StepMemo, AGradientThatOnlyItsUpdateReadsReplaysWhileItStaysDefined) {
     std::uint64_t replayed = run_hops_script(R"(genome hops;
 role a;
@@ -541,15 +547,16 @@ rule look {
                                              {"lost"});
 #if DEVO_STEP_MEMO
     // Steps 0 and 1 run (the value is taken, then seen to rest), 2..29 replay; 30, 31, 40, 41
-    // run; 32..39 and 42..49 replay.
-    EXPECT_EQ(replayed, 28u + 8u + 8u);
+    // run; 32..39 and 42..49 replay; 50 runs, 51..59 replay.
+    EXPECT_EQ(replayed, 28u + 8u + 8u + 9u);
 #else
     EXPECT_EQ(replayed, 0u);
 #endif
 }
 
 // Where the genome reads the value itself, a new value runs the step (step 20: `far` turns
-// false); where it reads the neighbours' values, every change of them runs it (step 10).
+// false), and the step after it (51 too); where it reads the neighbours' values, every change
+// of them runs it (step 10).
 TEST(StepMemo, AGradientWhoseValueIsReadRunsTheStepWhenItChanges) {
     std::uint64_t value_read = run_hops_script(R"(genome hops;
 role a;
@@ -572,10 +579,10 @@ rule look {
 )",
                                                     {"higher"});
 #if DEVO_STEP_MEMO
-    // 2..9 and 10..19 replay, 20 and 21 run, then as above.
-    EXPECT_EQ(value_read, 8u + 10u + 8u + 8u + 8u);
+    // 2..9 and 10..19 replay, 20 and 21 run, then as above but 50 and 51 run.
+    EXPECT_EQ(value_read, 8u + 10u + 8u + 8u + 8u + 8u);
     // 10 and 11 run too (and so 12..19 replay).
-    EXPECT_EQ(neighbours_read, 8u + 8u + 8u + 8u + 8u);
+    EXPECT_EQ(neighbours_read, 8u + 8u + 8u + 8u + 8u + 8u);
 #else
     EXPECT_EQ(value_read, 0u);
     EXPECT_EQ(neighbours_read, 0u);
