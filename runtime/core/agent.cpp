@@ -425,7 +425,7 @@ void Agent::step() {
             // The step would repeat the last one, which changed nothing and sent nothing: the
             // same classes, motion and record; only the springs see the geometry move. (When
             // only gradients' values changed, and only their own updates read them: if each
-            // keeps its value.)
+            // keeps its value, or stays defined where only that is read; fields_at_rest.)
             for (int n = 0; n < neighbour_count_; ++n) {
                 neighbours_[n].neighbour_class = rest_classes_[n];
             }
