@@ -575,8 +575,12 @@ void Agent::remember_inputs() {
             rest_records_[n * words + w] =
                 detail::load_le64(neighbour_records_ + 8 * (words * n + w));
         }
-        rest_angles_[n] = neighbours_[n].angle;
-        rest_distances_[n] = neighbours_[n].distance;
+    }
+    if (rest_geometry_) { // else nothing reads them (nor asks the cache for them: prefetch_step)
+        for (int n = 0; n < neighbour_count_; ++n) {
+            rest_angles_[n] = neighbours_[n].angle;
+            rest_distances_[n] = neighbours_[n].distance;
+        }
     }
 }
 
