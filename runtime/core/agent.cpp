@@ -167,19 +167,28 @@ int32_t spring_force(int32_t stretch, int32_t k) {
 
 } // namespace
 
-bool reads_neighbour_geometry(const Program& p) {
+namespace {
+// Calls visit(op, code + pc) for each instruction of each function of a verified program.
+template <typename Visit>
+void for_each_instruction(const Program& p, Visit&& visit) {
     for (int f = 0; f < p.function_count; ++f) {
         const FunctionInfo& info = p.functions[f];
         const uint8_t* code = p.code + info.code_offset;
         for (uint32_t pc = 0; pc < info.code_bytes;) {
             auto op = static_cast<isa::Opcode>(code[pc]);
-            if (op == isa::Opcode::NDIST || op == isa::Opcode::NANGLE) {
-                return true;
-            }
+            visit(op, code + pc);
             pc += 1 + static_cast<uint32_t>(isa::operand_bytes(isa::info(op).format));
         }
     }
-    return false;
+}
+} // namespace
+
+bool reads_neighbour_geometry(const Program& p) {
+    bool reads = false;
+    for_each_instruction(p, [&](isa::Opcode op, const uint8_t*) {
+        reads = reads || op == isa::Opcode::NDIST || op == isa::Opcode::NANGLE;
+    });
+    return reads;
 }
 
 #if DEVO_STEP_MEMO
@@ -192,23 +201,16 @@ struct SlotsRead {
 };
 
 void slots_read(const Program& p, SlotsRead& read) {
-    for (int f = 0; f < p.function_count; ++f) {
-        const FunctionInfo& info = p.functions[f];
-        const uint8_t* code = p.code + info.code_offset;
-        for (uint32_t pc = 0; pc < info.code_bytes;) {
-            auto op = static_cast<isa::Opcode>(code[pc]);
-            auto operand = [&] { // a slot (verified)
-                return static_cast<unsigned>(code[pc + 1] | code[pc + 2] << 8) %
-                       ProgramLimits::slots;
-            };
-            if (op == isa::Opcode::NFIELD || op == isa::Opcode::NFIELD_CURRENT) {
-                read.of_neighbours[operand()] = true;
-            } else if (op == isa::Opcode::LOAD) {
-                read.values[operand()] = true;
-            }
-            pc += 1 + static_cast<uint32_t>(isa::operand_bytes(isa::info(op).format));
+    for_each_instruction(p, [&](isa::Opcode op, const uint8_t* at) {
+        auto slot = [&] { // verified
+            return static_cast<unsigned>(at[1] | at[2] << 8) % ProgramLimits::slots;
+        };
+        if (op == isa::Opcode::NFIELD || op == isa::Opcode::NFIELD_CURRENT) {
+            read.of_neighbours[slot()] = true;
+        } else if (op == isa::Opcode::LOAD) {
+            read.values[slot()] = true;
         }
-    }
+    });
 }
 } // namespace
 #endif
@@ -566,16 +568,12 @@ bool Agent::same_state() const {
 // broadcast bytes, packed, so that a small record is one word; a record is zero past them),
 // and their geometry (compared only if the genome reads it).
 void Agent::remember_inputs() {
-    const int words = rest_words_;
     rest_count_ = neighbour_count_;
     for (int n = 0; n < neighbour_count_; ++n) {
         rest_ids_[n] = neighbours_[n].id;
         rest_classes_[n] = neighbours_[n].neighbour_class;
-        for (int w = 0; w < words; ++w) {
-            rest_records_[n * words + w] =
-                detail::load_le64(neighbour_records_ + 8 * (words * n + w));
-        }
     }
+    remember_records();
     if (rest_geometry_) { // else nothing reads them (nor asks the cache for them: prefetch_step)
         for (int n = 0; n < neighbour_count_; ++n) {
             rest_angles_[n] = neighbours_[n].angle;
@@ -601,7 +599,7 @@ bool Agent::same_slots_but_values() const {
     return same;
 }
 
-// Only the records: the ids, classes and geometry are those remembered.
+// The neighbours' records (remember_inputs, or alone where only records changed).
 void Agent::remember_records() {
     const int words = rest_words_;
     for (int n = 0; n < neighbour_count_; ++n) {
