@@ -48,8 +48,19 @@ set(CMAKE_ENABLE_EXPORTS ON)
 
 enable_testing()
 
+# `cmake --install build --prefix PREFIX`: PREFIX/bin/devo, the agent-core headers its
+# generated-C++ engine compiles genomes against (PREFIX/share/devo/include), the shipped genomes
+# and experiments (PREFIX/share/devo/genomes) and the documentation (PREFIX/share/doc/devo).
+include(GNUInstallDirs)
+set(DEVO_INSTALL_INCLUDE_DIR ${CMAKE_INSTALL_DATADIR}/devo/include)
+
 add_subdirectory(runtime)
 add_subdirectory(compiler)
 add_subdirectory(targets/host)
 add_subdirectory(tests)
 add_subdirectory(bench)
+
+install(DIRECTORY genomes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/devo/genomes
+        FILES_MATCHING PATTERN "*.genome" PATTERN "*.experiment")
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")

@@ -59,7 +59,13 @@ foreach(header ${DEVO_CORE_HEADERS})
   list(APPEND DEVO_ENGINE_HEADERS ${copy})
 endforeach()
 add_custom_target(devo_engine_headers DEPENDS ${DEVO_ENGINE_HEADERS})
+install(FILES ${DEVO_ENGINE_HEADERS} DESTINATION ${DEVO_INSTALL_INCLUDE_DIR}/runtime/core)
+# The installed headers as the installed devo finds them: relative to its own directory, so
+# that the prefix given to `cmake --install` is the one that counts.
+file(RELATIVE_PATH DEVO_INSTALLED_INCLUDE_DIR /prefix/${CMAKE_INSTALL_BINDIR}
+     /prefix/${DEVO_INSTALL_INCLUDE_DIR})
 add_dependencies(devo_cpp_engine devo_engine_headers)
 target_compile_definitions(devo_cpp_engine PRIVATE DEVO_HOST_CXX="${CMAKE_CXX_COMPILER}"
                                                    DEVO_INCLUDE_DIR="${DEVO_ENGINE_INCLUDE_DIR}"
+                                                   DEVO_INSTALLED_INCLUDE_DIR="${DEVO_INSTALLED_INCLUDE_DIR}"
                                                    DEVO_HOST_NATIVE=$<BOOL:${DEVO_NATIVE}>)

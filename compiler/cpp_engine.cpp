@@ -27,6 +27,9 @@
 #ifndef DEVO_HOST_NATIVE
 #define DEVO_HOST_NATIVE 0
 #endif
+#ifndef DEVO_INSTALLED_INCLUDE_DIR
+#define DEVO_INSTALLED_INCLUDE_DIR "../share/devo/include"
+#endif
 
 namespace devo {
 
@@ -129,14 +132,39 @@ std::string CppEngine::built_include_dir() {
     return DEVO_INCLUDE_DIR;
 }
 
+std::string CppEngine::installed_include_dir() {
+    // The running executable's own path (Linux), not argv[0], which a shell's PATH search or
+    // a symbolic link may not resolve.
+    std::error_code error;
+    const fs::path executable = fs::read_symlink("/proc/self/exe", error);
+    if (error || executable.empty()) {
+        return {};
+    }
+    return fs::weakly_canonical(executable.parent_path() / DEVO_INSTALLED_INCLUDE_DIR, error)
+        .string();
+}
+
+std::string CppEngine::default_include_dir() {
+    const std::string installed = installed_include_dir();
+    std::error_code error;
+    if (!installed.empty() &&
+        fs::is_regular_file(fs::path(installed) / "runtime" / "core" / "agent.h", error)) {
+        return installed;
+    }
+    return built_include_dir();
+}
+
+std::string CppEngine::include_dir(const CppEngineOptions& options) {
+    return !options.include_dir.empty() ? options.include_dir
+                                        : from_env("DEVO_INCLUDE_DIR", default_include_dir());
+}
+
 std::unique_ptr<CppEngine> CppEngine::load(const core::Program& program,
                                            const CppEngineOptions& options, std::string& error) {
     const std::string symbol = "devo_genome";
     std::string compiler =
         !options.compiler.empty() ? options.compiler : from_env("DEVO_CXX", DEVO_HOST_CXX);
-    std::string include = !options.include_dir.empty()
-                              ? options.include_dir
-                              : from_env("DEVO_INCLUDE_DIR", built_include_dir());
+    std::string include = include_dir(options);
     std::string cache = !options.cache_dir.empty()
                             ? options.cache_dir
                             : from_env("DEVO_CACHE_DIR", default_cache_dir());
@@ -245,7 +273,7 @@ std::unique_ptr<CppEngine> CppEngine::load(const core::Program& program,
         error = fmt::format("{} was compiled against agent-core headers ({}/runtime/core) that "
                             "lay out the agent otherwise than this devo was built with; unset "
                             "DEVO_INCLUDE_DIR to use the headers it was built with ({})",
-                            object, include, built_include_dir());
+                            object, include, default_include_dir());
         return nullptr;
     }
     std::unique_ptr<CppEngine> engine(new CppEngine());

@@ -17,14 +17,23 @@ namespace devo {
 struct CppEngineOptions {
     std::string compiler;    // empty: $DEVO_CXX, else the compiler that built devo
     std::string cache_dir;   // empty: $DEVO_CACHE_DIR, else $XDG_CACHE_HOME/devo, ~/.cache/devo
-    std::string include_dir; // empty: $DEVO_INCLUDE_DIR, else the build's copy of the headers
+    std::string include_dir; // empty: $DEVO_INCLUDE_DIR, else default_include_dir()
 };
 
 class CppEngine {
   public:
     // The tree whose runtime/core headers genomes are compiled against when neither the
-    // options nor $DEVO_INCLUDE_DIR name one: the copy the build took (BUILD/engine-include).
+    // options nor $DEVO_INCLUDE_DIR name one: the installed copy next to the executable
+    // (installed_include_dir) if it holds them, else the copy the build took.
+    static std::string default_include_dir();
+    // The copy the build took (BUILD/engine-include).
     static std::string built_include_dir();
+    // Where `cmake --install` puts the headers, seen from the running executable:
+    // PREFIX/share/devo/include for PREFIX/bin/devo (empty if the executable is not found).
+    static std::string installed_include_dir();
+    // The tree `load` compiles against: the options', else $DEVO_INCLUDE_DIR, else
+    // default_include_dir().
+    static std::string include_dir(const CppEngineOptions& options);
     // Null on failure, with a one-line reason (the compiler's output is kept in the cache).
     static std::unique_ptr<CppEngine> load(const core::Program& program,
                                            const CppEngineOptions& options, std::string& error);

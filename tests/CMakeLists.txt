@@ -183,6 +183,10 @@ devo_exit_test(cli.sim_crowded_placement 1
 devo_exit_test(cli.test_crowded_placement 1
                "FAIL too-crowded: 0 of 3 seeds passed \\(need 3\\)[^\n]*failed seeds 1, 2, 3\n0 passed, 1 failed\ndevo: too-crowded: seed 1: [^\n]*too crowded"
                $<TARGET_FILE:devo> test ${CMAKE_CURRENT_SOURCE_DIR}/data/too_crowded.experiment)
+# cmake --install: the installed devo compiles genomes against the headers installed with it.
+add_test(NAME cli.installed_devo_runs_on_its_own
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+                 -DROOT=${CMAKE_CURRENT_BINARY_DIR}/install-test -P ${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
 add_test(NAME cli.sim_failure_keeps_earlier_outputs
          COMMAND ${CMAKE_COMMAND} -DDEVO=$<TARGET_FILE:devo>
                  -DEXPERIMENT=${CMAKE_CURRENT_SOURCE_DIR}/data/too_crowded.experiment

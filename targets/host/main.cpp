@@ -2,6 +2,7 @@
 #include "compiler/ast_dump.h"
 #include "compiler/bounds.h"
 #include "compiler/bytecode.h"
+#include "compiler/cpp_engine.h"
 #include "compiler/emit_cpp.h"
 #include "compiler/front_end.h"
 #include "compiler/lower.h"
@@ -500,7 +501,11 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
 int main(int argc, char** argv) {
     CLI::App app{"devo: genome language, compiler and runtime for morphogenetic robot swarms"};
     app.require_subcommand(1);
-    app.set_version_flag("--version", "devo 0.1.0");
+    // The version, and the agent-core headers the generated-C++ engine would compile against.
+    app.set_version_flag(
+        "--version",
+        fmt::format("devo {}\ngenerated-C++ engine: agent-core headers in {}/runtime/core",
+                    DEVO_VERSION, devo::CppEngine::include_dir({})));
 
     CheckOptions check;
     CLI::App* check_command =
