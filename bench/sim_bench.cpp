@@ -32,7 +32,8 @@ const devo::testing::CompiledGenome& compiled(Workload workload, devo::testing::
     return it->second;
 }
 
-void whole_step(benchmark::State& state, Workload workload, devo::testing::Engine engine) {
+void whole_step(benchmark::State& state, Workload workload, devo::testing::Engine engine,
+                int threads) {
     const auto& genome = compiled(workload, engine);
     const int robots = static_cast<int>(state.range(0));
     const int refresh = static_cast<int>(state.range(1));
@@ -42,6 +43,7 @@ void whole_step(benchmark::State& state, Workload workload, devo::testing::Engin
     config.arena_width = config.arena_height = 2 * half + 4;
     config.cutoff = 1.78;
     config.refresh_period = refresh;
+    config.threads = threads;
     if (workload == Workload::HopCountDisk) {
         config.neighbourhood = devo::sim::NeighbourhoodModel::UnitDisk;
     }
@@ -103,7 +105,7 @@ void register_all() {
         for (auto [engine, name] :
              {std::pair{devo::testing::Engine::Vm, "vm"}, {devo::testing::Engine::Cpp, "cpp"}}) {
             auto run = [workload = workload, engine = engine](benchmark::State& state) {
-                whole_step(state, workload, engine);
+                whole_step(state, workload, engine, 1);
             };
             std::string base = std::string(workload_name) + "/" + name;
             benchmark::RegisterBenchmark(base.c_str(), run)
@@ -119,8 +121,26 @@ void register_all() {
     }
 }
 
+// The branched genome with the sense and genome stages on two threads (WorldConfig::threads;
+// the run is the same): whole_step_2_threads/ENGINE/robots:N/refresh:K. Not the issue's
+// one-core figure; what a second core adds.
+void register_two_threads() {
+    for (auto [engine, name] :
+         {std::pair{devo::testing::Engine::Vm, "vm"}, {devo::testing::Engine::Cpp, "cpp"}}) {
+        auto run = [engine = engine](benchmark::State& state) {
+            whole_step(state, Workload::Branched, engine, 2);
+        };
+        std::string base = std::string("whole_step_2_threads/") + name;
+        benchmark::RegisterBenchmark(base.c_str(), run)
+            ->ArgNames({"robots", "refresh"})
+            ->ArgsProduct({{1000, 10000}, {1, 10}})
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+    }
+}
+
 // Registered before main runs, so BENCHMARK_MAIN sees them.
-const bool registered = (register_all(), true);
+const bool registered = (register_all(), register_two_threads(), true);
 
 } // namespace
 

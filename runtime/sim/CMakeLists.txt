@@ -9,8 +9,9 @@ add_library(devo_robot_models STATIC robot_model.cpp)
 target_include_directories(devo_robot_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(devo_robot_models PRIVATE ${DEVO_WARNINGS})
 
-add_library(devo_sim STATIC world.cpp)
-target_link_libraries(devo_sim PUBLIC devo_core devo_robot_models PRIVATE devo_neighbourhood)
+find_package(Threads REQUIRED)
+add_library(devo_sim STATIC world.cpp workers.cpp)
+target_link_libraries(devo_sim PUBLIC devo_core devo_robot_models Threads::Threads PRIVATE devo_neighbourhood)
 target_compile_options(devo_sim PRIVATE ${DEVO_WARNINGS})
 
 # Experiment files (YAML) loaded into plain data; yaml-cpp is confined to experiment.cpp.

@@ -87,6 +87,21 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
         keep_record(i);
     }
     refresh_neighbourhood();
+    const int threads = std::max(config_.threads, 1);
+    parts_.resize(static_cast<std::size_t>(threads));
+    if (threads > 1) {
+        workers_ = std::make_unique<Workers>(threads);
+    }
+}
+
+World::~World() = default;
+
+std::uint64_t World::unchanged_steps() const {
+    std::uint64_t total = unchanged_steps_;
+    for (const Part& part : parts_) {
+        total += part.unchanged_steps;
+    }
+    return total;
 }
 
 void World::keep_record(std::size_t i) {
@@ -189,15 +204,10 @@ void World::refresh_neighbourhood() {
     edge_distance_.resize(edges_.size());
 }
 
-// Each agent's neighbour table (nearest first when over capacity, then by id) with the
-// records published last step, and the messages sent last step to agents now in contact.
-void World::sense() {
-    // mail_ holds last step's outboxes, gathered in agent order as the agents ran.
-    // The geometry of each edge once: its length, and its direction from the first end (the
-    // second end sees the first half a turn the other way).
-    // A program that reads no geometry (no spring, no n.dist or n.angle) is given none.
-    std::size_t at = geometry_ ? 0 : edges_.size();
-    for (; at + geometry::lanes <= edges_.size(); at += geometry::lanes) {
+// The geometry of edges begin .. end - 1 (sense), several at a time where it can.
+void World::edge_geometries(std::size_t begin, std::size_t end) {
+    std::size_t at = begin;
+    for (; at + geometry::lanes <= end; at += geometry::lanes) {
         // Built whole, in registers (geometry::build): lanes written one at a time go through
         // memory, and the vector's load then waits for every store (a store-forwarding stall
         // per edge pair, which cost more than the geometry itself).
@@ -218,10 +228,26 @@ void World::sense() {
             edge_distance_[at + static_cast<std::size_t>(k)] = out[k].distance;
         }
     }
-    for (; at < edges_.size(); ++at) {
+    for (; at < end; ++at) {
         const geometry::Edge out = edge_geometry(at);
         edge_angle_[at] = out.angle;
         edge_distance_[at] = out.distance;
+    }
+}
+
+// Each agent's neighbour table (nearest first when over capacity, then by id) with the
+// records published last step, and the messages sent last step to agents now in contact.
+void World::sense() {
+    // mail_ holds last step's outboxes, gathered in agent order as the agents ran.
+    // The geometry of each edge once: its length, and its direction from the first end (the
+    // second end sees the first half a turn the other way).
+    // A program that reads no geometry (no spring, no n.dist or n.angle) is given none.
+    if (geometry_ && workers_) {
+        workers_->run(edges_.size(), [this](int, std::size_t begin, std::size_t end) {
+            edge_geometries(begin, end);
+        });
+    } else if (geometry_) {
+        edge_geometries(0, edges_.size());
     }
     // Genome messages and link requests need contact; link answers and handovers do not
     // (agent.h). Delivered first: an agent with mail is not unchanged.
@@ -231,8 +257,21 @@ void World::sense() {
             agents_[m.to].deliver(m);
         }
     }
+    if (workers_) {
+        workers_->run(agents_.size(), [this](int part, std::size_t begin, std::size_t end) {
+            sense_agents(part, begin, end);
+        });
+    } else {
+        sense_agents(0, 0, agents_.size());
+    }
+}
+
+// Agents begin .. end - 1 of the sense stage: each one's table (and its records) from the
+// neighbourhood, written in place; `part` names the caller's scratch.
+void World::sense_agents(int part, std::size_t begin, std::size_t end) {
     const int record_bytes = program_.broadcast_bytes();
-    for (std::size_t i = 0; i < agents_.size(); ++i) {
+    std::vector<core::Neighbour>& nearest = parts_[static_cast<std::size_t>(part)].table;
+    for (std::size_t i = begin; i < end; ++i) {
         const auto first = static_cast<std::size_t>(adjacency_start_[i]);
         const auto count = static_cast<std::size_t>(adjacency_start_[i + 1]) - first;
         const std::int32_t heading = to_bau(heading_[i]);
@@ -295,16 +334,16 @@ void World::sense() {
             continue;
         }
         // Over capacity: the nearest, sorted here first.
-        table_.resize(count);
+        nearest.resize(count);
         for (std::size_t k = 0; k < count; ++k) {
-            fill(table_[k], table_[k].record, k);
+            fill(nearest[k], nearest[k].record, k);
         }
-        std::stable_sort(table_.begin(), table_.end(),
+        std::stable_sort(nearest.begin(), nearest.end(),
                          [](const auto& a, const auto& b) { return a.distance < b.distance; });
-        table_.resize(core::CoreLimits::neighbours);
-        std::sort(table_.begin(), table_.end(),
+        nearest.resize(core::CoreLimits::neighbours);
+        std::sort(nearest.begin(), nearest.end(),
                   [](const auto& a, const auto& b) { return a.id < b.id; });
-        agent.set_neighbours(table_.data(), static_cast<int>(table_.size()));
+        agent.set_neighbours(nearest.data(), static_cast<int>(nearest.size()));
     }
 }
 
@@ -323,14 +362,32 @@ bool World::adjacent(int a, int b) const {
 }
 
 void World::run_genomes() {
+    mail_.clear();
+    if (!workers_) {
+        run_agents(0, agents_.size(), mail_, unchanged_steps_);
+        return;
+    }
+    workers_->run(agents_.size(), [this](int part, std::size_t begin, std::size_t end) {
+        Part& mine = parts_[static_cast<std::size_t>(part)];
+        mine.mail.clear();
+        run_agents(begin, end, mine.mail, mine.unchanged_steps);
+    });
+    // The parts' mail in part order: in agent order, as one thread gathers it.
+    for (const Part& part : parts_) {
+        mail_.insert(mail_.end(), part.mail.begin(), part.mail.end());
+    }
+}
+
+// Agents begin .. end - 1 of the genome stage, their outboxes appended to `mail` in order.
+void World::run_agents(std::size_t begin, std::size_t end, std::vector<core::Message>& mail,
+                       std::uint64_t& unchanged_steps) {
     // A few agents ahead, their memory is asked for while this one runs (thousands of agents
     // do not fit in the cache; the order of the steps is unchanged).
     constexpr std::size_t ahead = 3;
-    mail_.clear();
-    for (std::size_t i = 0; i < agents_.size(); ++i) {
+    for (std::size_t i = begin; i < end; ++i) {
         core::Agent& agent = agents_[i];
 #if DEVO_STEP_MEMO
-        if (i + ahead < agents_.size()) {
+        if (i + ahead < end) {
             if (unchanged_[i + ahead] != 0) {
                 agents_[i + ahead].prefetch_replay();
             } else {
@@ -340,12 +397,12 @@ void World::run_genomes() {
         if (unchanged_[i] != 0) {
             // The same step as the last: its record, links and (empty) outbox are as they were.
             agent.replay_unchanged();
-            ++unchanged_steps_;
+            ++unchanged_steps;
             commands_[i] = agent.motion();
             continue;
         }
 #else
-        if (i + ahead < agents_.size()) {
+        if (i + ahead < end) {
             agents_[i + ahead].prefetch_step();
         }
 #endif
@@ -358,7 +415,7 @@ void World::run_genomes() {
             keep_links(i);
         }
         for (int m = 0; m < agent.outbox_size(); ++m) {
-            mail_.push_back(agent.outbox(m));
+            mail.push_back(agent.outbox(m));
         }
     }
 }

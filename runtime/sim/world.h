@@ -7,9 +7,11 @@
 #include "runtime/sim/grid.h"
 #include "runtime/sim/neighbourhood.h"
 #include "runtime/sim/robot_model.h"
+#include "runtime/sim/workers.h"
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,9 @@ struct WorldConfig {
     bool linked_always = true;
     std::uint32_t seed = 1;
     std::vector<std::int32_t> params; // empty: the genome's defaults
+    // Threads of the stages whose agents are independent (sense, genome): a run is the same
+    // on any number of them.
+    int threads = 1;
 };
 
 struct AgentSetup {
@@ -48,6 +53,10 @@ class World {
     World(const core::Program& program, const core::GenomeCode& code, WorldConfig config,
           const std::vector<AgentSetup>& agents);
 
+    ~World();
+    World(const World&) = delete;
+    World& operator=(const World&) = delete;
+
     void step();
     void set_phase(std::uint8_t phase);
     void set_profiling(bool on) { profiling_ = on; }
@@ -62,7 +71,7 @@ class World {
     const std::vector<std::pair<int, int>>& edges() const { return edges_; }
     // Agent steps so far replayed as known unchanged (no refresh, no neighbour's record changed,
     // no mail), without comparing their inputs: a part of the agents' replayed_steps().
-    std::uint64_t unchanged_steps() const { return unchanged_steps_; }
+    std::uint64_t unchanged_steps() const;
     // Nanoseconds spent in each stage so far (profiling on).
     const std::array<std::uint64_t, static_cast<int>(Stage::Count)>& stage_nanoseconds() const {
         return stage_ns_;
@@ -82,6 +91,10 @@ class World {
     void refresh_neighbourhood();
     void sense();
     void run_genomes();
+    void sense_agents(int part, std::size_t begin, std::size_t end);
+    void edge_geometries(std::size_t begin, std::size_t end);
+    void run_agents(std::size_t begin, std::size_t end, std::vector<core::Message>& mail,
+                    std::uint64_t& unchanged_steps);
     void physics();
     void move(int i);
     void resolve_collisions();
@@ -129,7 +142,15 @@ class World {
     geometry::Edge edge_geometry(std::size_t e) const;
     std::vector<core::Message> mail_;           // last step's outboxes, by sender
     std::vector<core::MotionCommand> commands_; // last step's motion commands, by agent
-    std::vector<core::Neighbour> table_;        // scratch
+    // Each thread's part of a stage (one part without workers): its scratch, the outboxes its
+    // agents sent (run_genomes joins them in part order) and its count of unchanged steps.
+    struct Part {
+        std::vector<core::Neighbour> table;
+        std::vector<core::Message> mail;
+        std::uint64_t unchanged_steps = 0;
+    };
+    std::vector<Part> parts_;
+    std::unique_ptr<Workers> workers_;
     // Each agent's last broadcast record, packed (record_words_ words each), taken as it steps:
     // the sense stage reads its neighbours' records here, in one small array, rather than
     // from each neighbour's agent, which thousands of agents spread over megabytes.

@@ -203,6 +203,7 @@ struct SimOptions {
     std::string engine = "vm";
     std::string colour_by;             // a state to colour the picture's robots by; empty: by role
     std::optional<std::int64_t> steps; // in place of the experiment's
+    int threads = 1;                   // of the world's sense and genome stages
 };
 
 const std::map<std::string, devo::sim::Engine> engine_names = {{"vm", devo::sim::Engine::Vm},
@@ -254,6 +255,7 @@ int run_sim(const SimOptions& options) {
     if (options.steps) {
         prepared->experiment.steps = *options.steps;
     }
+    prepared->world.threads = options.threads;
     int colour_slot = -1;
     if (!options.colour_by.empty()) {
         std::string error;
@@ -572,6 +574,11 @@ int main(int argc, char** argv) {
         "Engine: vm (bytecode, the default) or cpp (generated C++, compiled once and cached)";
     sim_command->add_option("--engine", sim.engine, engine_help)
         ->check(CLI::IsMember({"vm", "cpp"}));
+    sim_command
+        ->add_option("--threads", sim.threads,
+                     "Threads of each step's sense and genome stages (default 1); the run is "
+                     "the same on any number")
+        ->check(CLI::Range(1, 256));
 
     std::vector<std::string> test_paths;
     CLI::App* test_command =

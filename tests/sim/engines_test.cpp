@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <random>
 
 namespace {
 
@@ -178,6 +179,80 @@ TEST(MemosAgreeWholeRun, BodyLimbsThroughItsPhaseChange) {
     EXPECT_EQ(plain, memoised);
     EXPECT_GT(results[0].steps, results[0].overseer.phase_changes[0].second + 1000);
 }
+
+// Threads change no run: the sense and genome stages cut into parts (WorldConfig::threads),
+// with the neighbourhood refreshed every step and every 10 steps, give the world of one thread,
+// and the same mail (every message in sender order, or the next step's differs).
+class ThreadsAgree : public testing::TestWithParam<std::string> {};
+
+TEST_P(ThreadsAgree, SameWorldEveryFiftySteps) {
+    std::string error;
+    auto prepared = prepare_shipped(GetParam(), 600, error);
+    ASSERT_TRUE(prepared) << error;
+    ASSERT_TRUE(use_test_engine(*prepared, error)) << error;
+    for (int refresh : {1, 10}) {
+        prepared->world.refresh_period = refresh;
+        prepared->world.threads = 1;
+        std::uint64_t replayed[2] = {}, unchanged[2] = {};
+        std::vector<std::uint64_t> one =
+            hashes_of_run(*prepared, 1, 50, nullptr, &replayed[0], &unchanged[0]);
+        ASSERT_EQ(one.size(), 13u) << "as placed, and every 50 steps";
+        for (int threads : {2, 3}) {
+            prepared->world.threads = threads;
+            replayed[1] = 0;
+            std::vector<std::uint64_t> several =
+                hashes_of_run(*prepared, 1, 50, nullptr, &replayed[1], &unchanged[1]);
+            EXPECT_EQ(one, several)
+                << GetParam() << ", refresh " << refresh << ", " << threads << " threads";
+            EXPECT_EQ(replayed[0], replayed[1]) << threads << " threads";
+            EXPECT_EQ(unchanged[0], unchanged[1]) << threads << " threads";
+        }
+    }
+}
+
+// The mail crosses the threads' parts in sender order: every agent broadcasts a random number
+// each step and keeps the last one it received, so a message delivered out of order changes the
+// world. 200 random walkers on 1, 2 and 3 threads.
+TEST(ThreadsAgreeOnMail, TheLastMessageReceivedIsTheSame) {
+    const std::string genome = R"(genome mail_order;
+message tick(v: int in 0..1000000);
+class everyone(n) when true { spring off; messages; }
+broadcast state last : int in -1..1000000 = -1;
+state heard : int in 0..1000000 = 0;
+role walker;
+on tick(v) { last = v; heard = heard + 1; }
+rule talk { broadcast tick(random(0, 1000000)); move random_walk; }
+)";
+    auto compiled = devo::testing::compile_text("mail_order", genome);
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> coordinate(-6, 6), angle(-3.14, 3.14);
+    std::vector<devo::sim::AgentSetup> agents;
+    for (int i = 0; i < 200; ++i) {
+        agents.push_back({0, coordinate(random), coordinate(random), angle(random)});
+    }
+    std::vector<std::uint64_t> hashes[3];
+    std::int64_t heard = 0;
+    for (int threads = 1; threads <= 3; ++threads) {
+        devo::sim::WorldConfig config;
+        config.robot = *devo::sim::find_robot_model("thesis");
+        config.cutoff = 1.5;
+        config.threads = threads;
+        devo::sim::World world(*compiled.program, *compiled.code, config, agents);
+        for (int step = 0; step < 100; ++step) {
+            world.step();
+            hashes[threads - 1].push_back(world.hash());
+        }
+        for (int i = 0; threads == 1 && i < world.size(); ++i) {
+            heard += world.agent(i).slot(compiled.slot("heard"));
+        }
+    }
+    EXPECT_GT(heard, 200 * 100) << "agents hear several neighbours a step";
+    EXPECT_EQ(hashes[0], hashes[1]) << "2 threads";
+    EXPECT_EQ(hashes[0], hashes[2]) << "3 threads";
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, ThreadsAgree, testing::ValuesIn(shipped_experiments()),
+                         [](const auto& param_info) { return param_info.param; });
 
 INSTANTIATE_TEST_SUITE_P(Shipped, MemosAgree, testing::ValuesIn(shipped_experiments()),
                          [](const auto& param_info) { return param_info.param; });
