@@ -166,17 +166,15 @@ constexpr Polar to_polar(int32_t vx, int32_t vy) {
 #endif
     for (int i = 0; i < 15; ++i) {
         // Rotate toward y = 0: clockwise while y > 0. Branch-free, since the direction is data
-        // and a mispredicted branch per round costs more than the round: both rotations are
-        // computed and a mask m (-1 when y <= 0; |y| < 2^62, so y - 1 cannot wrap) selects one,
-        // so that a round waits only on the mask and the select.
+        // and a mispredicted branch per round costs more than the round: a mask m (-1 when
+        // y <= 0; |y| < 2^62, so y - 1 cannot wrap) negates the steps, (d ^ m) - m being -d
+        // where m is -1 and d where it is 0.
         int64_t m = (y - 1) >> 63;
         int32_t m32 = static_cast<int32_t>(m);
-        int64_t dx = y >> i;
-        int64_t dy = x >> i;
-        int64_t clockwise_x = x + dx;
-        int64_t clockwise_y = y - dy;
-        x = clockwise_x ^ ((clockwise_x ^ (x - dx)) & m);
-        y = clockwise_y ^ ((clockwise_y ^ (y + dy)) & m);
+        int64_t dx = ((y >> i) ^ m) - m;
+        int64_t dy = ((x >> i) ^ m) - m;
+        x += dx;
+        y -= dy;
         angle += (detail::cordic_angles[i] ^ m32) - m32;
     }
     int64_t length = ((x >> 16) * detail::cordic_gain_q16 + (int64_t{1} << 15)) >> 16;
