@@ -89,15 +89,13 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
     refresh_neighbourhood();
     const int threads = std::max(config_.threads, 1);
     parts_.resize(static_cast<std::size_t>(threads));
-    if (threads > 1) {
-        workers_ = std::make_unique<Workers>(threads);
-    }
+    workers_ = std::make_unique<Workers>(threads); // one thread: no thread is started
 }
 
 World::~World() = default;
 
 std::uint64_t World::unchanged_steps() const {
-    std::uint64_t total = unchanged_steps_;
+    std::uint64_t total = 0;
     for (const Part& part : parts_) {
         total += part.unchanged_steps;
     }
@@ -242,12 +240,10 @@ void World::sense() {
     // The geometry of each edge once: its length, and its direction from the first end (the
     // second end sees the first half a turn the other way).
     // A program that reads no geometry (no spring, no n.dist or n.angle) is given none.
-    if (geometry_ && workers_) {
+    if (geometry_) {
         workers_->run(edges_.size(), [this](int, std::size_t begin, std::size_t end) {
             edge_geometries(begin, end);
         });
-    } else if (geometry_) {
-        edge_geometries(0, edges_.size());
     }
     // Genome messages and link requests need contact; link answers and handovers do not
     // (agent.h). Delivered first: an agent with mail is not unchanged.
@@ -257,13 +253,9 @@ void World::sense() {
             agents_[m.to].deliver(m);
         }
     }
-    if (workers_) {
-        workers_->run(agents_.size(), [this](int part, std::size_t begin, std::size_t end) {
-            sense_agents(part, begin, end);
-        });
-    } else {
-        sense_agents(0, 0, agents_.size());
-    }
+    workers_->run(agents_.size(), [this](int part, std::size_t begin, std::size_t end) {
+        sense_agents(part, begin, end);
+    });
 }
 
 // Agents begin .. end - 1 of the sense stage: each one's table (and its records) from the
@@ -362,19 +354,15 @@ bool World::adjacent(int a, int b) const {
 }
 
 void World::run_genomes() {
-    mail_.clear();
-    if (!workers_) {
-        run_agents(0, agents_.size(), mail_, unchanged_steps_);
-        return;
-    }
     workers_->run(agents_.size(), [this](int part, std::size_t begin, std::size_t end) {
         Part& mine = parts_[static_cast<std::size_t>(part)];
         mine.mail.clear();
         run_agents(begin, end, mine.mail, mine.unchanged_steps);
     });
     // The parts' mail in part order: in agent order, as one thread gathers it.
-    for (const Part& part : parts_) {
-        mail_.insert(mail_.end(), part.mail.begin(), part.mail.end());
+    mail_.swap(parts_[0].mail);
+    for (std::size_t p = 1; p < parts_.size(); ++p) {
+        mail_.insert(mail_.end(), parts_[p].mail.begin(), parts_[p].mail.end());
     }
 }
 

@@ -142,7 +142,7 @@ class World {
     geometry::Edge edge_geometry(std::size_t e) const;
     std::vector<core::Message> mail_;           // last step's outboxes, by sender
     std::vector<core::MotionCommand> commands_; // last step's motion commands, by agent
-    // Each thread's part of a stage (one part without workers): its scratch, the outboxes its
+    // Each thread's part of a stage (one part on one thread): its scratch, the outboxes its
     // agents sent (run_genomes joins them in part order) and its count of unchanged steps.
     struct Part {
         std::vector<core::Neighbour> table;
@@ -167,7 +167,6 @@ class World {
     std::vector<std::uint8_t> unchanged_;
     bool replays_unchanged_ = false;
     bool refreshed_ = false; // the neighbourhood was refreshed this step
-    std::uint64_t unchanged_steps_ = 0;
     // Each agent's links to agents with higher ids, as its last step left them: links_above_[i *
     // CoreLimits::links ..], links_above_count_[i] of them (with config_.linked_always).
     std::vector<int> links_above_;

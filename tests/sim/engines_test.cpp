@@ -102,15 +102,24 @@ bool use_test_engine(devo::sim::PreparedExperiment& prepared, std::string& error
                                  error);
 }
 
+// prepare_shipped on the engine the tests run on.
+std::optional<devo::sim::PreparedExperiment>
+prepare_on_test_engine(const std::string& name, std::int64_t steps, std::string& error) {
+    auto prepared = prepare_shipped(name, steps, error);
+    if (prepared && !use_test_engine(*prepared, error)) {
+        return std::nullopt;
+    }
+    return prepared;
+}
+
 // The host's memos (remembered classes, replayed steps at rest) change no run: every shipped
 // experiment gives the same world with them as without them, while robots move.
 class MemosAgree : public testing::TestWithParam<std::string> {};
 
 TEST_P(MemosAgree, SameWorldEveryFiftySteps) {
     std::string error;
-    auto prepared = prepare_shipped(GetParam(), 600, error);
+    auto prepared = prepare_on_test_engine(GetParam(), 600, error);
     ASSERT_TRUE(prepared) << error;
-    ASSERT_TRUE(use_test_engine(*prepared, error)) << error;
     const devo::core::GenomeCode* engine = prepared->code;
     devo::testing::WithoutMemo without(*engine);
     prepared->code = &without;
@@ -130,9 +139,8 @@ TEST_P(MemosAgree, SameWorldEveryFiftySteps) {
 // inputs compared, and that too must be the run without any memo.
 TEST_P(MemosAgree, SameWorldWithASlowRefresh) {
     std::string error;
-    auto prepared = prepare_shipped(GetParam(), 600, error);
+    auto prepared = prepare_on_test_engine(GetParam(), 600, error);
     ASSERT_TRUE(prepared) << error;
-    ASSERT_TRUE(use_test_engine(*prepared, error)) << error;
     prepared->world.refresh_period = 10;
     const devo::core::GenomeCode* engine = prepared->code;
     devo::testing::WithoutMemo without(*engine);
@@ -162,9 +170,8 @@ TEST_P(MemosAgree, SameWorldWithASlowRefresh) {
 // without them.
 TEST(MemosAgreeWholeRun, BodyLimbsThroughItsPhaseChange) {
     std::string error;
-    auto prepared = prepare_shipped("body_limbs", 0, error);
+    auto prepared = prepare_on_test_engine("body_limbs", 0, error);
     ASSERT_TRUE(prepared) << error;
-    ASSERT_TRUE(use_test_engine(*prepared, error)) << error;
     const devo::core::GenomeCode* engine = prepared->code;
     devo::testing::WithoutMemo without(*engine);
     devo::sim::RunResult results[2];
@@ -187,9 +194,8 @@ class ThreadsAgree : public testing::TestWithParam<std::string> {};
 
 TEST_P(ThreadsAgree, SameWorldEveryFiftySteps) {
     std::string error;
-    auto prepared = prepare_shipped(GetParam(), 600, error);
+    auto prepared = prepare_on_test_engine(GetParam(), 600, error);
     ASSERT_TRUE(prepared) << error;
-    ASSERT_TRUE(use_test_engine(*prepared, error)) << error;
     for (int refresh : {1, 10}) {
         prepared->world.refresh_period = refresh;
         prepared->world.threads = 1;
