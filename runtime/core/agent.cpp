@@ -326,7 +326,8 @@ void Agent::start(const Program& program, const GenomeCode& code, AgentId id, ui
     for (int i = 0; i < ProgramLimits::query_depth; ++i) {
         current_[i] = isa::nobody; // CURRENT outside its query reads nobody, never garbage
     }
-    motion_ = {isa::Motion::Springs, 0, 0};
+    motion_ = isa::Motion::Springs;
+    pull_ = {0, 0};
     if (program.init_all != isa::no_function) {
         code.call(*this, program.init_all);
     }
@@ -492,7 +493,7 @@ void Agent::prefetch_replay() const {
     // The members before record_ (the counts, the motion, the memo's flags), and for the springs
     // the table's entries and the springs' constants.
     __builtin_prefetch(this);
-    if (motion_.motion == isa::Motion::Springs) {
+    if (motion_ == isa::Motion::Springs) {
         prefetch_lines(neighbours_, static_cast<int>(sizeof(NeighbourEntry)) * neighbour_count_);
         __builtin_prefetch(springs_);
     }
@@ -501,7 +502,8 @@ void Agent::prefetch_replay() const {
 
 void Agent::run_step() {
     outbox_count_ = 0;
-    motion_ = {isa::Motion::Springs, 0, 0};
+    motion_ = isa::Motion::Springs;
+    pull_ = {0, 0};
     sense();
     fields();
     handlers();
@@ -1114,7 +1116,7 @@ void Agent::links() {
 // Springs: each neighbour in a class with a spring pulls (d > L) or pushes (d < L) with
 // magnitude k * |d - L|; the agent averages them, turns to the result and drives its length.
 void Agent::compute_motion() {
-    if (motion_.motion != isa::Motion::Springs) {
+    if (motion_ != isa::Motion::Springs) {
         return;
     }
     // 32-bit sums: a force is clamped to +-2^23 thousandths, and up to 255 of them fit in int32
@@ -1143,15 +1145,9 @@ void Agent::compute_motion() {
         fy += v.y;
         ++springs;
     }
-    if (springs == 0) {
-        motion_.turn = 0;
-        motion_.distance = 0;
-        return;
-    }
-    fixed::Polar result =
-        fixed::to_polar(fixed::divide_small(fx, springs), fixed::divide_small(fy, springs));
-    motion_.turn = result.angle;
-    motion_.distance = result.length;
+    pull_ = springs == 0 ? fixed::Vector{0, 0}
+                         : fixed::Vector{fixed::divide_small(fx, springs),
+                                         fixed::divide_small(fy, springs)};
 }
 
 void Agent::publish() {

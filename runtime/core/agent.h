@@ -192,7 +192,17 @@ class Agent {
     const uint8_t* record() const { return record_; }
     int outbox_size() const { return outbox_count_; }
     const Message& outbox(int i) const { return outbox_[i]; }
-    const MotionCommand& motion() const { return motion_; }
+    // This step's motion: its primitive, and for the springs the turn and distance toward their
+    // pull (spring_pull(), by fixed::to_polar).
+    MotionCommand motion() const {
+        const fixed::Polar toward = fixed::to_polar(pull_.x, pull_.y);
+        return {motion_, toward.angle, toward.length};
+    }
+    isa::Motion motion_kind() const { return motion_; }
+    // The springs' mean force on this agent (thousandths, in its frame; zero but for the springs
+    // primitive with a spring). A world of thousands turns these into turns and distances many
+    // at once (fixed::to_polar_each), since the rounds of one conversion wait on each other.
+    fixed::Vector spring_pull() const { return pull_; }
 
     // Asks the cache for what the next step will touch, for a world that steps thousands of
     // agents one after another (a hint only: it changes nothing).
@@ -300,7 +310,7 @@ class Agent {
     void send(uint8_t message, int32_t neighbour, const int32_t* fields);
     void broadcast(uint8_t message, uint32_t classes, const int32_t* fields);
     void move(uint8_t motion) {
-        motion_.motion = static_cast<isa::Motion>(motion);
+        motion_ = static_cast<isa::Motion>(motion);
     }
 
     // A fingerprint of this class's layout: its size and the offsets of its members. Code
@@ -345,7 +355,8 @@ class Agent {
     int inbox_count_ = 0;
     int outbox_count_ = 0;
     int link_count_ = 0;
-    MotionCommand motion_{isa::Motion::Springs, 0, 0};
+    isa::Motion motion_ = isa::Motion::Springs;
+    fixed::Vector pull_{0, 0};
     AgentId id_ = no_agent;
     uint8_t phase_ = 0;
     bool entered_ = false; // the current phase's `on enter` has run

@@ -181,6 +181,49 @@ constexpr Polar to_polar(int32_t vx, int32_t vy) {
     return {wrap_angle(angle), static_cast<int32_t>(length)};
 }
 
+#ifndef DEVO_TARGET_PSISWARM
+// to_polar of `count` vectors at once: out[k] = to_polar(in[k].x, in[k].y), the same numbers. The
+// rounds of one conversion wait on each other (each turns by the sign the last one left), so a
+// world that converts thousands of springs' pulls does them side by side, eight to a group
+// (one AVX-512 register of 64-bit lanes where the processor has them). Host only.
+inline void to_polar_each(const Vector* in, Polar* out, int count) {
+    constexpr int group = 8;
+    typedef int64_t Lanes __attribute__((vector_size(group * sizeof(int64_t))));
+    int k = 0;
+    for (; k + group <= count; k += group) {
+        Lanes vx, vy;
+        for (int lane = 0; lane < group; ++lane) {
+            vx[lane] = in[k + lane].x;
+            vy[lane] = in[k + lane].y;
+        }
+        const Lanes zero = (vx == 0) & (vy == 0); // -1 where the vector is (0, 0)
+        Lanes px = vx << 16;
+        Lanes py = vy << 16;
+        const Lanes left = px >> 63; // -1 where x < 0: rotated by half a turn
+        px = (px ^ left) - left;
+        py = (py ^ left) - left;
+        Lanes angle = left & half_turn;
+#pragma GCC unroll 15
+        for (int i = 0; i < 15; ++i) {
+            const Lanes m = (py - 1) >> 63;
+            const Lanes dx = ((py >> i) ^ m) - m;
+            const Lanes dy = ((px >> i) ^ m) - m;
+            px += dx;
+            py -= dy;
+            angle += (int64_t{detail::cordic_angles[i]} ^ m) - m;
+        }
+        const Lanes length = ((px >> 16) * detail::cordic_gain_q16 + (int64_t{1} << 15)) >> 16;
+        angle = ~zero & ((((angle & (full_turn - 1)) ^ half_turn) - half_turn)); // wrap_angle
+        for (int lane = 0; lane < group; ++lane) {
+            out[k + lane] = {static_cast<int32_t>(angle[lane]), static_cast<int32_t>(length[lane])};
+        }
+    }
+    for (; k < count; ++k) {
+        out[k] = to_polar(in[k].x, in[k].y);
+    }
+}
+#endif
+
 // n / d, truncated toward zero, for |n| < 2^31 and d in 1..small_divisors. On the host a multiply
 // and a shift, since an integer division is the slowest instruction of an agent's step there:
 // with 2^l >= d, S = 31 + l and m = ceil(2^S / d), floor(|n| * m / 2^S) = floor(|n| / d)

@@ -63,6 +63,7 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
         agents_[i].start(program, code, static_cast<core::AgentId>(i), agents[i].role, config_.seed,
                          config_.params.data());
         commands_.push_back(agents_[i].motion());
+        pulls_.push_back(agents_[i].spring_pull());
     }
     geometry_ = core::needs_neighbour_geometry(program);
     {
@@ -290,7 +291,7 @@ void World::sense_agents(int part, std::size_t begin, std::size_t end) {
             }
             if (!changed) {
                 unchanged_[i] = 1;
-                if (geometry_ && agent.motion().motion == isa::Motion::Springs) {
+                if (geometry_ && agent.motion_kind() == isa::Motion::Springs) {
                     core::NeighbourEntry* table = agent.replace_neighbours(static_cast<int>(count));
                     for (std::size_t k = 0; k < count; ++k) {
                         place(k, table[k]);
@@ -357,7 +358,7 @@ void World::run_genomes() {
     workers_->run(agents_.size(), [this](int part, std::size_t begin, std::size_t end) {
         Part& mine = parts_[static_cast<std::size_t>(part)];
         mine.mail.clear();
-        run_agents(begin, end, mine.mail, mine.unchanged_steps);
+        run_agents(begin, end, mine);
     });
     // The parts' mail in part order: in agent order, as one thread gathers it.
     mail_.swap(parts_[0].mail);
@@ -366,9 +367,10 @@ void World::run_genomes() {
     }
 }
 
-// Agents begin .. end - 1 of the genome stage, their outboxes appended to `mail` in order.
-void World::run_agents(std::size_t begin, std::size_t end, std::vector<core::Message>& mail,
-                       std::uint64_t& unchanged_steps) {
+// Agents begin .. end - 1 of the genome stage, their outboxes appended to the part's mail in
+// order, then their springs' pulls turned into motion commands side by side.
+void World::run_agents(std::size_t begin, std::size_t end, Part& part) {
+    std::vector<core::Message>& mail = part.mail;
     // A few agents ahead, their memory is asked for while this one runs (thousands of agents
     // do not fit in the cache; the order of the steps is unchanged).
     constexpr std::size_t ahead = 3;
@@ -385,8 +387,9 @@ void World::run_agents(std::size_t begin, std::size_t end, std::vector<core::Mes
         if (unchanged_[i] != 0) {
             // The same step as the last: its record, links and (empty) outbox are as they were.
             agent.replay_unchanged();
-            ++unchanged_steps;
-            commands_[i] = agent.motion();
+            ++part.unchanged_steps;
+            commands_[i].motion = agent.motion_kind();
+            pulls_[i] = agent.spring_pull();
             continue;
         }
 #else
@@ -397,7 +400,8 @@ void World::run_agents(std::size_t begin, std::size_t end, std::vector<core::Mes
         agent.step();
         // What the world needs of the step, taken while the agent is in the cache: its motion
         // command, its record, and its outbox (in agent order, so the mail is sorted by sender).
-        commands_[i] = agent.motion();
+        commands_[i].motion = agent.motion_kind();
+        pulls_[i] = agent.spring_pull();
         keep_record(i);
         if (config_.linked_always) {
             keep_links(i);
@@ -405,6 +409,12 @@ void World::run_agents(std::size_t begin, std::size_t end, std::vector<core::Mes
         for (int m = 0; m < agent.outbox_size(); ++m) {
             mail.push_back(agent.outbox(m));
         }
+    }
+    part.toward.resize(end - begin);
+    fixed::to_polar_each(pulls_.data() + begin, part.toward.data(), static_cast<int>(end - begin));
+    for (std::size_t i = begin; i < end; ++i) {
+        commands_[i].turn = part.toward[i - begin].angle;
+        commands_[i].distance = part.toward[i - begin].length;
     }
 }
 

@@ -93,8 +93,8 @@ class World {
     void run_genomes();
     void sense_agents(int part, std::size_t begin, std::size_t end);
     void edge_geometries(std::size_t begin, std::size_t end);
-    void run_agents(std::size_t begin, std::size_t end, std::vector<core::Message>& mail,
-                    std::uint64_t& unchanged_steps);
+    struct Part;
+    void run_agents(std::size_t begin, std::size_t end, Part& part);
     void physics();
     void move(int i);
     void resolve_collisions();
@@ -142,11 +142,13 @@ class World {
     geometry::Edge edge_geometry(std::size_t e) const;
     std::vector<core::Message> mail_;           // last step's outboxes, by sender
     std::vector<core::MotionCommand> commands_; // last step's motion commands, by agent
+    std::vector<fixed::Vector> pulls_;          // their springs' pulls (Agent::spring_pull)
     // Each thread's part of a stage (one part on one thread): its scratch, the outboxes its
     // agents sent (run_genomes joins them in part order) and its count of unchanged steps.
     struct Part {
         std::vector<core::Neighbour> table;
         std::vector<core::Message> mail;
+        std::vector<fixed::Polar> toward; // the pulls as turns and distances
         std::uint64_t unchanged_steps = 0;
     };
     std::vector<Part> parts_;

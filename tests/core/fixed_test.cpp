@@ -73,6 +73,33 @@ TEST(Fixed, ToPolarGivesAngleAndLength) {
     EXPECT_EQ(fixed::to_polar(-1000, 0).angle, -fixed::half_turn);
 }
 
+TEST(Fixed, ToPolarEachGivesToPolarsNumbers) {
+    // Zeroes, the axes, the extremes and every sign among random vectors of every magnitude,
+    // in a count that leaves a part group for the scalar tail.
+    std::vector<std::int32_t> x = {0, 0, 1, -1, 0, 0, (1 << 28) - 1, -(1 << 28) + 1, 5, -5};
+    std::vector<std::int32_t> y = {0, 1, 0, 0, -1, (1 << 28) - 1, 0, -(1 << 28) + 1, -5, 5};
+    std::mt19937 random(13);
+    std::uniform_int_distribution<std::int32_t> coordinate(-(1 << 28) + 1, (1 << 28) - 1);
+    for (int i = 0; i < 40000; ++i) {
+        x.push_back(coordinate(random) >> (i % 29));
+        y.push_back(i % 7 == 0 ? 0 : coordinate(random) >> (i % 23));
+    }
+    x.push_back(3);
+    y.push_back(-4);
+    ASSERT_NE(x.size() % 8, 0u);
+    std::vector<fixed::Vector> in;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+        in.push_back({x[k], y[k]});
+    }
+    std::vector<fixed::Polar> each(x.size());
+    fixed::to_polar_each(in.data(), each.data(), static_cast<int>(in.size()));
+    for (std::size_t k = 0; k < x.size(); ++k) {
+        const fixed::Polar one = fixed::to_polar(x[k], y[k]);
+        ASSERT_EQ(each[k].angle, one.angle) << x[k] << ", " << y[k];
+        ASSERT_EQ(each[k].length, one.length) << x[k] << ", " << y[k];
+    }
+}
+
 TEST(Fixed, PolarFastAndToPolarInvertEachOther) {
     for (std::int32_t a = -fixed::half_turn; a < fixed::half_turn; a += 97) {
         fixed::Vector v = fixed::polar_fast(a, 30000);
