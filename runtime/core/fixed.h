@@ -184,10 +184,11 @@ constexpr Polar to_polar(int32_t vx, int32_t vy) {
 #ifndef DEVO_TARGET_PSISWARM
 // to_polar of `count` vectors at once: out[k] = to_polar(in[k].x, in[k].y), the same numbers. The
 // rounds of one conversion wait on each other (each turns by the sign the last one left), so a
-// world that converts thousands of springs' pulls does them side by side, eight to a group
-// (one AVX-512 register of 64-bit lanes where the processor has them). Host only.
+// world that converts thousands of springs' pulls does them side by side, sixteen to a group
+// (two AVX-512 registers of 64-bit lanes where the processor has them, whose rounds overlap).
+// Host only.
 inline void to_polar_each(const Vector* in, Polar* out, int count) {
-    constexpr int group = 8;
+    constexpr int group = 16;
     typedef int64_t Lanes __attribute__((vector_size(group * sizeof(int64_t))));
     int k = 0;
     for (; k + group <= count; k += group) {

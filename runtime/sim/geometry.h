@@ -63,26 +63,34 @@ struct SineCosine {
     double sin;
     double cos;
 };
+// The two series, for a double or for several (geometry::Doubles, below): Horner's rule in
+// t^2, with the factorials' reciprocals folded at compile time.
+template <typename T>
+inline T sine_series(T t) {
+    const T t2 = t * t;
+    return t + t * t2 *
+                   (-1.0 / 6 +
+                    t2 * (1.0 / 120 +
+                          t2 * (-1.0 / 5040 +
+                                t2 * (1.0 / 362880 +
+                                      t2 * (-1.0 / 39916800 + t2 * (1.0 / 6227020800.0))))));
+}
+template <typename T>
+inline T cosine_series(T t) {
+    const T t2 = t * t;
+    return 1 + t2 * (-1.0 / 2 +
+                     t2 * (1.0 / 24 +
+                           t2 * (-1.0 / 720 +
+                                 t2 * (1.0 / 40320 +
+                                       t2 * (-1.0 / 3628800 +
+                                             t2 * (1.0 / 479001600 +
+                                                   t2 * (-1.0 / 87178291200.0)))))));
+}
 inline SineCosine turn_sin_cos(double t) {
     if (!(std::abs(t) <= 0.5)) {
         return {std::sin(t), std::cos(t)};
     }
-    const double t2 = t * t;
-    // Horner's rule in t^2, with the factorials' reciprocals folded at compile time.
-    const double sine =
-        t + t * t2 *
-                (-1.0 / 6 +
-                 t2 * (1.0 / 120 + t2 * (-1.0 / 5040 +
-                                         t2 * (1.0 / 362880 + t2 * (-1.0 / 39916800 +
-                                                                    t2 * (1.0 / 6227020800.0))))));
-    const double cosine =
-        1 + t2 * (-1.0 / 2 +
-                  t2 * (1.0 / 24 +
-                        t2 * (-1.0 / 720 +
-                              t2 * (1.0 / 40320 +
-                                    t2 * (-1.0 / 3628800 +
-                                          t2 * (1.0 / 479001600 + t2 * (-1.0 / 87178291200.0)))))));
-    return {sine, cosine};
+    return {sine_series(t), cosine_series(t)};
 }
 
 // Rounds to the nearest integer, halves away from zero (as std::lround), without the libm call,
@@ -101,6 +109,11 @@ inline std::int32_t to_bau(double radians) {
 inline double from_bau(std::int32_t bau) {
     return bau / 65536.0 * two_pi;
 }
+
+struct Point {
+    double x;
+    double y;
+};
 
 // An edge's direction in bau, from its first end, and its length in thousandths, from the
 // vector (dx, dy) between its ends.
@@ -140,6 +153,24 @@ inline Doubles splat(double v) {
     return build([v](std::size_t) { return v; });
 }
 
+template <typename F, std::size_t... Lane>
+inline Masks build_masks(F&& f, std::index_sequence<Lane...>) {
+    return Masks{f(Lane)...};
+}
+template <typename F>
+inline Masks build_masks(F&& f) {
+    return build_masks(f, std::make_index_sequence<lanes>{});
+}
+
+// Whether any lane of a mask is set.
+inline bool any(Masks m) {
+    long long all = 0;
+    for (int k = 0; k < lanes; ++k) {
+        all |= m[k];
+    }
+    return all != 0;
+}
+
 inline Doubles absolute(Doubles v) {
     return reinterpret_cast<Doubles>(reinterpret_cast<Masks>(v) &
                                      ~reinterpret_cast<Masks>(splat(-0.0)));
@@ -169,6 +200,15 @@ inline Doubles fast_atan2(Doubles y, Doubles x) {
 
 inline Ints round_to_int(Doubles value) {
     return __builtin_convertvector(value < 0 ? value - 0.5 : value + 0.5, Ints);
+}
+
+struct SinesCosines {
+    Doubles sin;
+    Doubles cos;
+};
+// turn_sin_cos of turns of at most half a radian, bit for bit.
+inline SinesCosines turn_sin_cos(Doubles t) {
+    return {sine_series(t), cosine_series(t)};
 }
 
 // edge() of two vectors at once: out[k] = edge(dx[k], dy[k]), bit for bit.

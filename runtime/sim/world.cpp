@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 
 namespace devo::sim {
 
@@ -449,16 +450,18 @@ constexpr Direction cone_edge[9] = {
 // on u is at least cos(a) sqrt(d^2 - r^2) - sin(a) r. A sensor sees a wall if the farthest
 // point of its cone within reach is beyond it. `bodies` calls its argument with each robot
 // that may be near. Only the sensors in `Sensors` (a mask) are computed; the others read 0.
-template <unsigned Sensors, typename Bodies>
-unsigned World::proximity_sensors(int i, double c, double s, Bodies&& bodies) const {
+template <unsigned Sensors, typename Bodies, typename Position>
+unsigned World::proximity_sensors(int i, double c, double s, Bodies&& bodies,
+                                  Position&& position) const {
     const auto idx = static_cast<std::size_t>(i);
     const double radius = config_.robot.radius;
     const double reach = sensor_reach_;
     const double seen_within = (reach + radius) * (reach + radius);
     unsigned seen = 0; // branch-free: which robot is where is data
     bodies([&](int j) {
-        const double dx = x_[static_cast<std::size_t>(j)] - x_[idx];
-        const double dy = y_[static_cast<std::size_t>(j)] - y_[idx];
+        const geometry::Point at = position(static_cast<std::size_t>(j));
+        const double dx = at.x - x_[idx];
+        const double dy = at.y - y_[idx];
         const double d2 = dx * dx + dy * dy;
         const double p = dx * c + dy * s;  // along the heading
         const double q = -dx * s + dy * c; // across it, to the left
@@ -509,13 +512,16 @@ unsigned World::proximity_sensors(int i, double c, double s, Bodies&& bodies) co
 
 unsigned World::proximity(int i) const {
     const auto idx = static_cast<std::size_t>(i);
-    return proximity_sensors<0xFFu>(i, cos_[idx], sin_[idx], [&](auto&& visit) {
-        for (int j = 0; j < size(); ++j) {
-            if (j != i) {
-                visit(j);
+    return proximity_sensors<0xFFu>(
+        i, cos_[idx], sin_[idx],
+        [&](auto&& visit) {
+            for (int j = 0; j < size(); ++j) {
+                if (j != i) {
+                    visit(j);
+                }
             }
-        }
-    });
+        },
+        [&](std::size_t j) { return geometry::Point{x_[j], y_[j]}; });
 }
 
 // Turns robot idx by `angle` (radians, at most a step's turn): its heading, and the heading's
@@ -565,9 +571,14 @@ void World::move(int i) {
         {
             // The front pair (sensors 7 and 0) and the right side (sensors 1 and 2), the only
             // ones computed.
-            const unsigned seen =
-                proximity_sensors<0x87u>(i, cos_[idx], sin_[idx], [&](auto&& visit) {
-                    bodies_.around(idx, sensed_cells_, visit);
+            // The robots before this one in id order have moved this step, the others not yet
+            // (physics): the first where they are now, the others where they were.
+            const unsigned seen = proximity_sensors<0x87u>(
+                i, cos_[idx], sin_[idx],
+                [&](auto&& visit) { bodies_.around(idx, sensed_cells_, visit); },
+                [&](std::size_t j) {
+                    return j < idx ? geometry::Point{x_[j], y_[j]}
+                                   : geometry::Point{before_x_[j], before_y_[j]};
                 });
             if ((seen & 0x81u) != 0) {
                 turn = max_turn;
@@ -672,10 +683,115 @@ void World::physics() {
     bodies_.pairs_within(touch_range_, contacts_);
     const double seen = sensed_range_ / bodies_.cell();
     sensed_cells_ = static_cast<std::size_t>(std::ceil(seen));
+    // The robots move in id order, and only an explorer's move reads the others (its sensors):
+    // the robots on the springs move first, several at a time (drive_springs), then those that
+    // search or walk at random, then the explorers in id order, each sensing those before it
+    // where they moved to and the others where they were. The same moves as one by one in id
+    // order.
+    if (exploring) {
+        before_x_ = x_;
+        before_y_ = y_;
+    }
+    drive_springs();
+    explorers_.resize(x_.size());
+    std::size_t explorers = 0;
     for (int i = 0; i < size(); ++i) {
-        move(i);
+        const isa::Motion motion = commands_[static_cast<std::size_t>(i)].motion;
+        if (motion == isa::Motion::Search || motion == isa::Motion::RandomWalk) {
+            move(i);
+        }
+        explorers_[explorers] = i; // without a branch: which robot explores is data
+        explorers += motion == isa::Motion::Explore;
+    }
+    for (std::size_t e = 0; e < explorers; ++e) {
+        move(explorers_[e]);
     }
     resolve_collisions();
+}
+
+// move() of every robot on the springs, geometry::lanes at a time: per lane the very operations
+// of move and rotate_heading, a selection for each branch, so every bit is theirs. A group with
+// a lane off their common path (a turn beyond turn_sin_cos's series, a heading to wrap from
+// further than a turn) takes move lane by lane.
+void World::drive_springs() {
+    using geometry::Doubles;
+    using geometry::Masks;
+    using geometry::splat;
+    const RobotModel& r = config_.robot;
+    const double max_turn = r.turn_rate * r.step_seconds;
+    const double max_drive = r.speed * r.step_seconds;
+    constexpr auto lanes = static_cast<std::size_t>(geometry::lanes);
+    const std::size_t count = x_.size();
+    std::size_t i = 0;
+    auto load = [](const std::vector<double>& v, std::size_t at) {
+        Doubles d;
+        std::memcpy(&d, v.data() + at, sizeof d);
+        return d;
+    };
+    auto store = [](std::vector<double>& v, std::size_t at, Doubles d) {
+        std::memcpy(v.data() + at, &d, sizeof d);
+    };
+    for (; i + lanes <= count && max_turn <= 0.5; i += lanes) {
+        const Masks springs = geometry::build_masks([&](std::size_t k) {
+            return commands_[i + k].motion == isa::Motion::Springs ? -1 : 0;
+        });
+        if (!geometry::any(springs)) {
+            continue;
+        }
+        const Doubles bau =
+            geometry::build([&](std::size_t k) { return double(commands_[i + k].turn); });
+        const Doubles thousandths =
+            geometry::build([&](std::size_t k) { return double(commands_[i + k].distance); });
+        const Doubles asked = bau / 65536.0 * geometry::two_pi; // from_bau
+        const Doubles heading = load(heading_, i);
+        const Doubles turn =
+            asked < -max_turn ? splat(-max_turn) : (splat(max_turn) < asked ? splat(max_turn) : asked);
+        const Doubles turned = heading + turn;
+        // Off the common path: a turn to wrap (from_bau's are within a half turn), a turn beyond
+        // the series (none within max_turn <= 0.5), or a heading to wrap by more than a turn.
+        const Masks odd = springs & ((asked < -geometry::two_pi / 2) |
+                                     (asked >= geometry::two_pi / 2) |
+                                     (geometry::absolute(turned) >= geometry::two_pi));
+        if (geometry::any(odd)) {
+            for (std::size_t k = 0; k < lanes; ++k) {
+                if (springs[k] != 0) {
+                    move(static_cast<int>(i + k));
+                }
+            }
+            continue;
+        }
+        // rotate_heading, where the turn is not zero.
+        const Masks rotates = springs & (turn != 0);
+        const Doubles wrapped = turned >= geometry::two_pi / 2 ? turned - geometry::two_pi
+                                : turned < -geometry::two_pi / 2 ? turned + geometry::two_pi
+                                                                 : turned;
+        const geometry::SinesCosines rotation = geometry::turn_sin_cos(turn);
+        const Doubles c0 = load(cos_, i), s0 = load(sin_, i);
+        const Doubles c = c0 * rotation.cos - s0 * rotation.sin;
+        const Doubles s = s0 * rotation.cos + c0 * rotation.sin;
+        const Doubles unit = 1.5 - 0.5 * (c * c + s * s);
+        const Doubles cos_now = rotates ? c * unit : c0;
+        const Doubles sin_now = rotates ? s * unit : s0;
+        store(heading_, i, rotates ? wrapped : heading);
+        store(cos_, i, cos_now);
+        store(sin_, i, sin_now);
+        // Drive only once facing the target direction (within the step's turn).
+        const Masks facing = geometry::absolute(asked) <= max_turn;
+        const Doubles asked_drive = thousandths / 1000.0;
+        const Doubles clamped = asked_drive < 0 ? splat(0)
+                                : splat(max_drive) < asked_drive ? splat(max_drive)
+                                                                 : asked_drive;
+        const Doubles drive = facing ? clamped : splat(0);
+        const Masks drives = springs & (drive > 0);
+        const Doubles x = load(x_, i), y = load(y_, i);
+        store(x_, i, drives ? x + drive * cos_now : x);
+        store(y_, i, drives ? y + drive * sin_now : y);
+    }
+    for (; i < count; ++i) {
+        if (commands_[i].motion == isa::Motion::Springs) {
+            move(static_cast<int>(i));
+        }
+    }
 }
 
 void World::step() {

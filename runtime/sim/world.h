@@ -97,9 +97,11 @@ class World {
     void run_agents(std::size_t begin, std::size_t end, Part& part);
     void physics();
     void move(int i);
+    void drive_springs();
     void resolve_collisions();
-    template <unsigned Sensors, typename Bodies>
-    unsigned proximity_sensors(int i, double c, double s, Bodies&& bodies) const;
+    template <unsigned Sensors, typename Bodies, typename Position>
+    unsigned proximity_sensors(int i, double c, double s, Bodies&& bodies,
+                               Position&& position) const;
 
     const core::Program& program_;
     WorldConfig config_;
@@ -134,6 +136,10 @@ class World {
     double sensor_reach_ = 0;      // from the centre to the nearest point of a body seen
     std::size_t sensed_cells_ = 0; // cells around a robot that hold every robot it may sense
     std::vector<std::pair<int, int>> contacts_;
+    // The positions as the physics of this step began, for the explorers' sensors (physics), and
+    // the explorers in id order.
+    std::vector<double> before_x_, before_y_;
+    std::vector<int> explorers_;
     std::vector<int> pushed_in_; // per robot, scratch of resolve_collisions
     // Per edge, this step: direction from its first end (bau, world frame) and length.
     std::vector<std::int32_t> edge_angle_;
