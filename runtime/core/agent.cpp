@@ -1127,11 +1127,18 @@ void Agent::compute_motion() {
     int32_t fy = 0;
     int springs = 0;
     constexpr int32_t largest_force = 1 << 23;
+    // The neighbours with a spring first, listed without a branch (which class each neighbour
+    // is in is data, and a mispredicted branch per neighbour costs more than the listing).
+    uint8_t with_spring[CoreLimits::neighbours];
+    int listed = 0;
     for (int n = 0; n < neighbour_count_; ++n) {
         const uint8_t c = neighbours_[n].neighbour_class;
-        if (c >= ProgramLimits::classes || (spring_classes_ >> c & 1) == 0) {
-            continue;
-        }
+        with_spring[listed] = static_cast<uint8_t>(n);
+        listed += c < ProgramLimits::classes && (spring_classes_ >> (c & 31) & 1) != 0;
+    }
+    for (int l = 0; l < listed; ++l) {
+        const int n = with_spring[l];
+        const uint8_t c = neighbours_[n].neighbour_class;
         const int32_t k = springs_[c].stiffness;
         const int32_t length = springs_[c].length;
         // In 64 bits: a verified image may still carry any 32-bit free length.
