@@ -129,7 +129,9 @@ inline Edge edge(double dx, double dy) {
 // build has AVX), with GCC's vector extensions: per lane these are the very IEEE operations of
 // the scalar code above (the same operands in the same order, and a selection for each branch),
 // so every bit is the scalar code's, whatever the width.
-#ifdef __AVX__
+#if defined(__AVX512F__)
+constexpr int lanes = 8;
+#elif defined(__AVX__)
 constexpr int lanes = 4;
 #else
 constexpr int lanes = 2;

@@ -236,7 +236,8 @@ TEST(Geometry, EdgesSeveralAtATimeAreTheScalarCodeBitForBit) {
                              unit(random) * std::pow(10, exponent(random)));
     }
     int wrapped = 0;
-    static_assert(g::lanes == 2 || g::lanes == 4, "SSE2, or AVX where the build has it");
+    static_assert(g::lanes == 2 || g::lanes == 4 || g::lanes == 8,
+                  "SSE2, or AVX or AVX-512 where the build has it");
     const auto lanes = static_cast<std::size_t>(g::lanes);
     for (std::size_t i = 0; i + lanes <= vectors.size(); i += lanes) {
         g::Doubles dx = g::build([&](std::size_t k) { return vectors[i + k].first; });
