@@ -40,8 +40,9 @@ namespace {
 // Moves every vertex of `kept` to its point's new position and restores the Delaunay property.
 // Where a face would turn clockwise or a hull corner reflex, its vertices stay where they were
 // for now (until what is left is a triangulation: at worst the last one, all unmoved); Lawson's
-// flips make that Delaunay, and CGAL then moves the vertices left behind one by one. False
-// (for a rebuild) if a point coincides with another or too many are left behind to pay.
+// flips make that Delaunay, and the vertices left behind then move one by one. False (for a
+// rebuild) if a point coincides with another, the hull winds round more than once, or more
+// than half the vertices are left behind.
 bool repair(KeptTriangulation& kept, const std::vector<double>& x, const std::vector<double>& y) {
     Delaunay& t = kept.triangulation;
     if (!kept.every_point_a_vertex || kept.vertex_of.size() != x.size() || t.dimension() != 2) {
@@ -95,8 +96,33 @@ bool repair(KeptTriangulation& kept, const std::vector<double>& x, const std::ve
                 changed = leave_behind(c) || changed;
             }
         } while (++face != first);
-        if (left_behind > x.size() / 8) {
+        if (left_behind > x.size() / 2) {
             return false; // moving so many one by one costs more than a rebuild
+        }
+    }
+    // A hull with no reflex corner may still wind round more than once, its edges folded over
+    // each other (points clamped onto a wall slide past each other along it). It winds once if
+    // it turns from rising to falling (in y, exactly) at one corner only; otherwise a rebuild.
+    {
+        int turns_down = 0;
+        int last_rise = 0; // the sign of the last edge's dy that was not 0
+        int first_rise = 0;
+        auto face = t.incident_faces(infinite);
+        const auto first = face;
+        do {
+            const int i = face->index(infinite);
+            const double from = face->vertex(Delaunay::ccw(i))->point().y();
+            const double to = face->vertex(Delaunay::cw(i))->point().y();
+            const int rise = (to > from) - (to < from);
+            if (rise != 0) {
+                turns_down += last_rise > 0 && rise < 0;
+                last_rise = rise;
+                first_rise = first_rise == 0 ? rise : first_rise;
+            }
+        } while (++face != first);
+        turns_down += last_rise > 0 && first_rise < 0;
+        if (turns_down != 1) {
+            return false;
         }
     }
     // Lawson's flips: an edge whose far vertex is inside the circle of the face across it is
@@ -115,19 +141,55 @@ bool repair(KeptTriangulation& kept, const std::vector<double>& x, const std::ve
             }
         }
     }
-    while (!stack.empty()) {
-        auto [f, i] = stack.back();
-        stack.pop_back();
-        const Delaunay::Face_handle n = f->neighbor(i);
-        if (t.is_infinite(f) || t.is_infinite(n) ||
-            t.side_of_oriented_circle(n, f->vertex(i)->point(), true) != CGAL::ON_POSITIVE_SIDE) {
+    auto flip_until_delaunay = [&] {
+        while (!stack.empty()) {
+            auto [f, i] = stack.back();
+            stack.pop_back();
+            const Delaunay::Face_handle n = f->neighbor(i);
+            if (t.is_infinite(f) || t.is_infinite(n) ||
+                t.side_of_oriented_circle(n, f->vertex(i)->point(), true) !=
+                    CGAL::ON_POSITIVE_SIDE) {
+                continue;
+            }
+            t.flip(f, i);
+            for (int k = 0; k < 3; ++k) {
+                stack.emplace_back(f, k);
+                stack.emplace_back(n, k);
+            }
+        }
+    };
+    flip_until_delaunay();
+    // Most vertices left behind were only corners of a face that another corner turned. Each
+    // is moved again now if none of its faces turns (an interior vertex: its faces then still
+    // tile the same polygon), and flips mend the edges of its faces, the only ones whose circle
+    // the move can fill. The rest CGAL moves, each a removal and an insertion.
+    for (std::size_t i = 0; i < x.size() && left_behind > 0; ++i) {
+        if (behind[i] == 0) {
             continue;
         }
-        t.flip(f, i);
-        for (int k = 0; k < 3; ++k) {
-            stack.emplace_back(f, k);
-            stack.emplace_back(n, k);
+        const Delaunay::Vertex_handle v = kept.vertex_of[i];
+        const Kernel::Point_2 was = v->point();
+        v->set_point(Kernel::Point_2(x[i], y[i]));
+        const Delaunay::Face_circulator first_face = t.incident_faces(v);
+        Delaunay::Face_circulator face = first_face;
+        bool stays = true;
+        do {
+            stays = !t.is_infinite(face) &&
+                    orientation(face->vertex(0)->point(), face->vertex(1)->point(),
+                                face->vertex(2)->point()) == CGAL::LEFT_TURN;
+        } while (stays && ++face != first_face);
+        if (!stays) {
+            v->set_point(was);
+            continue;
         }
+        behind[i] = 0;
+        --left_behind;
+        do {
+            for (int k = 0; k < 3; ++k) {
+                stack.emplace_back(face, k);
+            }
+        } while (++face != first_face);
+        flip_until_delaunay();
     }
     for (std::size_t i = 0; i < x.size() && left_behind > 0; ++i) {
         if (behind[i] != 0) {
@@ -178,11 +240,19 @@ void build(KeptTriangulation& kept, const std::vector<double>& x, const std::vec
         std::size_t before = triangulation.number_of_vertices();
         Delaunay::Vertex_handle v = triangulation.insert(points[i], hint);
         hint = v->face();
-        if (triangulation.number_of_vertices() > before) { // else it coincides with a vertex
+        if (triangulation.number_of_vertices() > before) {
             v->info() = static_cast<int>(i);
             kept.vertex_of[i] = v;
         } else {
+            // It coincides with a vertex: the vertex stands for the lowest id of the points
+            // there, whatever the order they came in (trimmed_delaunay joins the others to it).
             kept.every_point_a_vertex = false;
+            const auto held = static_cast<std::size_t>(v->info());
+            if (i < held) {
+                kept.vertex_of[held] = Delaunay::Vertex_handle();
+                v->info() = static_cast<int>(i);
+                kept.vertex_of[i] = v;
+            }
         }
     }
 }

@@ -147,16 +147,19 @@ std::vector<devo::sim::AgentSetup> scattered(int agents, std::uint32_t seed, dou
 
 // The kept triangulation, repaired after the points move, gives the very graph a fresh build
 // does: random robots drifting and jumping, a square grid (four points on every circle, where
-// only CGAL's symbolic perturbation decides) with some points moving, and points clamped onto
-// a wall (a straight hull edge). Over these runs both repairs and rebuilds happen.
+// only CGAL's symbolic perturbation decides) with some points moving, points clamped onto a
+// wall (a straight hull edge; points that slide past each other along it can fold the kept hull
+// over itself with no reflex corner), and points pushed into a corner (where they coincide).
+// Over these runs both repairs and rebuilds happen.
 TEST(Neighbourhood, RepairedDelaunayIsTheRebuiltOne) {
     struct Scene {
         const char* name;
         std::vector<double> x, y;
-        double step;      // largest move per call
-        double jump_odds; // chance that a point jumps anywhere
-        bool grid;        // only every 7th point moves, the others keep their grid position
-        double wall;      // points are clamped to x <= wall
+        double step;         // largest move per call
+        double jump_odds;    // chance that a point jumps anywhere
+        bool grid;           // only every 7th point moves, the others keep their grid position
+        double wall;         // points are clamped to x <= wall
+        double floor = -1e9; // and to y >= floor
     };
     std::mt19937 random(11);
     std::uniform_real_distribution<double> unit(0, 1);
@@ -165,16 +168,20 @@ TEST(Neighbourhood, RepairedDelaunayIsTheRebuiltOne) {
         Scene drift{"drift", {}, {}, 0.05, 0.0, false, 1e9};
         Scene jumps{"jumps", {}, {}, 0.05, 0.01, false, 1e9};
         Scene wall{"wall", {}, {}, 0.1, 0.0, false, 3.0};
+        // Points pushed into a corner of two walls, as robots into a corner of the arena: many
+        // pile up on the corner itself, and the graph must not depend on which came first.
+        Scene corner{"corner", {}, {}, 0.4, 0.0, false, 3.0, 6.0};
         for (int i = 0; i < 300; ++i) {
             double px = unit(random) * 10, py = unit(random) * 10;
-            for (Scene* scene : {&drift, &jumps, &wall}) {
+            for (Scene* scene : {&drift, &jumps, &wall, &corner}) {
                 scene->x.push_back(std::min(px, scene->wall));
-                scene->y.push_back(py);
+                scene->y.push_back(std::max(py, scene->floor));
             }
         }
         scenes.push_back(drift);
         scenes.push_back(jumps);
         scenes.push_back(wall);
+        scenes.push_back(corner);
         Scene grid{"grid", {}, {}, 0.2, 0.0, true, 1e9};
         for (int i = 0; i < 15; ++i) {
             for (int j = 0; j < 15; ++j) {
@@ -206,6 +213,7 @@ TEST(Neighbourhood, RepairedDelaunayIsTheRebuiltOne) {
                     scene.y[i] += move(random);
                 }
                 scene.x[i] = std::min(scene.x[i], scene.wall);
+                scene.y[i] = std::max(scene.y[i], scene.floor);
             }
         }
         repairs += state.repairs;
