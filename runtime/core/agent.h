@@ -94,6 +94,35 @@ struct NeighbourEntry {
     int32_t distance;
 };
 
+// A neighbour class's spring with its operands read (parameters are fixed from the start).
+struct SpringConstants {
+    int32_t stiffness; // clamped to 0..100000
+    int32_t length;
+};
+
+// The sum of the springs' forces on an agent (thousandths, in its frame) from the neighbours
+// of its table in a class with a spring (bit c of `classes` set for class c), and their count:
+// each pulls (d > L) or pushes (d < L) with magnitude k * |d - L| / 1000, clamped to 2^23, along
+// its bearing (fixed::polar_fast).
+struct SpringSum {
+    int32_t x;
+    int32_t y;
+    int count;
+};
+SpringSum spring_sum(const NeighbourEntry* table, int count, const SpringConstants* springs,
+                     uint32_t classes);
+// The same numbers, the whole table at once, on a host with AVX-512 (the robot's processor has
+// no vector unit): its entries and the sine table read by permutations of registers, no
+// gather.
+#if !defined(DEVO_TARGET_PSISWARM) && defined(__AVX512F__) && defined(__AVX512DQ__) &&            \
+    defined(__AVX512BW__)
+#define DEVO_SPRING_LANES 1
+SpringSum spring_sum_lanes(const NeighbourEntry* table, int count, const SpringConstants* springs,
+                           uint32_t classes);
+#else
+#define DEVO_SPRING_LANES 0
+#endif
+
 enum class MessageKind : uint8_t {
     User,        // a genome message; `code` is its index
     LinkRequest, // `code` is the port; fields[0..] are the requester's link gradients
@@ -382,14 +411,9 @@ class Agent {
     alignas(8) uint8_t record_[ProgramLimits::broadcast_bytes];
     int32_t slots_[ProgramLimits::slots];
     int32_t params_[ProgramLimits::params];
-    // Each class's spring with its operands read (parameters are fixed from the start): bit c
-    // of spring_classes_ is set if class c has one.
-    struct Spring {
-        int32_t stiffness; // clamped to 0..100000
-        int32_t length;
-    };
+    // Each class's spring: bit c of spring_classes_ is set if class c has one.
     uint32_t spring_classes_ = 0;
-    Spring springs_[ProgramLimits::classes];
+    SpringConstants springs_[ProgramLimits::classes];
     Link links_[CoreLimits::links];
 #if DEVO_PUBLISH_CACHE
     bool published_valid_ = false;

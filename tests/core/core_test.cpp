@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <random>
 #include <string>
 #include <unistd.h>
 
@@ -283,6 +284,71 @@ TEST(Springs, CompressedSpringPushesAway) {
     const auto& motion = world.agent(0).motion();
     EXPECT_NEAR(std::abs(motion.turn), 32768, 4) << "away from a neighbour straight ahead";
     EXPECT_NEAR(motion.distance, 2000, 2);
+}
+
+TEST(Springs, AllAtOnceGiveTheSameSums) {
+#if !DEVO_SPRING_LANES
+    GTEST_SKIP() << "no AVX-512 in this build: the springs are summed one by one";
+#else
+    // Random tables of every size, with classes without a spring and no class at all, stretches
+    // at and beyond the clamp both ways, any free length and stiffness, and any bearing.
+    std::mt19937 random(17);
+    auto any = [&](std::int64_t low, std::int64_t high) {
+        return static_cast<std::int32_t>(
+            std::uniform_int_distribution<std::int64_t>(low, high)(random));
+    };
+    namespace core = devo::core;
+    constexpr int classes = core::ProgramLimits::classes;
+    for (int round = 0; round < 20000; ++round) {
+        core::SpringConstants springs[classes];
+        for (auto& spring : springs) {
+            const int stiffness = any(0, 3);
+            spring.stiffness = stiffness == 0   ? any(0, 100000)
+                               : stiffness == 1 ? 100000
+                               : stiffness == 2 ? any(0, 999)
+                                                : any(0, 2000);
+            const int length = any(0, 2);
+            spring.length = length == 0   ? any(INT32_MIN, INT32_MAX)
+                            : length == 1 ? any(1 << 23, INT32_MAX)
+                                          : any(0, 4000);
+        }
+        const auto with_spring = static_cast<std::uint32_t>(any(0, INT32_MAX)) |
+                                 static_cast<std::uint32_t>(any(0, 1)) << 31;
+        const int count = any(0, core::CoreLimits::neighbours);
+        core::NeighbourEntry table[core::CoreLimits::neighbours];
+        for (int n = 0; n < count; ++n) {
+            const int kind = any(0, 9);
+            table[n].id = static_cast<core::AgentId>(any(0, 65534));
+            table[n].neighbour_class =
+                kind == 0 ? 0xFF : static_cast<std::uint8_t>(any(0, classes - 1));
+            table[n].angle = kind == 1 ? any(INT32_MIN, INT32_MAX) : any(-32768, 32767);
+            // Near the stretch's clamp (2^23 either side of the free length) and beyond it.
+            const std::int64_t length = springs[table[n].neighbour_class % classes].length;
+            const std::int64_t side = any(0, 1) == 0 ? 1 : -1;
+            const std::int64_t distance = kind == 2   ? any(0, INT32_MAX)
+                                          : kind == 3 ? length + side * ((1 << 23) + any(-2, 2))
+                                          : kind == 4 ? length + side * any(1 << 23, 1 << 25)
+                                                      : any(0, 5000);
+            table[n].distance =
+                static_cast<std::int32_t>(std::clamp<std::int64_t>(distance, 0, INT32_MAX));
+        }
+        const core::SpringSum one = core::spring_sum(table, count, springs, with_spring);
+        const core::SpringSum all = core::spring_sum_lanes(table, count, springs, with_spring);
+        ASSERT_EQ(one.count, all.count) << "round " << round;
+        ASSERT_EQ(one.x, all.x) << "round " << round;
+        ASSERT_EQ(one.y, all.y) << "round " << round;
+    }
+    // Every bearing of the turn, one neighbour with a spring.
+    core::SpringConstants springs[classes] = {};
+    springs[3] = {1000, 0};
+    for (std::int32_t a = -32768; a < 32768; ++a) {
+        core::NeighbourEntry entry{1, 3, a, 5000};
+        const core::SpringSum one = core::spring_sum(&entry, 1, springs, 1u << 3);
+        const core::SpringSum all = core::spring_sum_lanes(&entry, 1, springs, 1u << 3);
+        ASSERT_EQ(one.x, all.x) << "bearing " << a;
+        ASSERT_EQ(one.y, all.y) << "bearing " << a;
+    }
+#endif
 }
 
 TEST(Determinism, SameSeedSameRandomDraws) {
