@@ -1125,7 +1125,8 @@ void Agent::compute_motion() {
         return;
     }
 #if DEVO_SPRING_LANES
-    const SpringSum sum = spring_sum_lanes(neighbours_, neighbour_count_, springs_, spring_classes_);
+    const SpringSum sum =
+        spring_sum_lanes(neighbours_, neighbour_count_, springs_, spring_classes_);
 #else
     const SpringSum sum = spring_sum(neighbours_, neighbour_count_, springs_, spring_classes_);
 #endif
@@ -1160,8 +1161,8 @@ SpringSum spring_sum(const NeighbourEntry* table, int count, const SpringConstan
         int32_t stretch = static_cast<int32_t>(raw_stretch < -largest_force  ? -largest_force
                                                : raw_stretch > largest_force ? largest_force
                                                                              : raw_stretch);
-        int32_t force =
-            semantics::clamp(spring_force(stretch, spring.stiffness), -largest_force, largest_force);
+        int32_t force = semantics::clamp(spring_force(stretch, spring.stiffness), -largest_force,
+                                         largest_force);
         fixed::Vector v = fixed::polar_fast(entry.angle, force);
         sum.x += v.x;
         sum.y += v.y;
@@ -1223,7 +1224,9 @@ SpringSum spring_sum_lanes(const NeighbourEntry* table, int count, const SpringC
     // The table's words 0..47, as far as it goes.
     const int words = 3 * count;
     const auto* base = reinterpret_cast<const int32_t*>(table);
-    auto first = [](int n) { return static_cast<__mmask16>(n <= 0 ? 0 : n >= 16 ? 0xFFFF : (1u << n) - 1); };
+    auto first = [](int n) {
+        return static_cast<__mmask16>(n <= 0 ? 0 : n >= 16 ? 0xFFFF : (1u << n) - 1);
+    };
     const __m512i w0 = _mm512_maskz_loadu_epi32(first(words), base);
     const __m512i w1 = _mm512_maskz_loadu_epi32(first(words - 16), base + 16);
     const __m512i w2 = _mm512_maskz_loadu_epi32(first(words - 32), base + 32);
@@ -1260,13 +1263,12 @@ SpringSum spring_sum_lanes(const NeighbourEntry* table, int count, const SpringC
             _mm512_sub_epi64(_mm512_cvtepi32_epi64(distance32), _mm512_cvtepi32_epi64(length32));
         const __m512i stretch = _mm512_max_epi64(_mm512_min_epi64(raw, limit), minus_limit);
         const __m512i product = _mm512_mullo_epi64(stretch, _mm512_cvtepi32_epi64(k32));
-        const __m512i quotient = _mm512_cvttpd_epi64(
-            _mm512_div_pd(_mm512_cvtepi64_pd(product), _mm512_set1_pd(1000.0)));
+        const __m512i quotient =
+            _mm512_cvttpd_epi64(_mm512_div_pd(_mm512_cvtepi64_pd(product), _mm512_set1_pd(1000.0)));
         return _mm512_max_epi64(_mm512_min_epi64(quotient, limit), minus_limit);
     };
-    const __m512i force_low =
-        force_of(_mm512_castsi512_si256(k), _mm512_castsi512_si256(length),
-                 _mm512_castsi512_si256(distance));
+    const __m512i force_low = force_of(_mm512_castsi512_si256(k), _mm512_castsi512_si256(length),
+                                       _mm512_castsi512_si256(distance));
     const __m512i force_high =
         force_of(_mm512_extracti64x4_epi64(k, 1), _mm512_extracti64x4_epi64(length, 1),
                  _mm512_extracti64x4_epi64(distance, 1));
@@ -1309,12 +1311,12 @@ SpringSum spring_sum_lanes(const NeighbourEntry* table, int count, const SpringC
     };
     const auto spring_low = static_cast<__mmask8>(spring);
     const auto spring_high = static_cast<__mmask8>(spring >> 8);
-    const __m512i x = _mm512_add_epi64(
-        component(force_low, _mm512_castsi512_si256(cosine), spring_low),
-        component(force_high, _mm512_extracti64x4_epi64(cosine, 1), spring_high));
-    const __m512i y = _mm512_add_epi64(
-        component(force_low, _mm512_castsi512_si256(sine), spring_low),
-        component(force_high, _mm512_extracti64x4_epi64(sine, 1), spring_high));
+    const __m512i x =
+        _mm512_add_epi64(component(force_low, _mm512_castsi512_si256(cosine), spring_low),
+                         component(force_high, _mm512_extracti64x4_epi64(cosine, 1), spring_high));
+    const __m512i y =
+        _mm512_add_epi64(component(force_low, _mm512_castsi512_si256(sine), spring_low),
+                         component(force_high, _mm512_extracti64x4_epi64(sine, 1), spring_high));
     return {static_cast<int32_t>(_mm512_reduce_add_epi64(x)),
             static_cast<int32_t>(_mm512_reduce_add_epi64(y)), __builtin_popcount(spring)};
 }

@@ -114,7 +114,7 @@ SpringSum spring_sum(const NeighbourEntry* table, int count, const SpringConstan
 // The same numbers, the whole table at once, on a host with AVX-512 (the robot's processor has
 // no vector unit): its entries and the sine table read by permutations of registers, no
 // gather.
-#if !defined(DEVO_TARGET_PSISWARM) && defined(__AVX512F__) && defined(__AVX512DQ__) &&            \
+#if !defined(DEVO_TARGET_PSISWARM) && defined(__AVX512F__) && defined(__AVX512DQ__) &&             \
     defined(__AVX512BW__)
 #define DEVO_SPRING_LANES 1
 SpringSum spring_sum_lanes(const NeighbourEntry* table, int count, const SpringConstants* springs,

@@ -68,12 +68,12 @@ struct SineCosine {
 template <typename T>
 inline T sine_series(T t) {
     const T t2 = t * t;
-    return t + t * t2 *
-                   (-1.0 / 6 +
-                    t2 * (1.0 / 120 +
-                          t2 * (-1.0 / 5040 +
-                                t2 * (1.0 / 362880 +
-                                      t2 * (-1.0 / 39916800 + t2 * (1.0 / 6227020800.0))))));
+    return t +
+           t * t2 *
+               (-1.0 / 6 +
+                t2 * (1.0 / 120 +
+                      t2 * (-1.0 / 5040 + t2 * (1.0 / 362880 + t2 * (-1.0 / 39916800 +
+                                                                     t2 * (1.0 / 6227020800.0))))));
 }
 template <typename T>
 inline T cosine_series(T t) {
@@ -81,10 +81,9 @@ inline T cosine_series(T t) {
     return 1 + t2 * (-1.0 / 2 +
                      t2 * (1.0 / 24 +
                            t2 * (-1.0 / 720 +
-                                 t2 * (1.0 / 40320 +
-                                       t2 * (-1.0 / 3628800 +
-                                             t2 * (1.0 / 479001600 +
-                                                   t2 * (-1.0 / 87178291200.0)))))));
+                                 t2 * (1.0 / 40320 + t2 * (-1.0 / 3628800 +
+                                                           t2 * (1.0 / 479001600 +
+                                                                 t2 * (-1.0 / 87178291200.0)))))));
 }
 inline SineCosine turn_sin_cos(double t) {
     if (!(std::abs(t) <= 0.5)) {

@@ -521,7 +521,9 @@ unsigned World::proximity(int i) const {
                 }
             }
         },
-        [&](std::size_t j) { return geometry::Point{x_[j], y_[j]}; });
+        [&](std::size_t j) {
+            return geometry::Point{x_[j], y_[j]};
+        });
 }
 
 // Turns robot idx by `angle` (radians, at most a step's turn): its heading, and the heading's
@@ -744,14 +746,15 @@ void World::drive_springs() {
             geometry::build([&](std::size_t k) { return double(commands_[i + k].distance); });
         const Doubles asked = bau / 65536.0 * geometry::two_pi; // from_bau
         const Doubles heading = load(heading_, i);
-        const Doubles turn =
-            asked < -max_turn ? splat(-max_turn) : (splat(max_turn) < asked ? splat(max_turn) : asked);
+        const Doubles turn = asked < -max_turn
+                                 ? splat(-max_turn)
+                                 : (splat(max_turn) < asked ? splat(max_turn) : asked);
         const Doubles turned = heading + turn;
         // Off the common path: a turn to wrap (from_bau's are within a half turn), a turn beyond
         // the series (none within max_turn <= 0.5), or a heading to wrap by more than a turn.
-        const Masks odd = springs & ((asked < -geometry::two_pi / 2) |
-                                     (asked >= geometry::two_pi / 2) |
-                                     (geometry::absolute(turned) >= geometry::two_pi));
+        const Masks odd =
+            springs & ((asked < -geometry::two_pi / 2) | (asked >= geometry::two_pi / 2) |
+                       (geometry::absolute(turned) >= geometry::two_pi));
         if (geometry::any(odd)) {
             for (std::size_t k = 0; k < lanes; ++k) {
                 if (springs[k] != 0) {
@@ -762,7 +765,7 @@ void World::drive_springs() {
         }
         // rotate_heading, where the turn is not zero.
         const Masks rotates = springs & (turn != 0);
-        const Doubles wrapped = turned >= geometry::two_pi / 2 ? turned - geometry::two_pi
+        const Doubles wrapped = turned >= geometry::two_pi / 2   ? turned - geometry::two_pi
                                 : turned < -geometry::two_pi / 2 ? turned + geometry::two_pi
                                                                  : turned;
         const geometry::SinesCosines rotation = geometry::turn_sin_cos(turn);
@@ -778,7 +781,7 @@ void World::drive_springs() {
         // Drive only once facing the target direction (within the step's turn).
         const Masks facing = geometry::absolute(asked) <= max_turn;
         const Doubles asked_drive = thousandths / 1000.0;
-        const Doubles clamped = asked_drive < 0 ? splat(0)
+        const Doubles clamped = asked_drive < 0                  ? splat(0)
                                 : splat(max_drive) < asked_drive ? splat(max_drive)
                                                                  : asked_drive;
         const Doubles drive = facing ? clamped : splat(0);
