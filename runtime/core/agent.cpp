@@ -1285,16 +1285,19 @@ SpringSum spring_sum_lanes(const NeighbourEntry* table, int count, const SpringC
     static const SineRegisters next = sine_registers(1);
     const __m512i lows = sine_words(entries, index);
     const __m512i highs = sine_words(next, index);
-    auto interpolate = [&](int half, __m512i at) {
-        const __m512i low = _mm512_cvtepi16_epi32(_mm512_extracti64x4_epi64(lows, half));
-        const __m512i high = _mm512_cvtepi16_epi32(_mm512_extracti64x4_epi64(highs, half));
+    // An entry and the next (one half of `lows` and `highs`), interpolated at `at`.
+    auto interpolate = [&](__m256i low16, __m256i high16, __m512i at) {
+        const __m512i low = _mm512_cvtepi16_epi32(low16);
+        const __m512i high = _mm512_cvtepi16_epi32(high16);
         const __m512i step = _mm512_mullo_epi32(_mm512_sub_epi32(high, low),
                                                 _mm512_and_si512(at, _mm512_set1_epi32(63)));
         return _mm512_add_epi32(
             low, _mm512_srai_epi32(_mm512_add_epi32(step, _mm512_set1_epi32(32)), 6));
     };
-    const __m512i up = interpolate(0, within);
-    const __m512i down = interpolate(1, complement);
+    const __m512i up =
+        interpolate(_mm512_castsi512_si256(lows), _mm512_castsi512_si256(highs), within);
+    const __m512i down = interpolate(_mm512_extracti64x4_epi64(lows, 1),
+                                     _mm512_extracti64x4_epi64(highs, 1), complement);
     const __mmask16 odd = _mm512_test_epi32_mask(quadrant, _mm512_set1_epi32(1));
     __m512i sine = _mm512_mask_blend_epi32(odd, up, down);
     __m512i cosine = _mm512_mask_blend_epi32(odd, down, up);
