@@ -139,28 +139,20 @@ using Doubles = double __attribute__((vector_size(8 * lanes)));
 using Masks = long long __attribute__((vector_size(8 * lanes)));
 using Ints = std::int32_t __attribute__((vector_size(4 * lanes)));
 
-// A vector built whole from f(0), f(1), ..: in registers, not lane by lane through memory (a
-// vector loaded right after its lanes were stored one at a time waits for every store).
-template <typename F, std::size_t... Lane>
-inline Doubles build(F&& f, std::index_sequence<Lane...>) {
-    return Doubles{f(Lane)...};
+// A vector (of doubles, or masks) built whole from f(0), f(1), ..: in registers, not lane by
+// lane through memory (a vector loaded right after its lanes were stored one at a time waits
+// for every store).
+template <typename Vector, typename F, std::size_t... Lane>
+inline Vector build(F&& f, std::index_sequence<Lane...>) {
+    return Vector{f(Lane)...};
 }
-template <typename F>
-inline Doubles build(F&& f) {
-    return build(f, std::make_index_sequence<lanes>{});
+template <typename Vector = Doubles, typename F>
+inline Vector build(F&& f) {
+    return build<Vector>(f, std::make_index_sequence<lanes>{});
 }
 
 inline Doubles splat(double v) {
     return build([v](std::size_t) { return v; });
-}
-
-template <typename F, std::size_t... Lane>
-inline Masks build_masks(F&& f, std::index_sequence<Lane...>) {
-    return Masks{f(Lane)...};
-}
-template <typename F>
-inline Masks build_masks(F&& f) {
-    return build_masks(f, std::make_index_sequence<lanes>{});
 }
 
 // Whether any lane of a mask is set.

@@ -734,7 +734,7 @@ void World::drive_springs() {
         std::memcpy(v.data() + at, &d, sizeof d);
     };
     for (; i + lanes <= count && max_turn <= 0.5; i += lanes) {
-        const Masks springs = geometry::build_masks([&](std::size_t k) {
+        const Masks springs = geometry::build<Masks>([&](std::size_t k) {
             return commands_[i + k].motion == isa::Motion::Springs ? -1 : 0;
         });
         if (!geometry::any(springs)) {
