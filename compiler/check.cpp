@@ -150,9 +150,9 @@ class Checker {
     Range range_of(const Info& type_info, const Range& declared) const;
     void check_initial(const ast::ExprPtr& init, const Info& type, const Range& range,
                        const ast::Identifier& name);
+    void declare_types();
     void check_params();
     void check_states();
-    void check_relay_types();
     void check_relays();
     void check_ports();
     void check_gradient_limits();
@@ -480,15 +480,43 @@ void Checker::check_initial(const ast::ExprPtr& init, const Info& type, const Ra
     assignable(value, type, range, init->location, fmt::format("'{}'", name.text));
 }
 
-void Checker::check_params() {
+// The declared types and ranges of every parameter, state and relay, before any initial value
+// is checked: an initial value may name any of them (and is then refused as not constant, or
+// accepted as an enum member), wherever it is declared.
+void Checker::declare_types() {
     for (auto& p : g_.params) {
         Range range{0, 0};
         Info type = resolve_type(p.type, true, range);
         out_.param_ranges.push_back(range);
-        Info stored = type;
-        stored.range = range;
-        stored.constant = false; // overridable by experiments: known only at set-up
-        param_info_.push_back(stored);
+        type.range = range;
+        type.constant = false; // overridable by experiments: known only at set-up
+        param_info_.push_back(type);
+    }
+    for (auto& s : g_.states) {
+        Range range{0, 0};
+        Info type = resolve_type(s.type, false, range);
+        out_.state_ranges.push_back(range);
+        type.range = range;
+        state_info_.push_back(type);
+    }
+    for (auto& r : g_.relays) {
+        Range range{0, 0};
+        Info type = resolve_type(r.type, false, range);
+        if (type.ok() && !type.is(TypeKind::Int)) {
+            d_.error(r.type.location, "relay-type", "a relay carries an int, not {}", a(type.type));
+            type = Info::error();
+        }
+        type.range = range;
+        out_.relay_ranges.push_back(range);
+        relay_info_.push_back(type);
+    }
+}
+
+void Checker::check_params() {
+    for (std::size_t i = 0; i < g_.params.size(); ++i) {
+        auto& p = g_.params[i];
+        const Range& range = out_.param_ranges[i];
+        Info type = param_info_[i];
         if (!type.ok()) {
             continue;
         }
@@ -507,27 +535,8 @@ void Checker::check_params() {
 }
 
 void Checker::check_states() {
-    for (auto& s : g_.states) {
-        Range range{0, 0};
-        Info type = resolve_type(s.type, false, range);
-        out_.state_ranges.push_back(range);
-        type.range = range;
-        state_info_.push_back(type);
-        check_initial(s.init, type, range, s.name);
-    }
-}
-
-void Checker::check_relay_types() {
-    for (auto& r : g_.relays) {
-        Range range{0, 0};
-        Info type = resolve_type(r.type, false, range);
-        if (type.ok() && !type.is(TypeKind::Int)) {
-            d_.error(r.type.location, "relay-type", "a relay carries an int, not {}", a(type.type));
-            type = Info::error();
-        }
-        type.range = range;
-        out_.relay_ranges.push_back(range);
-        relay_info_.push_back(type);
+    for (std::size_t i = 0; i < g_.states.size(); ++i) {
+        check_initial(g_.states[i].init, state_info_[i], out_.state_ranges[i], g_.states[i].name);
     }
 }
 
@@ -1754,11 +1763,12 @@ CheckedGenome Checker::run() {
     def_info_.assign(g_.defs.size(), Info::error());
     def_state_.assign(g_.defs.size(), 0);
     // Declared types and ranges first: defs, filters and bodies read them in any order.
-    check_params();
-    check_states();
-    check_relay_types();
+    declare_types();
     check_ports();
     check_gradient_limits();
+    // Then initial values, which may name any of those (or a def that reads them).
+    check_params();
+    check_states();
     check_messages();
     check_gradients();
     check_relays();
