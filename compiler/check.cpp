@@ -481,8 +481,8 @@ void Checker::check_initial(const ast::ExprPtr& init, const Info& type, const Ra
 }
 
 // The declared types and ranges of every parameter, state and relay, before any initial value
-// is checked: an initial value may name any of them (and is then refused as not constant, or
-// accepted as an enum member), wherever it is declared.
+// is checked: an initial value may name any of them, wherever it is declared (and is then
+// refused as not constant).
 void Checker::declare_types() {
     for (auto& p : g_.params) {
         Range range{0, 0};
@@ -516,7 +516,7 @@ void Checker::check_params() {
     for (std::size_t i = 0; i < g_.params.size(); ++i) {
         auto& p = g_.params[i];
         const Range& range = out_.param_ranges[i];
-        Info type = param_info_[i];
+        const Info& type = param_info_[i];
         if (!type.ok()) {
             continue;
         }
