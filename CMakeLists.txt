@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(DEVO_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(DEVO_WERROR "Treat warnings as errors" OFF)
+option(DEVO_TESTS "Build the tests and benchmarks (needs ./setup.sh --dev)" ON)
 option(DEVO_NATIVE "Compile for this machine's processor (-march=native)" ON)
 
 # Floating-point results must not depend on the processor: no fused multiply-adds, which
@@ -57,8 +58,10 @@ set(DEVO_INSTALL_INCLUDE_DIR ${CMAKE_INSTALL_DATADIR}/devo/include)
 add_subdirectory(runtime)
 add_subdirectory(compiler)
 add_subdirectory(targets/host)
-add_subdirectory(tests)
-add_subdirectory(bench)
+if(DEVO_TESTS)
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()
 
 install(DIRECTORY genomes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/devo/genomes
         FILES_MATCHING PATTERN "*.genome" PATTERN "*.experiment")
