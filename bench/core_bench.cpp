@@ -1,7 +1,7 @@
 // Agent steps per second on each engine (the VM and the generated C++): one whole core step (sense,
 // fields, handlers, rules, links, motion, broadcast) of a grown structure, each agent seeing 6 or
 // 12 neighbours.
-#include "tests/core/static_world.h"
+#include "harness/static_world.h"
 
 #include <benchmark/benchmark.h>
 

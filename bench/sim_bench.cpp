@@ -2,8 +2,8 @@
 // collisions) on the branched genome (and on Kilombo's hop-count gradient), at N = 100 .. 100,000
 // robots, with the neighbourhood refreshed every step and every 10 steps. Robots at the thesis's
 // density (a 13-robot flock in 4 x 4 MU), so structures form as in the experiments.
+#include "harness/static_world.h"
 #include "runtime/sim/world.h"
-#include "tests/core/static_world.h"
 
 #include <benchmark/benchmark.h>
 

@@ -1,4 +1,5 @@
-# The compiler front end: ANTLR4 parser generated at build time, AST, checks, diagnostics.
+# The compiler: ANTLR4 parser generated at build time, AST, checks, IR and its passes, back ends,
+# and the pipeline that composes them.
 set(GENOME_GRAMMAR ${PROJECT_SOURCE_DIR}/grammar/Genome.g4)
 set(GENOME_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(GENOME_GEN_SOURCES
@@ -24,20 +25,17 @@ target_compile_options(devo_grammar PRIVATE -w)
 set_target_properties(devo_grammar PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
 
 add_library(devo_front STATIC
-  source.cpp
-  diagnostics.cpp
   parse.cpp
   check.cpp
-  front_end.cpp
   ir.cpp
   lower.cpp
   bytecode.cpp
   emit_cpp.cpp
   bounds.cpp
   ast_dump.cpp
-  suggest.cpp)
+  pipeline.cpp)
 target_include_directories(devo_front PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(devo_front PUBLIC fmt::fmt devo_core PRIVATE devo_grammar)
+target_link_libraries(devo_front PUBLIC devo_support devo_core PRIVATE devo_grammar)
 target_compile_options(devo_front PRIVATE ${DEVO_WARNINGS})
 
 # The generated-C++ engine on the host: compiles a genome's C++ and loads it (dlopen). The

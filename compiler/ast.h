@@ -1,7 +1,7 @@
 // The genome AST: what the parser builds from the parse tree and the checker annotates.
 #pragma once
 
-#include "compiler/source.h"
+#include "support/source.h"
 
 #include <cstdint>
 #include <memory>

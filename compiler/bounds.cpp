@@ -2,7 +2,6 @@
 #include "compiler/bounds.h"
 
 #include "runtime/core/agent.h"
-#include "targets/psiswarm/capacities.h"
 
 #include <fmt/format.h>
 
@@ -15,51 +14,26 @@ namespace {
 
 using Limits = core::ProgramLimits;
 
-const TargetProfile profiles[] = {
-    {"host",
-     64,
-     64,
-     100'000'000,
-     Limits::stack,
-     4 * Limits::slots,
-     Limits::broadcast_bytes,
-     64,
-     1 << 20,
-     Limits::params,
-     Limits::slots,
-     Limits::classes,
-     Limits::gradients,
-     Limits::relays,
-     Limits::messages,
-     Limits::fields,
-     Limits::rules,
-     Limits::handlers,
-     Limits::functions,
-     Limits::locals},
-    // 96 MHz Cortex-M3 without FPU; a step every 100 ms at ~60 cycles per VM instruction; the
-    // station relays every robot's record at 115200 baud, so records and messages stay small.
-    // Capacities: targets/psiswarm/capacities.h, the same numbers the firmware is built with.
-    {"psiswarm",
-     DEVO_PSISWARM_NEIGHBOURS,
-     DEVO_PSISWARM_MESSAGES,
-     150'000,
-     Limits::stack,
-     4 * DEVO_PSISWARM_SLOTS,
-     DEVO_PSISWARM_BROADCAST_BYTES,
-     28,
-     6144,
-     DEVO_PSISWARM_PARAMS,
-     DEVO_PSISWARM_SLOTS,
-     DEVO_PSISWARM_CLASSES,
-     DEVO_PSISWARM_GRADIENTS,
-     DEVO_PSISWARM_RELAYS,
-     DEVO_PSISWARM_MESSAGE_KINDS,
-     DEVO_PSISWARM_FIELDS,
-     DEVO_PSISWARM_RULES,
-     DEVO_PSISWARM_HANDLERS,
-     DEVO_PSISWARM_FUNCTIONS,
-     DEVO_PSISWARM_LOCALS},
-};
+const TargetProfile host = {"host",
+                            64,
+                            64,
+                            100'000'000,
+                            Limits::stack,
+                            4 * Limits::slots,
+                            Limits::broadcast_bytes,
+                            64,
+                            1 << 20,
+                            Limits::params,
+                            Limits::slots,
+                            Limits::classes,
+                            Limits::gradients,
+                            Limits::relays,
+                            Limits::messages,
+                            Limits::fields,
+                            Limits::rules,
+                            Limits::handlers,
+                            Limits::functions,
+                            Limits::locals};
 
 // Worst-case instructions of one call of `f`: every instruction of the function (jumps only go
 // forward, so no path runs one twice) plus, per query, its sub-functions once per neighbour.
@@ -89,21 +63,8 @@ std::uint64_t function_steps(const core::Program& p, std::uint16_t f, int neighb
 
 } // namespace
 
-const TargetProfile* find_profile(const std::string& name) {
-    for (const TargetProfile& p : profiles) {
-        if (p.name == name) {
-            return &p;
-        }
-    }
-    return nullptr;
-}
-
-std::vector<std::string> profile_names() {
-    std::vector<std::string> out;
-    for (const TargetProfile& p : profiles) {
-        out.push_back(p.name);
-    }
-    return out;
+const TargetProfile& host_profile() {
+    return host;
 }
 
 StaticBounds compute_bounds(const core::Program& p, const TargetProfile& profile) {

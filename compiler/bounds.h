@@ -25,9 +25,9 @@ struct TargetProfile {
         functions, locals;
 };
 
-// `host` (generous) and `psiswarm` (LPC1768, Bluetooth brokered by the tracking station).
-const TargetProfile* find_profile(const std::string& name);
-std::vector<std::string> profile_names();
+// The host's profile: generous, and the agent core's own capacities (core::ProgramLimits). A
+// robot's profile is its target's data (targets/psiswarm/profile.h), given by the caller.
+const TargetProfile& host_profile();
 
 struct StaticBounds {
     std::uint64_t instructions_per_step; // worst case, every stage, given the profile's capacities

@@ -1,7 +1,7 @@
 // Name resolution, type checking, range checks and warnings over a parsed genome.
 #include "compiler/check.h"
 
-#include "compiler/suggest.h"
+#include "support/suggest.h"
 
 #include <algorithm>
 #include <functional>
@@ -95,13 +95,6 @@ Range clamp_to_int32(std::int64_t low, std::int64_t high) {
     return {low, high};
 }
 
-// "; did you mean 'x'?" when a candidate is within two edits, else nothing.
-std::string suggestion(std::string_view wrong, const std::vector<std::string>& candidates) {
-    std::vector<std::string_view> views(candidates.begin(), candidates.end());
-    std::string best = closest_name(wrong, views);
-    return best.empty() ? "" : fmt::format("; did you mean '{}'?", best);
-}
-
 std::string with_article(std::string_view noun) {
     bool vowel = !noun.empty() && std::string_view("aeiou").find(noun[0]) != std::string_view::npos;
     return fmt::format("{} {}", vowel ? "an" : "a", noun);
@@ -138,7 +131,7 @@ class Checker {
     void declare_all();
     const Symbol* global(const std::string& name) const;
     const Local* local(const std::string& name) const;
-    std::vector<std::string> names_for_suggestion() const;
+    std::vector<std::string> names_for_did_you_mean() const;
     void unknown_name(const ast::Identifier& name, std::string_view what);
     const Symbol* expect(const ast::Identifier& name, SymbolKind kind);
     bool bind_local(const ast::Identifier& name, Info info);
@@ -269,7 +262,7 @@ const Checker::Local* Checker::local(const std::string& name) const {
     return nullptr;
 }
 
-std::vector<std::string> Checker::names_for_suggestion() const {
+std::vector<std::string> Checker::names_for_did_you_mean() const {
     std::vector<std::string> names;
     for (const auto& [name, symbol] : out_.symbols) {
         names.push_back(name);
@@ -283,7 +276,7 @@ std::vector<std::string> Checker::names_for_suggestion() const {
 
 void Checker::unknown_name(const ast::Identifier& name, std::string_view what) {
     d_.error(name.location, "unknown-name", "unknown {} '{}'{}", what, name.text,
-             suggestion(name.text, names_for_suggestion()));
+             did_you_mean(name.text, names_for_did_you_mean()));
 }
 
 // Resolves a name that must be of one kind; reports a missing or wrong one.
@@ -298,7 +291,7 @@ const Symbol* Checker::expect(const ast::Identifier& name, SymbolKind kind) {
         }
         std::sort(same_kind.begin(), same_kind.end());
         d_.error(name.location, "unknown-name", "unknown {} '{}'{}", symbol_kind_name(kind),
-                 name.text, suggestion(name.text, same_kind));
+                 name.text, did_you_mean(name.text, same_kind));
         return nullptr;
     }
     if (symbol->kind != kind) {
@@ -852,7 +845,7 @@ void Checker::statement(ast::Stmt& s) {
                     motion_names.end()) {
                     d_.error(node.motion.location, "unknown-motion",
                              "unknown motion '{}'; expected one of {}{}", node.motion.text,
-                             join(motion_names), suggestion(node.motion.text, motion_names));
+                             join(motion_names), did_you_mean(node.motion.text, motion_names));
                 }
             }
         },
@@ -1176,7 +1169,7 @@ Info Checker::member(ast::Member& m) {
             fields.push_back(def.name.text);
         }
         d_.error(m.member.location, "unknown-name", "a neighbour has no field '{}'{}",
-                 m.member.text, suggestion(m.member.text, fields));
+                 m.member.text, did_you_mean(m.member.text, fields));
         return Info::error();
     }
     switch (symbol->kind) {
@@ -1390,7 +1383,7 @@ Info Checker::call(ast::Call& c, Location at) {
         return info;
     }
     d_.error(c.callee.location, "unknown-function", "unknown function '{}'{}", f,
-             suggestion(f, function_names));
+             did_you_mean(f, function_names));
     return Info::error();
 }
 

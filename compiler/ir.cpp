@@ -296,10 +296,4 @@ void fuse_compare_jumps(Function& f) {
     f.code = std::move(fused);
 }
 
-void optimise(Function& f) {
-    fuse_instructions(f);
-    thread_jumps(f);
-    fuse_compare_jumps(f);
-}
-
 } // namespace devo::ir

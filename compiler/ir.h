@@ -166,7 +166,4 @@ void thread_jumps(Function& function);
 // EQ_SMALL b; JUMP_IF_FALSE a -> JUMP_IF_NE_SMALL a b, and with JUMP_IF_TRUE -> JUMP_IF_EQ_SMALL.
 void fuse_compare_jumps(Function& function);
 
-// The passes above in their order: what the lowerer runs on every function it ends.
-void optimise(Function& function);
-
 } // namespace devo::ir

@@ -285,7 +285,6 @@ std::uint16_t Lowerer::body_function(std::string name, const ast::Block& body) {
     query_depth_ = 0;
     block(body);
     emit(Opcode::RETURN);
-    ir::optimise(fn());
     end_function();
     m_.locals = static_cast<std::uint8_t>(std::max<int>(m_.locals, locals_));
     return index;
@@ -299,7 +298,6 @@ std::uint16_t Lowerer::value_function(std::string name, const ast::Expr& e, int 
     line_ = e.location.line;
     expr(e);
     emit(Opcode::RETURN_VALUE);
-    ir::optimise(fn());
     query_depth_ = saved_depth;
     end_function();
     return index;

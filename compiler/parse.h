@@ -2,7 +2,7 @@
 #pragma once
 
 #include "compiler/ast.h"
-#include "compiler/diagnostics.h"
+#include "support/diagnostics.h"
 
 #include <optional>
 

@@ -22,9 +22,9 @@ target_compile_options(front_end_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(front_end_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(front_end_tests DISCOVERY_TIMEOUT 30)
 
-add_executable(core_tests core/phenotype_test.cpp core/core_test.cpp core/disasm_golden_test.cpp core/bounds_test.cpp
+add_executable(core_tests core/phenotype_test.cpp core/core_test.cpp core/listings_golden_test.cpp core/bounds_test.cpp
                           core/fixed_test.cpp)
-target_link_libraries(core_tests PRIVATE devo_front devo_core devo_cpp_engine GTest::gtest_main)
+target_link_libraries(core_tests PRIVATE devo_harness devo_psiswarm_profile GTest::gtest_main)
 target_compile_options(core_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(core_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 devo_discover_on_every_engine(core_tests)
@@ -56,7 +56,7 @@ devo_fuzz_target(front_end devo_front
                         ${CMAKE_CURRENT_SOURCE_DIR}/golden/check ${PROJECT_SOURCE_DIR}/genomes)
 # The experiment loader: the shipped experiments, the test data and every golden experiment
 # (each refused with a reason).
-devo_fuzz_target(experiment devo_sim_experiment
+devo_fuzz_target(experiment devo_experiment_files
                  CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/golden/experiment
                         ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/genomes)
 
@@ -83,7 +83,7 @@ set_tests_properties(cli.check_missing_file PROPERTIES
 # splices, random corruptions), is refused with a reason or runs within its bounds; hand-made
 # corruptions are refused with the precise reason.
 add_executable(image_tests core/image_mutation_test.cpp)
-target_link_libraries(image_tests PRIVATE devo_front devo_core devo_cpp_engine GTest::gtest_main)
+target_link_libraries(image_tests PRIVATE devo_harness GTest::gtest_main)
 target_compile_options(image_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(image_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Under the debug preset's sanitizers, undefined behaviour fails the test instead of a warning.
@@ -103,7 +103,7 @@ devo_fuzz_target(image devo_core COMPILE_OPTIONS ${DEVO_NO_VPTR_CHECK}
 add_executable(sim_tests sim/world_test.cpp sim/overseer_test.cpp sim/engines_test.cpp)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json REQUIRED CONFIG)
-target_link_libraries(sim_tests PRIVATE nlohmann_json::nlohmann_json Threads::Threads devo_cpp_engine devo_sim_run devo_sim devo_front devo_core devo_neighbourhood GTest::gtest_main)
+target_link_libraries(sim_tests PRIVATE nlohmann_json::nlohmann_json Threads::Threads devo_harness devo_experiment devo_sim devo_front devo_core devo_neighbourhood GTest::gtest_main)
 target_compile_options(sim_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(sim_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 devo_discover_on_every_engine(sim_tests)
@@ -111,7 +111,7 @@ devo_discover_on_every_engine(sim_tests)
 # Experiment files (issue 4): golden broken files in golden/experiment, valid files parsed into
 # the expected structure, the shipped genomes/*.experiment clean.
 add_executable(experiment_tests sim/experiment_test.cpp)
-target_link_libraries(experiment_tests PRIVATE devo_sim_experiment GTest::gtest_main)
+target_link_libraries(experiment_tests PRIVATE devo_experiment_files GTest::gtest_main)
 target_compile_options(experiment_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(experiment_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 30)
@@ -236,3 +236,6 @@ add_test(NAME phenotype.genomes COMMAND devo test ${PROJECT_SOURCE_DIR}/genomes)
 add_test(NAME phenotype.genomes.cpp COMMAND devo test --engine cpp ${PROJECT_SOURCE_DIR}/genomes)
 set_tests_properties(phenotype.genomes phenotype.genomes.cpp PROPERTIES
                      ENVIRONMENT "${DEVO_ENGINE_CACHE}" COST 10000)
+
+# No include points up a layer (docs/architecture.md).
+add_test(NAME layers COMMAND ${PROJECT_SOURCE_DIR}/tests/check-layers.sh ${PROJECT_SOURCE_DIR})

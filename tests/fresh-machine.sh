@@ -183,7 +183,7 @@ for p in libgtest-dev clang-14 gcc-arm-none-eabi qemu-system-arm clang-format; d
     ! chroot "$user_root" dpkg-query -W -f='${Status}' "$p" 2> /dev/null | grep -q 'ok installed' \
         || { echo "fresh-machine: command 1 installed $p, which only --dev needs" >&2; exit 1; }
 done
-grep -E '^(  (pass|FAIL) |branched_13 seed)' "$logs/command-1.log" | sed 's/^/    /'
+grep -E '^(  (pass|FAIL) |[^ ]+ seed [0-9]+: )' "$logs/command-1.log" | sed 's/^/    /'
 
 # Command 2, as root, in the other fresh root.
 clone_into "$root_root" /root/devo root:root

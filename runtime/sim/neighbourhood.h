@@ -9,6 +9,12 @@
 
 namespace devo::sim {
 
+// Which robots are neighbours: the Delaunay graph trimmed at the cutoff, or every robot within it.
+enum class NeighbourhoodModel { TrimmedDelaunay, UnitDisk };
+
+// The thesis's cutoff D = 3.56 d (5.2.1), in robot diameters: the default for any robot.
+inline constexpr double default_cutoff_diameters = 3.56;
+
 // What a caller that recomputes the graph often keeps between calls: the last triangulation
 // (to be repaired rather than rebuilt when the points have moved) and the spatial order in which
 // the points were last inserted. Each world keeps its own, so that nothing of one run (not even

@@ -17,8 +17,6 @@
 
 namespace devo::sim {
 
-enum class NeighbourhoodModel { TrimmedDelaunay, UnitDisk };
-
 struct WorldConfig {
     RobotModel robot{};
     double arena_width = 16; // the arena is centred on the origin

@@ -1,12 +1,11 @@
-// The devo command line: one subcommand per job (check now; build, sim and test to come).
-#include "compiler/ast_dump.h"
+// The devo command line: one subcommand per job (check, build, verify, disasm, isa, sim, test).
 #include "compiler/bounds.h"
 #include "compiler/bytecode.h"
 #include "compiler/cpp_engine.h"
 #include "compiler/emit_cpp.h"
-#include "compiler/front_end.h"
-#include "compiler/lower.h"
-#include "runtime/sim/run.h"
+#include "compiler/pipeline.h"
+#include "experiment/outputs.h"
+#include "targets/psiswarm/profile.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -45,7 +44,7 @@ struct CheckOptions {
 int run_check(const CheckOptions& options) {
     std::size_t failed = 0;
     for (const std::string& file : options.files) {
-        devo::FrontEndResult result = devo::check_file(file);
+        devo::CompiledGenome result = devo::check_file(file);
         const devo::Diagnostics& diagnostics = *result.diagnostics;
         std::fputs(devo::render(diagnostics).c_str(), stderr);
         bool bad = diagnostics.has_errors() ||
@@ -62,13 +61,25 @@ int run_check(const CheckOptions& options) {
     return failed == 0 ? 0 : exit_genome_errors;
 }
 
+// The targets whose limits `devo build --profile` holds a genome to.
+const devo::TargetProfile* find_profile(const std::string& name) {
+    for (const devo::TargetProfile* profile : {&devo::host_profile(), &devo::psiswarm::profile()}) {
+        if (profile->name == name) {
+            return profile;
+        }
+    }
+    return nullptr;
+}
+
 struct BuildOptions {
     std::string file;
     std::string output;
     std::string emit;
     std::string profile = "host";
     std::string symbol = "devo_genome";
+    std::vector<std::string> dump_after;
     bool stats = false;
+    bool list_passes = false;
 };
 
 // Loads an image file; a missing, unreadable or refused image is a one-line reason.
@@ -96,35 +107,69 @@ bool load_image_file(const std::string& path, std::vector<std::uint8_t>& bytes,
     return true;
 }
 
+// `devo build --passes`: every pass of the pipeline, in order.
+int list_passes() {
+    for (const devo::PassInfo& info : devo::passes()) {
+        std::fputs(fmt::format("{:<20} {}\n", info.name, info.does).c_str(), stdout);
+    }
+    return 0;
+}
+
+// Compiles through the pipeline, printing the program after each pass of --dump-after (and
+// then stopping), or up to what --emit prints; nullopt when it stopped (its status in `status`).
+std::optional<devo::CompiledGenome> compile_for_build(const BuildOptions& options, int& status) {
+    devo::PipelineOptions pipeline;
+    std::vector<devo::Pass> dumps;
+    for (const std::string& name : options.dump_after) {
+        dumps.push_back(devo::find_pass(name)->pass); // the option's check allows only these
+    }
+    if (!dumps.empty()) {
+        pipeline.stop_after = *std::max_element(dumps.begin(), dumps.end());
+    } else if (options.emit == "ast") {
+        pipeline.stop_after = devo::Pass::Check;
+    } else if (options.emit == "ir") {
+        pipeline.stop_after = devo::Pass::FuseCompareJumps; // the IR as the back ends get it
+    }
+    pipeline.after_pass = [&](devo::Pass pass, const devo::CompiledGenome& compiled) {
+        if (std::find(dumps.begin(), dumps.end(), pass) == dumps.end()) {
+            return;
+        }
+        if (dumps.size() > 1) {
+            std::fputs(
+                fmt::format(";; after {}\n", devo::passes()[static_cast<int>(pass)].name).c_str(),
+                stdout);
+        }
+        std::fputs(devo::dump_after(pass, compiled).c_str(), stdout);
+    };
+    devo::CompiledGenome compiled = devo::compile_file(options.file, pipeline);
+    std::fputs(devo::render(*compiled.diagnostics).c_str(), stderr);
+    status = compiled.ok() ? 0 : exit_genome_errors;
+    if (!compiled.ok() || !dumps.empty()) {
+        return std::nullopt;
+    }
+    if (options.emit == "ast" || options.emit == "ir") {
+        std::fputs(devo::dump_after(*compiled.last, compiled).c_str(), stdout);
+        return std::nullopt;
+    }
+    return compiled;
+}
+
 int run_build(const BuildOptions& options) {
-    devo::FrontEndResult result = devo::check_file(options.file);
-    std::fputs(devo::render(*result.diagnostics).c_str(), stderr);
-    if (!result.ok()) {
-        return exit_genome_errors;
+    if (options.list_passes) {
+        return list_passes();
     }
-    if (options.emit == "ast") {
-        std::fputs(devo::dump_ast(*result.genome).c_str(), stdout);
-        return 0;
+    if (options.file.empty()) {
+        std::fputs("devo build: a genome file is required (or --passes)\n", stderr);
+        return exit_usage;
     }
-    devo::ir::Module module =
-        devo::lower_genome(*result.genome, result.checked, result.source->text());
-    if (options.emit == "ir") {
-        std::fputs(devo::ir::dump(module).c_str(), stdout);
-        return 0;
+    int status = 0;
+    std::optional<devo::CompiledGenome> compiled = compile_for_build(options, status);
+    if (!compiled) {
+        return status;
     }
-    std::vector<std::uint8_t> image = devo::encode_image(module);
-    auto program = std::make_unique<devo::core::Program>();
-    devo::core::VerifyError error =
-        devo::core::load_program(image.data(), static_cast<std::uint32_t>(image.size()), *program);
-    if (!error.ok()) {
-        std::fputs(fmt::format("devo: internal error: the compiler produced an image the verifier "
-                               "refuses: {} (function {}, offset {})\n",
-                               error.reason, error.function, error.offset)
-                       .c_str(),
-                   stderr);
-        return exit_genome_errors;
-    }
-    const devo::TargetProfile& profile = *devo::find_profile(options.profile);
+    const std::vector<std::uint8_t>& image = compiled->image;
+    const devo::core::Program* program = compiled->program.get();
+    const devo::TargetProfile& profile = *find_profile(options.profile);
     devo::StaticBounds bounds = devo::compute_bounds(*program, profile);
     if (options.stats) {
         std::fputs(devo::describe_bounds(bounds, profile).c_str(), stdout);
@@ -206,23 +251,23 @@ struct SimOptions {
     int threads = 1;                   // of the world's sense and genome stages
 };
 
-const std::map<std::string, devo::sim::Engine> engine_names = {{"vm", devo::sim::Engine::Vm},
-                                                               {"cpp", devo::sim::Engine::Cpp}};
+const std::map<std::string, devo::experiment::Engine> engine_names = {
+    {"vm", devo::experiment::Engine::Vm}, {"cpp", devo::experiment::Engine::Cpp}};
 
 // Loads and binds an experiment; prints its diagnostics; null on any error, with `status` the
 // exit status it calls for: a usage error when the only errors are bad --set options.
-std::optional<devo::sim::PreparedExperiment> load_prepared(const std::string& path,
-                                                           const std::vector<std::string>& sets,
-                                                           const std::string& engine, int& status) {
+std::optional<devo::experiment::PreparedExperiment>
+load_prepared(const std::string& path, const std::vector<std::string>& sets,
+              const std::string& engine, int& status) {
     status = exit_genome_errors;
-    devo::sim::ExperimentLoad load = devo::sim::load_experiment_file(path);
+    devo::experiment::ExperimentLoad load = devo::experiment::load_experiment_file(path);
     if (!load.ok()) {
         std::fputs(devo::render(*load.diagnostics).c_str(), stderr);
         return std::nullopt;
     }
     std::string genome_report;
-    auto prepared =
-        devo::sim::prepare_experiment(*load.experiment, sets, *load.diagnostics, genome_report);
+    auto prepared = devo::experiment::prepare_experiment(*load.experiment, sets, *load.diagnostics,
+                                                         genome_report);
     std::fputs(genome_report.c_str(), stderr);
     std::fputs(devo::render(*load.diagnostics).c_str(), stderr);
     if (!prepared) {
@@ -237,7 +282,7 @@ std::optional<devo::sim::PreparedExperiment> load_prepared(const std::string& pa
         return std::nullopt;
     }
     std::string error;
-    if (!devo::sim::use_engine(*prepared, engine_names.at(engine), error)) {
+    if (!devo::experiment::use_engine(*prepared, engine_names.at(engine), error)) {
         std::fputs(fmt::format("devo: {}: engine {}: {}\n", path, engine, error).c_str(), stderr);
         return std::nullopt;
     }
@@ -259,7 +304,7 @@ int run_sim(const SimOptions& options) {
     int colour_slot = -1;
     if (!options.colour_by.empty()) {
         std::string error;
-        colour_slot = devo::sim::colour_slot(*prepared, options.colour_by, error);
+        colour_slot = devo::experiment::colour_slot(*prepared, options.colour_by, error);
         if (colour_slot < 0) {
             std::fputs(fmt::format("devo: {}\n", error).c_str(), stderr);
             return exit_usage;
@@ -293,13 +338,13 @@ int run_sim(const SimOptions& options) {
         discard();
         return exit_genome_errors;
     }
-    devo::sim::RunObserver observer;
+    devo::experiment::RunObserver observer;
     observer.timed = true;
     if (options.trace_every > 0) {
-        trace << devo::sim::trace_header(*prepared, seed);
+        trace << devo::experiment::trace_header(*prepared, seed);
         observer.every = options.trace_every;
         observer.observe = [&](const devo::sim::World& w, std::int64_t step) {
-            trace << devo::sim::trace_line(*prepared, w, step);
+            trace << devo::experiment::trace_line(*prepared, w, step);
         };
     }
     if (isatty(fileno(stderr)) != 0) { // a progress line on a terminal
@@ -309,10 +354,10 @@ int run_sim(const SimOptions& options) {
         };
     }
     std::unique_ptr<devo::sim::World> world;
-    devo::sim::RunResult run;
+    devo::experiment::RunResult run;
     try {
-        run = devo::sim::run_experiment(*prepared, seed, world, observer);
-    } catch (const devo::sim::PlacementError& error) {
+        run = devo::experiment::run_experiment(*prepared, seed, world, observer);
+    } catch (const devo::experiment::PlacementError& error) {
         std::fputs(fmt::format("devo: {}\n", error.what()).c_str(), stderr);
         discard();
         return exit_genome_errors;
@@ -320,8 +365,8 @@ int run_sim(const SimOptions& options) {
     if (observer.progress) {
         std::fputs("\r\x1b[K", stderr); // clear the progress line
     }
-    json << devo::sim::summary_json(*prepared, *world, run);
-    svg << devo::sim::picture_svg(*prepared, *world, colour_slot);
+    json << devo::experiment::summary_json(*prepared, *world, run);
+    svg << devo::experiment::picture_svg(*prepared, *world, colour_slot);
     json.close();
     svg.close();
     trace.close();
@@ -410,15 +455,15 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
         }
         std::sort(seeds.begin(), seeds.end());
         seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
-        std::vector<devo::sim::RunResult> runs(seeds.size());
+        std::vector<devo::experiment::RunResult> runs(seeds.size());
         std::vector<std::string> unplaced(seeds.size()); // a seed's PlacementError
         std::atomic<std::size_t> next{0};
         auto worker = [&] {
             for (std::size_t i = next++; i < seeds.size(); i = next++) {
                 std::unique_ptr<devo::sim::World> world;
                 try {
-                    runs[i] = devo::sim::run_experiment(*prepared, seeds[i], world);
-                } catch (const devo::sim::PlacementError& error) {
+                    runs[i] = devo::experiment::run_experiment(*prepared, seeds[i], world);
+                } catch (const devo::experiment::PlacementError& error) {
                     unplaced[i] = error.what();
                 }
             }
@@ -446,7 +491,7 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
             std::vector<std::uint64_t> failed_seeds;
             for (std::uint64_t seed : block_seeds) {
                 auto at = std::lower_bound(seeds.begin(), seeds.end(), seed) - seeds.begin();
-                const devo::sim::RunResult& run = runs[static_cast<std::size_t>(at)];
+                const devo::experiment::RunResult& run = runs[static_cast<std::size_t>(at)];
                 if (!unplaced[static_cast<std::size_t>(at)].empty()) {
                     failed_seeds.push_back(seed);
                     continue;
@@ -518,7 +563,7 @@ int main(int argc, char** argv) {
 
     BuildOptions build;
     CLI::App* build_command = app.add_subcommand("build", "Compile a genome");
-    build_command->add_option("file", build.file, "Genome file (.genome)")->required();
+    build_command->add_option("file", build.file, "Genome file (.genome)");
     build_command->add_option("-o,--output", build.output, "Image file (default: FILE.dvb)");
     build_command->add_option("--emit", build.emit, "Print a stage instead of writing an image")
         ->check(CLI::IsMember({"ast", "ir", "asm", "cpp"}));
@@ -535,8 +580,17 @@ int main(int argc, char** argv) {
             },
             "C identifier");
     build_command->add_flag("--stats", build.stats, "Print the genome's static bounds");
+    std::vector<std::string> pass_names;
+    for (const devo::PassInfo& info : devo::passes()) {
+        pass_names.emplace_back(info.name);
+    }
+    build_command
+        ->add_option("--dump-after", build.dump_after,
+                     "Print the program after this pass and stop (repeatable; see --passes)")
+        ->check(CLI::IsMember(pass_names));
+    build_command->add_flag("--passes", build.list_passes, "List the pipeline's passes in order");
     build_command->add_option("--profile", build.profile, "Target whose limits the genome must fit")
-        ->check(CLI::IsMember(devo::profile_names()));
+        ->check(CLI::IsMember({devo::host_profile().name, devo::psiswarm::profile().name}));
 
     std::string image_path;
     CLI::App* disasm_command =

@@ -1,6 +1,6 @@
 // The PsiSwarm robot's capacities for the agent core, defined once: the firmware build
-// includes this with DEVO_TARGET_PSISWARM set, and the compiler's `psiswarm` profile
-// (compiler/bounds.cpp) refuses genomes that would not fit them.
+// includes this with DEVO_TARGET_PSISWARM set, and the `psiswarm` profile (profile.cpp)
+// that `devo build --profile psiswarm` checks refuses genomes that would not fit them.
 #pragma once
 
 #define DEVO_PSISWARM_NEIGHBOURS 12

@@ -1,6 +1,7 @@
 // Static bounds: computed from the image, checked against a target profile.
 #include "compiler/bounds.h"
-#include "tests/core/static_world.h"
+#include "harness/static_world.h"
+#include "targets/psiswarm/profile.h"
 
 #include <gtest/gtest.h>
 
@@ -16,14 +17,14 @@ TEST(Bounds, PsiswarmRefusesABroadcastRecordThatDoesNotFit) {
     text += "broadcast state total : int in 0..100 = 0;\nrule r { total = defined_or(" + reads +
             ", 0); }\n";
     auto genome = devo::testing::compile_text("wide.genome", text);
-    const devo::TargetProfile& psiswarm = *devo::find_profile("psiswarm");
+    const devo::TargetProfile& psiswarm = devo::psiswarm::profile();
     devo::StaticBounds bounds = devo::compute_bounds(*genome.program, psiswarm);
     EXPECT_EQ(bounds.broadcast_bytes, (30 * 10 + 7 + 7) / 8); // 30 x 10 bits, 7 for total
     std::vector<std::string> over = devo::over_limits(bounds, psiswarm);
     ASSERT_EQ(over.size(), 1u);
     EXPECT_EQ(over[0], "broadcast bytes 39 exceed the psiswarm limit 24 by 15");
-    EXPECT_TRUE(devo::over_limits(bounds, *devo::find_profile("host")).empty())
-        << devo::describe_bounds(bounds, *devo::find_profile("host"));
+    EXPECT_TRUE(devo::over_limits(bounds, devo::host_profile()).empty())
+        << devo::describe_bounds(bounds, devo::host_profile());
 }
 
 TEST(Bounds, NestedQueriesMultiplyByTheNeighbourCapacity) {
@@ -34,7 +35,7 @@ rule r {
     v = count(a where count(b where b.v > a.v) > count(c where c.v < a.v));
 }
 )");
-    const devo::TargetProfile& psiswarm = *devo::find_profile("psiswarm");
+    const devo::TargetProfile& psiswarm = devo::psiswarm::profile();
     devo::StaticBounds bounds = devo::compute_bounds(*genome.program, psiswarm);
     EXPECT_EQ(bounds.query_nesting, 2);
     // rule: QUERY STORE RETURN; outer filter: QUERY QUERY GT RETURN_VALUE; inner filters:
@@ -47,7 +48,7 @@ TEST(Bounds, ShippedGenomesFitThePsiswarm) {
     for (const char* name : {"chain", "branched", "t_shape", "body_limbs"}) {
         auto genome = devo::testing::compile_file(std::string(DEVO_SOURCE_DIR) + "/genomes/" +
                                                   name + ".genome");
-        const devo::TargetProfile& psiswarm = *devo::find_profile("psiswarm");
+        const devo::TargetProfile& psiswarm = devo::psiswarm::profile();
         auto bounds = devo::compute_bounds(*genome.program, psiswarm);
         EXPECT_TRUE(devo::over_limits(bounds, psiswarm).empty())
             << name << "\n"

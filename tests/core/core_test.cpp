@@ -1,6 +1,6 @@
 // Unit tests of the agent core on small hand-built neighbour graphs: gradients, the link
 // handshake, links across contact loss, source hand-over, messages, springs.
-#include "tests/core/static_world.h"
+#include "harness/static_world.h"
 
 #include <gtest/gtest.h>
 

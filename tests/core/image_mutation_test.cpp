@@ -9,7 +9,7 @@
 // with the size and checksum fixed up to match, so that the mutation reaches the tables and
 // the code. Hand-made corruptions of known instructions and table entries check that the
 // verifier names the precise reason, function and offset.
-#include "tests/core/static_world.h"
+#include "harness/static_world.h"
 
 #include <gtest/gtest.h>
 

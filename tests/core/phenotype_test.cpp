@@ -1,6 +1,6 @@
 // Static-agent phenotypes (thesis figures 5.1 and 5.2): the shipped genomes grow the right
 // link graph when run by the agent core alone on a fixed neighbour graph.
-#include "tests/core/static_world.h"
+#include "harness/static_world.h"
 
 #include <gtest/gtest.h>
 

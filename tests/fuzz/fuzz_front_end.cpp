@@ -1,5 +1,5 @@
 // libFuzzer target: any bytes through the whole front end (screen, lex, parse, check, render).
-#include "compiler/front_end.h"
+#include "compiler/pipeline.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -7,7 +7,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     std::string text(reinterpret_cast<const char*>(data), size);
-    devo::FrontEndResult result = devo::check_text("fuzz.genome", std::move(text));
+    devo::CompiledGenome result = devo::check_text("fuzz.genome", std::move(text));
     std::string rendered = devo::render(*result.diagnostics);
     if (!result.ok() && rendered.find("error:") == std::string::npos) {
         __builtin_trap(); // a refused genome must always say why

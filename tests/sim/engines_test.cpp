@@ -1,7 +1,7 @@
 // The engines agree: every shipped experiment, run on the VM and on the generated C++, gives
 // the same world (positions, headings, every slot of every agent, links) step after step.
-#include "runtime/sim/run.h"
-#include "tests/core/static_world.h"
+#include "experiment/run.h"
+#include "harness/static_world.h"
 
 #include <gtest/gtest.h>
 
@@ -26,9 +26,9 @@ std::vector<std::string> shipped_experiments() {
 
 // Shipped experiment `name`, prepared, with its run cut to `steps` (0: as the file says);
 // nothing and a reason if it does not load.
-std::optional<devo::sim::PreparedExperiment>
+std::optional<devo::experiment::PreparedExperiment>
 prepare_shipped(const std::string& name, std::int64_t steps, std::string& error) {
-    auto load = devo::sim::load_experiment_file(
+    auto load = devo::experiment::load_experiment_file(
         (fs::path(DEVO_SOURCE_DIR) / "genomes" / (name + ".experiment")).string());
     if (!load.ok()) {
         error = devo::render(*load.diagnostics);
@@ -38,7 +38,8 @@ prepare_shipped(const std::string& name, std::int64_t steps, std::string& error)
         load.experiment->steps = steps;
     }
     std::string report;
-    auto prepared = devo::sim::prepare_experiment(*load.experiment, {}, *load.diagnostics, report);
+    auto prepared =
+        devo::experiment::prepare_experiment(*load.experiment, {}, *load.diagnostics, report);
     if (!prepared) {
         error = devo::render(*load.diagnostics) + report;
     }
@@ -46,19 +47,20 @@ prepare_shipped(const std::string& name, std::int64_t steps, std::string& error)
 }
 
 // Runs seed `seed` of `prepared`, hashing the world every `every` steps.
-std::vector<std::uint64_t> hashes_of_run(const devo::sim::PreparedExperiment& prepared,
+std::vector<std::uint64_t> hashes_of_run(const devo::experiment::PreparedExperiment& prepared,
                                          std::uint64_t seed, std::int64_t every,
-                                         devo::sim::RunResult* result = nullptr,
+                                         devo::experiment::RunResult* result = nullptr,
                                          std::uint64_t* replayed = nullptr,
                                          std::uint64_t* unchanged = nullptr) {
     std::vector<std::uint64_t> hashes;
-    devo::sim::RunObserver observer;
+    devo::experiment::RunObserver observer;
     observer.every = every;
     observer.observe = [&](const devo::sim::World& world, std::int64_t) {
         hashes.push_back(world.hash());
     };
     std::unique_ptr<devo::sim::World> world;
-    devo::sim::RunResult run = devo::sim::run_experiment(prepared, seed, world, observer);
+    devo::experiment::RunResult run =
+        devo::experiment::run_experiment(prepared, seed, world, observer);
     if (result != nullptr) {
         *result = run;
     }
@@ -83,8 +85,9 @@ TEST_P(EnginesAgree, SameWorldEveryFiftySteps) {
     for (std::uint64_t seed : {1, 2}) {
         std::vector<std::uint64_t> hashes[2];
         for (int engine = 0; engine < 2; ++engine) {
-            ASSERT_TRUE(devo::sim::use_engine(
-                *prepared, engine == 0 ? devo::sim::Engine::Vm : devo::sim::Engine::Cpp, error))
+            ASSERT_TRUE(devo::experiment::use_engine(
+                *prepared,
+                engine == 0 ? devo::experiment::Engine::Vm : devo::experiment::Engine::Cpp, error))
                 << error;
             hashes[engine] = hashes_of_run(*prepared, seed, 50);
         }
@@ -94,16 +97,16 @@ TEST_P(EnginesAgree, SameWorldEveryFiftySteps) {
 }
 
 // Switches `prepared` to the engine the tests run on (DEVO_TEST_ENGINE).
-bool use_test_engine(devo::sim::PreparedExperiment& prepared, std::string& error) {
-    return devo::sim::use_engine(prepared,
-                                 devo::testing::test_engine() == devo::testing::Engine::Cpp
-                                     ? devo::sim::Engine::Cpp
-                                     : devo::sim::Engine::Vm,
-                                 error);
+bool use_test_engine(devo::experiment::PreparedExperiment& prepared, std::string& error) {
+    return devo::experiment::use_engine(prepared,
+                                        devo::testing::test_engine() == devo::testing::Engine::Cpp
+                                            ? devo::experiment::Engine::Cpp
+                                            : devo::experiment::Engine::Vm,
+                                        error);
 }
 
 // prepare_shipped on the engine the tests run on.
-std::optional<devo::sim::PreparedExperiment>
+std::optional<devo::experiment::PreparedExperiment>
 prepare_on_test_engine(const std::string& name, std::int64_t steps, std::string& error) {
     auto prepared = prepare_shipped(name, steps, error);
     if (prepared && !use_test_engine(*prepared, error)) {
@@ -174,7 +177,7 @@ TEST(MemosAgreeWholeRun, BodyLimbsThroughItsPhaseChange) {
     ASSERT_TRUE(prepared) << error;
     const devo::core::GenomeCode* engine = prepared->code;
     devo::testing::WithoutMemo without(*engine);
-    devo::sim::RunResult results[2];
+    devo::experiment::RunResult results[2];
     prepared->code = &without;
     std::vector<std::uint64_t> plain = hashes_of_run(*prepared, 1, 1000, &results[0]);
     prepared->code = engine;

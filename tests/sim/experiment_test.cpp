@@ -1,7 +1,7 @@
 // Experiment files: golden broken files with their exact diagnostics, valid files parsed into
 // the expected structure, the shipped genomes/*.experiment clean, and no input that crashes.
 // Set DEVO_UPDATE_GOLDEN=1 to rewrite the .expected files, then read the diff.
-#include "runtime/sim/experiment.h"
+#include "experiment/experiment.h"
 
 #include <gtest/gtest.h>
 
@@ -16,6 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace devo::sim;
+using namespace devo::experiment;
 
 const fs::path source_dir = fs::path(DEVO_SOURCE_DIR);
 const fs::path golden_dir = source_dir / "tests" / "golden" / "experiment";
@@ -199,7 +200,7 @@ TEST(ExperimentLoad, FullFileGivesEveryField) {
     EXPECT_DOUBLE_EQ(e->robot.diameter, 0.6);
     EXPECT_DOUBLE_EQ(e->arena.width, 20);
     EXPECT_DOUBLE_EQ(e->arena.height, 18.5);
-    EXPECT_EQ(e->neighbourhood.model, NeighbourhoodKind::UnitDisk);
+    EXPECT_EQ(e->neighbourhood.model, devo::sim::NeighbourhoodModel::UnitDisk);
     EXPECT_DOUBLE_EQ(e->neighbourhood.cutoff, 2.5);
     EXPECT_EQ(e->neighbourhood.refresh, 4);
     EXPECT_FALSE(e->neighbourhood.linked_always);
@@ -314,7 +315,7 @@ TEST(ExperimentLoad, DefaultsAreTheThesisWorld) {
     EXPECT_DOUBLE_EQ(e->robot.diameter, 0.5);
     EXPECT_DOUBLE_EQ(e->arena.width, 16);
     EXPECT_DOUBLE_EQ(e->arena.height, 16);
-    EXPECT_EQ(e->neighbourhood.model, NeighbourhoodKind::TrimmedDelaunay);
+    EXPECT_EQ(e->neighbourhood.model, devo::sim::NeighbourhoodModel::TrimmedDelaunay);
     EXPECT_DOUBLE_EQ(e->neighbourhood.cutoff, 1.78);
     EXPECT_EQ(e->neighbourhood.refresh, 1);
     EXPECT_TRUE(e->neighbourhood.linked_always);

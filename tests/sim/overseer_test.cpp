@@ -1,8 +1,8 @@
 // The overseer: quiet timers that restart on their events, the end timer, and its names
 // resolved against the genome with clear errors. Each run is checked against the world as an
 // independent observer sees it step by step.
-#include "runtime/sim/run.h"
-#include "tests/core/static_world.h"
+#include "experiment/run.h"
+#include "harness/static_world.h"
 
 #include <gtest/gtest.h>
 
@@ -27,27 +27,27 @@ std::string write_experiment(const std::string& name, const std::string& genome,
 }
 
 struct Prepared {
-    std::optional<devo::sim::PreparedExperiment> experiment;
+    std::optional<devo::experiment::PreparedExperiment> experiment;
     std::string errors;
 };
 
 Prepared prepare(const std::string& path) {
     Prepared out;
-    auto load = devo::sim::load_experiment_file(path);
+    auto load = devo::experiment::load_experiment_file(path);
     if (!load.ok()) {
         out.errors = devo::render(*load.diagnostics);
         return out;
     }
     std::string genome_report;
-    out.experiment =
-        devo::sim::prepare_experiment(*load.experiment, {}, *load.diagnostics, genome_report);
+    out.experiment = devo::experiment::prepare_experiment(*load.experiment, {}, *load.diagnostics,
+                                                          genome_report);
     out.errors = devo::render(*load.diagnostics) + genome_report;
     if (out.experiment) {
         std::string why;
         auto engine = devo::testing::test_engine() == devo::testing::Engine::Cpp
-                          ? devo::sim::Engine::Cpp
-                          : devo::sim::Engine::Vm;
-        EXPECT_TRUE(devo::sim::use_engine(*out.experiment, engine, why)) << why;
+                          ? devo::experiment::Engine::Cpp
+                          : devo::experiment::Engine::Vm;
+        EXPECT_TRUE(devo::experiment::use_engine(*out.experiment, engine, why)) << why;
     }
     return out;
 }
@@ -67,8 +67,8 @@ expect: { counts: { linked: 6 } }
 struct LinkLog {
     std::vector<std::set<std::tuple<int, int, int>>> per_step; // (agent, peer, port)
 
-    devo::sim::RunObserver observer() {
-        devo::sim::RunObserver observer;
+    devo::experiment::RunObserver observer() {
+        devo::experiment::RunObserver observer;
         observer.every = 1;
         observer.observe = [this](const devo::sim::World& world, std::int64_t step) {
             if (step == 0) {
@@ -110,7 +110,7 @@ TEST(Overseer, EndTimerFiresAfterTheLastLinkFormed) {
     for (std::uint64_t seed : {1, 2, 3}) {
         LinkLog log;
         std::unique_ptr<devo::sim::World> world;
-        auto run = devo::sim::run_experiment(*p.experiment, seed, world, log.observer());
+        auto run = devo::experiment::run_experiment(*p.experiment, seed, world, log.observer());
         std::int64_t last = log.last_formed([](int) { return true; });
         ASSERT_GT(last, 0) << "seed " << seed << ": the chain grows";
         EXPECT_TRUE(run.overseer.ended_by_timer) << "seed " << seed;
@@ -128,7 +128,7 @@ TEST(Overseer, EventsOfOtherRolesDoNotRestartATimer) {
     ASSERT_TRUE(p.experiment) << p.errors;
     LinkLog log;
     std::unique_ptr<devo::sim::World> world;
-    auto run = devo::sim::run_experiment(*p.experiment, 1, world, log.observer());
+    auto run = devo::experiment::run_experiment(*p.experiment, 1, world, log.observer());
     // The seed is the first group's robot, agent 0: only its one link counts.
     std::int64_t seed_link = log.last_formed([](int agent) { return agent == 0; });
     ASSERT_GT(seed_link, 0);
@@ -158,7 +158,7 @@ expect: { counts: { role: { limb_bot: 6 } } }
         world + "overseer: { phases: [{ phase: limbs, after_quiet: 25 }] }\nsteps: 60\n"));
     ASSERT_TRUE(plain.experiment) << plain.errors;
     std::unique_ptr<devo::sim::World> w;
-    auto run = devo::sim::run_experiment(*plain.experiment, 4, w);
+    auto run = devo::experiment::run_experiment(*plain.experiment, 4, w);
     ASSERT_EQ(run.overseer.phase_changes.size(), 1u);
     EXPECT_EQ(run.overseer.phase_changes[0], (std::pair<std::string, std::int64_t>{"limbs", 25}));
     EXPECT_EQ(w->agent(0).phase(), 1);
@@ -173,7 +173,7 @@ expect: { counts: { role: { limb_bot: 6 } } }
     // Record every agent's N, S, E, W after each step and find the last change.
     std::vector<std::vector<std::int32_t>> values;
     const auto& module = quiet.experiment->module;
-    devo::sim::RunObserver observer;
+    devo::experiment::RunObserver observer;
     observer.every = 1;
     observer.observe = [&](const devo::sim::World& wd, std::int64_t step) {
         if (step == 0) {
@@ -187,7 +187,7 @@ expect: { counts: { role: { limb_bot: 6 } } }
         }
         values.push_back(v);
     };
-    run = devo::sim::run_experiment(*quiet.experiment, 4, w, observer);
+    run = devo::experiment::run_experiment(*quiet.experiment, 4, w, observer);
     ASSERT_EQ(run.overseer.phase_changes.size(), 1u);
     std::int64_t fired = run.overseer.phase_changes[0].second;
     // The timer fires at the first step that follows 30 steps without a change.
@@ -248,7 +248,7 @@ seeds: [1]
         world + "expect: { counts: { state: { super_type: { T_body: 6, T_limb: 0 } } } }\n"));
     ASSERT_TRUE(good.experiment) << good.errors;
     std::unique_ptr<devo::sim::World> w;
-    auto run = devo::sim::run_experiment(*good.experiment, 1, w);
+    auto run = devo::experiment::run_experiment(*good.experiment, 1, w);
     EXPECT_TRUE(run.passed);
     ASSERT_EQ(run.checks.size(), 2u);
     EXPECT_EQ(run.checks[0].detail, "6 agents");
@@ -278,7 +278,7 @@ expect: { counts: { linked: [0, 25] } }
     auto random = prepare(std::string(DEVO_SOURCE_DIR) + "/genomes/branched_13.experiment");
     ASSERT_TRUE(random.experiment) << random.errors;
     struct Job {
-        const devo::sim::PreparedExperiment* experiment;
+        const devo::experiment::PreparedExperiment* experiment;
         std::uint64_t seed;
     };
     std::vector<Job> jobs; // runs of one size in a row: each could inherit the last one's state
@@ -289,7 +289,7 @@ expect: { counts: { linked: [0, 25] } }
     }
     auto run_one = [](const Job& job) {
         std::unique_ptr<devo::sim::World> world;
-        auto run = devo::sim::run_experiment(*job.experiment, job.seed, world);
+        auto run = devo::experiment::run_experiment(*job.experiment, job.seed, world);
         return std::pair{world->hash(), run.settled_at};
     };
     std::vector<std::pair<std::uint64_t, std::optional<std::int64_t>>> sequential,

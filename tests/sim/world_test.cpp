@@ -1,10 +1,10 @@
 // The simulator: neighbourhood graphs, collisions, and deterministic runs of shipped genomes.
+#include "experiment/outputs.h"
+#include "harness/static_world.h"
 #include "runtime/sim/geometry.h"
 #include "runtime/sim/grid.h"
 #include "runtime/sim/neighbourhood.h"
-#include "runtime/sim/run.h"
 #include "runtime/sim/world.h"
-#include "tests/core/static_world.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -705,16 +705,16 @@ TEST(WorldPhenotype, ThirteenRobotBranchedCreature) {
 namespace {
 
 TEST(Run, ExperimentRunsWithATraceEveryKSteps) {
-    auto load = devo::sim::load_experiment_file(std::string(DEVO_SOURCE_DIR) +
-                                                "/genomes/chain_9.experiment");
+    auto load = devo::experiment::load_experiment_file(std::string(DEVO_SOURCE_DIR) +
+                                                       "/genomes/chain_9.experiment");
     ASSERT_TRUE(load.ok()) << devo::render(*load.diagnostics);
     std::string genome_report;
-    auto prepared = devo::sim::prepare_experiment(*load.experiment, {"x_N=4"}, *load.diagnostics,
-                                                  genome_report);
+    auto prepared = devo::experiment::prepare_experiment(*load.experiment, {"x_N=4"},
+                                                         *load.diagnostics, genome_report);
     ASSERT_TRUE(prepared) << devo::render(*load.diagnostics) << genome_report;
     std::vector<std::int64_t> observed;
     std::vector<std::int64_t> progress;
-    devo::sim::RunObserver observer;
+    devo::experiment::RunObserver observer;
     observer.every = 700;
     observer.observe = [&](const devo::sim::World&, std::int64_t step) {
         observed.push_back(step);
@@ -722,7 +722,8 @@ TEST(Run, ExperimentRunsWithATraceEveryKSteps) {
     observer.progress_every = 500;
     observer.progress = [&](std::int64_t step) { progress.push_back(step); };
     std::unique_ptr<devo::sim::World> world;
-    devo::sim::RunResult run = devo::sim::run_experiment(*prepared, 1, world, observer);
+    devo::experiment::RunResult run =
+        devo::experiment::run_experiment(*prepared, 1, world, observer);
     // The world as placed, every 700 steps, and after the last step.
     ASSERT_EQ(run.steps, 3000);
     std::vector<std::int64_t> expected;
@@ -742,30 +743,31 @@ TEST(Run, ExperimentRunsWithATraceEveryKSteps) {
         EXPECT_EQ(s, 0.0) << "stages are timed only when asked";
     }
     EXPECT_FALSE(run.passed) << "x_N = 4 grows a 4-chain, not the 9-chain the file expects";
-    std::string header = devo::sim::trace_header(*prepared, 1);
+    std::string header = devo::experiment::trace_header(*prepared, 1);
     EXPECT_NE(header.find("\"slots\":[\"x_g\""), std::string::npos) << header;
-    std::string line = devo::sim::trace_line(*prepared, *world, run.steps);
+    std::string line = devo::experiment::trace_line(*prepared, *world, run.steps);
     EXPECT_EQ(line.rfind("{\"agents\":[", 0), 0u) << line.substr(0, 80);
     EXPECT_EQ(line.back(), '\n');
 }
 
 // Loads a shipped experiment and binds it, with `sets` as --set options, on the tests' engine.
-std::optional<devo::sim::PreparedExperiment>
+std::optional<devo::experiment::PreparedExperiment>
 prepared_experiment(const std::string& file, const std::vector<std::string>& sets = {}) {
-    auto load = devo::sim::load_experiment_file(std::string(DEVO_SOURCE_DIR) + "/genomes/" + file);
+    auto load =
+        devo::experiment::load_experiment_file(std::string(DEVO_SOURCE_DIR) + "/genomes/" + file);
     EXPECT_TRUE(load.ok()) << devo::render(*load.diagnostics);
     if (!load.ok()) {
         return std::nullopt;
     }
     std::string genome_report;
-    auto prepared =
-        devo::sim::prepare_experiment(*load.experiment, sets, *load.diagnostics, genome_report);
+    auto prepared = devo::experiment::prepare_experiment(*load.experiment, sets, *load.diagnostics,
+                                                         genome_report);
     EXPECT_TRUE(prepared) << devo::render(*load.diagnostics) << genome_report;
     if (prepared) {
         std::string error;
         const bool cpp = devo::testing::test_engine() == devo::testing::Engine::Cpp;
-        EXPECT_TRUE(devo::sim::use_engine(
-            *prepared, cpp ? devo::sim::Engine::Cpp : devo::sim::Engine::Vm, error))
+        EXPECT_TRUE(devo::experiment::use_engine(
+            *prepared, cpp ? devo::experiment::Engine::Cpp : devo::experiment::Engine::Vm, error))
             << error;
     }
     return prepared;
@@ -782,12 +784,13 @@ std::size_t count_of(const std::string& text, const std::string& what) {
 TEST(Run, SummaryDescribesTheFinalWorld) {
     auto prepared = prepared_experiment("chain_9.experiment");
     ASSERT_TRUE(prepared);
-    devo::sim::RunObserver timed;
+    devo::experiment::RunObserver timed;
     timed.timed = true;
     std::unique_ptr<devo::sim::World> world;
-    devo::sim::RunResult run = devo::sim::run_experiment(*prepared, 3, world, timed);
+    devo::experiment::RunResult run = devo::experiment::run_experiment(*prepared, 3, world, timed);
     ASSERT_TRUE(run.passed) << "seed 3 grows the 9-chain";
-    nlohmann::json summary = nlohmann::json::parse(devo::sim::summary_json(*prepared, *world, run));
+    nlohmann::json summary =
+        nlohmann::json::parse(devo::experiment::summary_json(*prepared, *world, run));
     EXPECT_EQ(summary["experiment"], "chain-9");
     EXPECT_EQ(summary["seed"], 3);
     EXPECT_EQ(summary["steps"], run.steps);
@@ -817,7 +820,7 @@ TEST(Run, SummaryDescribesTheFinalWorld) {
     EXPECT_EQ(recruits.count(0), 0u) << "the seed recruits, it is not recruited";
     // The trace's line of the final world lists the same links, and each agent's link count.
     nlohmann::json line =
-        nlohmann::json::parse(devo::sim::trace_line(*prepared, *world, run.steps));
+        nlohmann::json::parse(devo::experiment::trace_line(*prepared, *world, run.steps));
     EXPECT_EQ(line["links"], summary["links"]);
     int ends = 0;
     for (const auto& agent : line["agents"]) {
@@ -847,8 +850,9 @@ TEST(Run, SummaryListsAreArraysWhenEmpty) {
     prepared->experiment.steps = 1; // too soon for any link
     prepared->experiment.expectations.clear();
     std::unique_ptr<devo::sim::World> world;
-    devo::sim::RunResult run = devo::sim::run_experiment(*prepared, 3, world);
-    nlohmann::json summary = nlohmann::json::parse(devo::sim::summary_json(*prepared, *world, run));
+    devo::experiment::RunResult run = devo::experiment::run_experiment(*prepared, 3, world);
+    nlohmann::json summary =
+        nlohmann::json::parse(devo::experiment::summary_json(*prepared, *world, run));
     ASSERT_TRUE(summary["links"].is_array()) << summary["links"].dump();
     EXPECT_TRUE(summary["links"].empty());
     ASSERT_TRUE(summary["expectations"].is_array());
@@ -860,9 +864,9 @@ TEST(Run, PictureDrawsRobotsLinksAndALegend) {
     auto prepared = prepared_experiment("t_shape.experiment");
     ASSERT_TRUE(prepared);
     std::unique_ptr<devo::sim::World> world;
-    devo::sim::RunResult run = devo::sim::run_experiment(*prepared, 1, world);
+    devo::experiment::RunResult run = devo::experiment::run_experiment(*prepared, 1, world);
     ASSERT_TRUE(run.passed);
-    std::string svg = devo::sim::picture_svg(*prepared, *world);
+    std::string svg = devo::experiment::picture_svg(*prepared, *world);
     EXPECT_EQ(svg.rfind("<svg ", 0), 0u);
     EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
     EXPECT_EQ(count_of(svg, "<title>agent "), static_cast<std::size_t>(world->size()));
@@ -902,9 +906,9 @@ TEST(Run, PlacementsKeepToTheirRegionsWithoutOverlaps) {
                      half_h = prepared->world.arena_height / 2;
         for (std::uint64_t seed = 1; seed <= 10; ++seed) {
             std::unique_ptr<devo::sim::World> world;
-            devo::sim::run_experiment(*prepared, seed, world);
+            devo::experiment::run_experiment(*prepared, seed, world);
             int a = 0;
-            for (const devo::sim::RobotGroup& group : prepared->experiment.robots) {
+            for (const devo::experiment::RobotGroup& group : prepared->experiment.robots) {
                 for (std::int64_t i = 0; i < group.count; ++i, ++a) {
                     const double x = world->x(a), y = world->y(a);
                     SCOPED_TRACE(
@@ -914,16 +918,19 @@ TEST(Run, PlacementsKeepToTheirRegionsWithoutOverlaps) {
                     std::visit(
                         [&](const auto& place) {
                             using T = std::decay_t<decltype(place)>;
-                            if constexpr (std::is_same_v<T, devo::sim::UniformPlacement>) {
+                            if constexpr (std::is_same_v<T, devo::experiment::UniformPlacement>) {
                                 EXPECT_TRUE(x >= place.x.min && x <= place.x.max &&
                                             y >= place.y.min && y <= place.y.max);
-                            } else if constexpr (std::is_same_v<T, devo::sim::CentralPlacement>) {
+                            } else if constexpr (std::is_same_v<
+                                                     T, devo::experiment::CentralPlacement>) {
                                 EXPECT_LE(std::hypot(x - place.center.x, y - place.center.y),
                                           place.radius + 1e-12);
-                            } else if constexpr (std::is_same_v<T, devo::sim::PeripheryPlacement>) {
+                            } else if constexpr (std::is_same_v<
+                                                     T, devo::experiment::PeripheryPlacement>) {
                                 double d = std::hypot(x - place.center.x, y - place.center.y);
                                 EXPECT_TRUE(d >= place.inner - 1e-12 && d <= place.outer + 1e-12);
-                            } else if constexpr (std::is_same_v<T, devo::sim::FixedPlacement>) {
+                            } else if constexpr (std::is_same_v<T,
+                                                                devo::experiment::FixedPlacement>) {
                                 EXPECT_EQ(x, place.points[static_cast<std::size_t>(i)].x);
                                 EXPECT_EQ(y, place.points[static_cast<std::size_t>(i)].y);
                             }
@@ -945,18 +952,18 @@ TEST(Run, PlacementsKeepToTheirRegionsWithoutOverlaps) {
 
 // A region too crowded for the sampler, though the loader's area check passes: the run says so.
 TEST(Run, ACrowdedPlacementIsReportedNotOverlapped) {
-    auto load = devo::sim::load_experiment_file(std::string(DEVO_SOURCE_DIR) +
-                                                "/tests/data/too_crowded.experiment");
+    auto load = devo::experiment::load_experiment_file(std::string(DEVO_SOURCE_DIR) +
+                                                       "/tests/data/too_crowded.experiment");
     ASSERT_TRUE(load.ok()) << devo::render(*load.diagnostics);
     std::string genome_report;
-    auto prepared =
-        devo::sim::prepare_experiment(*load.experiment, {}, *load.diagnostics, genome_report);
+    auto prepared = devo::experiment::prepare_experiment(*load.experiment, {}, *load.diagnostics,
+                                                         genome_report);
     ASSERT_TRUE(prepared) << devo::render(*load.diagnostics) << genome_report;
     std::unique_ptr<devo::sim::World> world;
     try {
-        devo::sim::run_experiment(*prepared, 1, world);
+        devo::experiment::run_experiment(*prepared, 1, world);
         FAIL() << "30 bodies do not fit one by one in a 2 x 2 square";
-    } catch (const devo::sim::PlacementError& error) {
+    } catch (const devo::experiment::PlacementError& error) {
         EXPECT_STREQ(error.what(), "too-crowded: seed 1: robot 13 of the free group at line 12 "
                                    "overlaps a robot already placed in each of 1000 draws; its "
                                    "region is too crowded");
@@ -968,11 +975,11 @@ TEST(Run, PictureColoursRobotsByAState) {
     ASSERT_TRUE(prepared);
     prepared->experiment.steps = 1;
     std::string error;
-    const int kind = devo::sim::colour_slot(*prepared, "kind", error);
+    const int kind = devo::experiment::colour_slot(*prepared, "kind", error);
     ASSERT_GE(kind, 0) << error;
     std::unique_ptr<devo::sim::World> world;
-    devo::sim::run_experiment(*prepared, 1, world);
-    std::string svg = devo::sim::picture_svg(*prepared, *world, kind);
+    devo::experiment::run_experiment(*prepared, 1, world);
+    std::string svg = devo::experiment::picture_svg(*prepared, *world, kind);
     for (const char* member : {"none", "north", "south", "east", "west"}) {
         EXPECT_NE(svg.find(fmt::format(">kind = {}</text>", member)), std::string::npos) << member;
     }
@@ -984,23 +991,23 @@ TEST(Run, PictureColoursRobotsByAState) {
     EXPECT_EQ(count_of(svg, "fill=\"#d62728\" fill-opacity"),
               static_cast<std::size_t>(world->size()));
     // A bool, and the refusals.
-    EXPECT_GE(devo::sim::colour_slot(*prepared, "recruited", error), 0);
-    EXPECT_LT(devo::sim::colour_slot(*prepared, "regin", error), 0);
+    EXPECT_GE(devo::experiment::colour_slot(*prepared, "recruited", error), 0);
+    EXPECT_LT(devo::experiment::colour_slot(*prepared, "regin", error), 0);
     EXPECT_EQ(error, "--colour-by regin: genome 'body_limbs' has no state 'regin'; did you mean "
                      "'region'?");
-    EXPECT_LT(devo::sim::colour_slot(*prepared, "recruit_wait", error), 0);
+    EXPECT_LT(devo::experiment::colour_slot(*prepared, "recruit_wait", error), 0);
     EXPECT_EQ(error,
               "--colour-by recruit_wait: 'recruit_wait' is not a state of at most 10 values; "
               "it can colour by super_type, kind, region, recruited, hook");
 }
 
 TEST(Run, BadOverridesAreErrors) {
-    auto load = devo::sim::load_experiment_file(std::string(DEVO_SOURCE_DIR) +
-                                                "/genomes/chain_9.experiment");
+    auto load = devo::experiment::load_experiment_file(std::string(DEVO_SOURCE_DIR) +
+                                                       "/genomes/chain_9.experiment");
     ASSERT_TRUE(load.ok());
     std::string genome_report;
-    auto prepared = devo::sim::prepare_experiment(*load.experiment, {"x_N=500", "nope=1", "x_N"},
-                                                  *load.diagnostics, genome_report);
+    auto prepared = devo::experiment::prepare_experiment(
+        *load.experiment, {"x_N=500", "nope=1", "x_N"}, *load.diagnostics, genome_report);
     EXPECT_FALSE(prepared);
     std::string text = devo::render(*load.diagnostics);
     EXPECT_NE(text.find("--set x_N=500: 500 is outside the range 1..64 of 'x_N'"),

@@ -1,5 +1,5 @@
 // The checker's findings on small genomes: precedence, types, ranges, symbols, warnings.
-#include "compiler/front_end.h"
+#include "compiler/pipeline.h"
 
 #include <gtest/gtest.h>
 
@@ -7,11 +7,11 @@
 
 namespace {
 
-devo::FrontEndResult check(const std::string& body) {
+devo::CompiledGenome check(const std::string& body) {
     return devo::check_text("t.genome", "genome t;\n" + body);
 }
 
-std::string rendered(const devo::FrontEndResult& result) {
+std::string rendered(const devo::CompiledGenome& result) {
     return devo::render(*result.diagnostics);
 }
 

@@ -1,5 +1,5 @@
 // Rendering of diagnostics: location, source line, caret placement, limits.
-#include "compiler/diagnostics.h"
+#include "support/diagnostics.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Golden tests: each broken genome in tests/golden/check with the exact diagnostics expected.
 // Set DEVO_UPDATE_GOLDEN=1 to rewrite the .expected files, then read the diff.
-#include "compiler/front_end.h"
+#include "compiler/pipeline.h"
 
 #include <gtest/gtest.h>
 
@@ -40,7 +40,7 @@ TEST_P(GoldenCheck, DiagnosticsMatch) {
     const std::string name = GetParam();
     fs::path genome = golden_dir / (name + ".genome");
     fs::path expected_path = golden_dir / (name + ".expected");
-    devo::FrontEndResult result = devo::check_text(name + ".genome", read_all(genome));
+    devo::CompiledGenome result = devo::check_text(name + ".genome", read_all(genome));
     std::string actual = devo::render(*result.diagnostics);
     if (std::getenv("DEVO_UPDATE_GOLDEN")) {
         std::ofstream(expected_path, std::ios::binary) << actual;

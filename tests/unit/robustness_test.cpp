@@ -1,5 +1,5 @@
 // No input may crash or hang the front end: each hostile input gets a clear error.
-#include "compiler/front_end.h"
+#include "compiler/pipeline.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 namespace {
 
-std::string codes(const devo::FrontEndResult& result) {
+std::string codes(const devo::CompiledGenome& result) {
     std::string out;
     for (const auto& d : result.diagnostics->all()) {
         out += d.code + " ";
@@ -17,7 +17,7 @@ std::string codes(const devo::FrontEndResult& result) {
     return out;
 }
 
-bool has_code(const devo::FrontEndResult& result, const std::string& code) {
+bool has_code(const devo::CompiledGenome& result, const std::string& code) {
     return codes(result).find(code + " ") != std::string::npos;
 }
 

@@ -1,11 +1,10 @@
-// Test support: compiles a genome and runs agent cores on a fixed neighbour graph in
+// Test and benchmark support: compiles a genome and runs agent cores on a fixed neighbour graph in
 // synchronous rounds (no motion), the way the thesis's static-agent figures are drawn.
 #pragma once
 
 #include "compiler/bytecode.h"
 #include "compiler/cpp_engine.h"
-#include "compiler/front_end.h"
-#include "compiler/lower.h"
+#include "compiler/pipeline.h"
 #include "runtime/core/agent.h"
 #include "runtime/core/vm.h"
 
@@ -60,7 +59,7 @@ class WithoutMemo final : public core::GenomeCode {
 
 struct CompiledGenome {
     std::vector<std::uint8_t> image;
-    std::unique_ptr<core::Program> program = std::make_unique<core::Program>();
+    std::unique_ptr<core::Program> program;
     std::unique_ptr<core::Interpreter> vm;
     std::unique_ptr<CppEngine> cpp;
     const core::GenomeCode* code = nullptr;
@@ -106,18 +105,14 @@ struct CompiledGenome {
 
 inline CompiledGenome compile_text(const std::string& name, const std::string& text,
                                    Engine engine = test_engine()) {
-    FrontEndResult result = check_text(name, text);
-    if (!result.ok()) {
-        throw std::runtime_error(render(*result.diagnostics));
+    devo::CompiledGenome compiled = devo::compile_text(name, text);
+    if (!compiled.complete()) {
+        throw std::runtime_error(render(*compiled.diagnostics));
     }
     CompiledGenome out;
-    out.module = lower_genome(*result.genome, result.checked, text);
-    out.image = encode_image(out.module);
-    core::VerifyError error = core::load_program(
-        out.image.data(), static_cast<std::uint32_t>(out.image.size()), *out.program);
-    if (!error.ok()) {
-        throw std::runtime_error(std::string("verifier: ") + error.reason);
-    }
+    out.module = std::move(compiled.module);
+    out.image = std::move(compiled.image);
+    out.program = std::move(compiled.program);
     out.vm = std::make_unique<core::Interpreter>(*out.program);
     out.code = out.vm.get();
     if (engine == Engine::Cpp) {

@@ -3,8 +3,10 @@
 // (docs/experiments.md); this interface holds plain data only, no YAML types.
 #pragma once
 
-#include "compiler/diagnostics.h"
-#include "compiler/source.h"
+#include "experiment/shape_tree.h"
+#include "runtime/sim/neighbourhood.h"
+#include "support/diagnostics.h"
+#include "support/source.h"
 
 #include <cstdint>
 #include <memory>
@@ -13,7 +15,7 @@
 #include <variant>
 #include <vector>
 
-namespace devo::sim {
+namespace devo::experiment {
 
 // Lengths are in world units (MU for the thesis robot); times are in simulation steps.
 
@@ -83,11 +85,9 @@ struct Arena {
     double height = 16;
 };
 
-enum class NeighbourhoodKind { TrimmedDelaunay, UnitDisk };
-
 struct NeighbourhoodSpec {
-    NeighbourhoodKind model = NeighbourhoodKind::TrimmedDelaunay;
-    double cutoff = 0;         // default: 3.56 robot diameters (thesis 5.2.1)
+    sim::NeighbourhoodModel model = sim::NeighbourhoodModel::TrimmedDelaunay;
+    double cutoff = 0;         // the loader's default: sim::default_cutoff_diameters diameters
     std::int64_t refresh = 1;  // steps between recomputations
     bool linked_always = true; // linked robots are neighbours at any distance ('linked: always')
 };
@@ -181,11 +181,6 @@ struct ChainShape {
 };
 
 // A rooted, unordered tree; labels are only names for the reader.
-struct TreeNode {
-    std::string label;
-    std::vector<TreeNode> children;
-};
-
 struct TreeShape {
     TreeNode root;
     std::string text; // as written
@@ -252,20 +247,7 @@ struct ExperimentLoad {
 // Reads and loads the experiment file at `path`; an unreadable file is a diagnostic.
 ExperimentLoad load_experiment_file(const std::string& path);
 
-// Parses a tree written as an s-expression, "(a (b c) d)": a node is a name, or a parenthesised
-// name followed by its children. Errors give the byte offset into `text`.
-struct TreeParseError {
-    std::size_t offset;
-    std::string message;
-};
-std::variant<TreeNode, TreeParseError> parse_tree(std::string_view text);
-
-// A canonical text of the unordered rooted tree, labels dropped: two trees are isomorphic
-// exactly when their canonical texts are equal.
-std::string canonical_tree(const TreeNode& root);
-std::size_t tree_size(const TreeNode& root);
-
 // The tree a chain-with-legs shape describes (ports dropped), for comparing with link graphs.
 TreeNode chain_tree(const ChainShape& chain);
 
-} // namespace devo::sim
+} // namespace devo::experiment

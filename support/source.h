@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,6 +37,14 @@ class SourceFile {
     std::string text_;
     std::vector<std::size_t> line_starts_;
 };
+
+// Files larger than this are refused before parsing (a genome is a few kilobytes).
+inline constexpr std::size_t max_source_bytes = 64u << 20;
+
+// Reads `path`; a missing, unreadable or oversized file gives nullptr and the reason in `error`,
+// never a throw. `kind` names what the file should hold, for the reasons ("a genome").
+std::unique_ptr<SourceFile> read_source(const std::string& path, std::string& error,
+                                        const char* kind = "a genome");
 
 // Length of the valid UTF-8 sequence starting at byte `at`, or 0 if the bytes there are invalid.
 std::size_t utf8_sequence_length(std::string_view text, std::size_t at);

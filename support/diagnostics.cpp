@@ -1,5 +1,5 @@
 // Recording and clang-style rendering of diagnostics.
-#include "compiler/diagnostics.h"
+#include "support/diagnostics.h"
 
 namespace devo {
 

@@ -1,14 +1,11 @@
-// Loading experiment files: YAML in, a checked devo::sim::Experiment out, and every problem a
-// diagnostic at the node that has it (docs/experiments.md is the format's reference).
-#include "runtime/sim/experiment.h"
+// The experiment format: its schema read from YAML into a checked devo::experiment::Experiment,
+// every problem a diagnostic at the node that has it (docs/experiments.md is its reference).
+#include "experiment/experiment.h"
 
-#include "compiler/suggest.h"
+#include "experiment/yaml_reader.h"
 #include "runtime/sim/robot_model.h"
-
-#include "compiler/front_end.h"
-
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/yaml.h>
+#include "support/source.h"
+#include "support/suggest.h"
 
 #include <algorithm>
 #include <charconv>
@@ -20,7 +17,9 @@
 #include <sstream>
 #include <tuple>
 
-namespace devo::sim {
+namespace devo::experiment {
+
+using namespace sim; // the world the experiments run in
 
 std::int64_t Experiment::robot_count() const {
     std::int64_t total = 0;
@@ -45,186 +44,20 @@ constexpr std::int64_t max_robots = 100000;
 constexpr std::int64_t max_steps = 1000000000;
 constexpr std::int64_t max_seeds = 100000;
 constexpr std::size_t max_overlap_checks = 5000; // fixed positions compared pairwise
-constexpr std::size_t max_tree_depth = 256;
-
-// The thesis's cutoff D = 3.56 d (5.2.1), the default for any robot.
-constexpr double default_cutoff_diameters = 3.56;
-
-// "; did you mean 'x'?" for a candidate within two edits, else the list of candidates.
-std::string suggestion(std::string_view wrong, std::span<const std::string_view> candidates) {
-    std::string best = closest_name(wrong, {candidates.begin(), candidates.end()});
-    if (!best.empty()) {
-        return fmt::format("; did you mean '{}'?", best);
-    }
-    std::string list;
-    for (std::string_view candidate : candidates) {
-        list += fmt::format("{}{}", list.empty() ? "" : ", ", candidate);
-    }
-    return fmt::format(" (expected one of: {})", list);
-}
-
-bool all_digits(std::string_view text) {
-    return !text.empty() &&
-           std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
-
-// YAML 1.2 core-schema decimal integers: [-+]?[0-9]+.
-bool looks_integer(std::string_view text) {
-    if (!text.empty() && (text[0] == '-' || text[0] == '+')) {
-        text.remove_prefix(1);
-    }
-    return all_digits(text);
-}
-
-// YAML 1.2 core-schema decimal floats without .inf/.nan: [-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)
-// ([eE][-+]?[0-9]+)?
-bool looks_real(std::string_view text) {
-    if (!text.empty() && (text[0] == '-' || text[0] == '+')) {
-        text.remove_prefix(1);
-    }
-    std::size_t exponent = text.find_first_of("eE");
-    std::string_view mantissa = text.substr(0, exponent);
-    std::size_t dot = mantissa.find('.');
-    std::string_view whole = mantissa.substr(0, dot);
-    std::string_view fraction = dot == std::string_view::npos ? "" : mantissa.substr(dot + 1);
-    bool mantissa_ok = dot == std::string_view::npos
-                           ? all_digits(whole)
-                           : (whole.empty() || all_digits(whole)) &&
-                                 (fraction.empty() || all_digits(fraction)) &&
-                                 !(whole.empty() && fraction.empty());
-    if (!mantissa_ok) {
-        return false;
-    }
-    if (exponent == std::string_view::npos) {
-        return true;
-    }
-    std::string_view power = text.substr(exponent + 1);
-    if (!power.empty() && (power[0] == '-' || power[0] == '+')) {
-        power.remove_prefix(1);
-    }
-    return all_digits(power);
-}
-
-std::string_view without_plus(std::string_view text) {
-    return !text.empty() && text[0] == '+' ? text.substr(1) : text;
-}
-
-bool is_name(std::string_view text) {
-    auto head = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
-    auto tail = [&](char c) { return head(c) || std::isdigit(static_cast<unsigned char>(c)); };
-    return !text.empty() && head(text[0]) && std::all_of(text.begin() + 1, text.end(), tail);
-}
 
 std::string show(Point2 p) {
     return fmt::format("({}, {})", p.x, p.y);
 }
 
-// A value to read: the node, where to point when it has no place of its own (a missing value
-// points at its key), and how messages name it. Not assignable: assigning a YAML::Node writes
-// through to the node it refers to, which would rewrite the document.
-struct Item {
-    YAML::Node node;
-    Location fallback;
-    std::string what;
-
-    Item(YAML::Node node_, Location fallback_, std::string what_)
-        : node(std::move(node_)), fallback(fallback_), what(std::move(what_)) {}
-    Item(const Item&) = default;
-    Item& operator=(const Item&) = delete;
-};
-
-// One key of a checked map (not assignable either).
-struct Field {
-    std::string key;
-    YAML::Node value;
-    Location key_location;
-
-    Field(std::string key_, YAML::Node value_, Location key_location_)
-        : key(std::move(key_)), value(std::move(value_)), key_location(key_location_) {}
-    Field(const Field&) = default;
-    Field& operator=(const Field&) = delete;
-
-    Item item() const { return {value, key_location, fmt::format("'{}'", key)}; }
-};
-
-// A map whose keys were checked: known, unique, scalar.
-struct MapView {
-    std::vector<Field> fields;
-    Location location;
-    std::vector<std::string> unknown; // keys reported as unknown
-
-    const Field* get(std::string_view key) const {
-        for (const Field& field : fields) {
-            if (field.key == key) {
-                return &field;
-            }
-        }
-        return nullptr;
-    }
-    bool has(std::string_view key) const { return get(key) != nullptr; }
-};
-
-// A special message for a key that is not allowed but means something to the reader.
-struct KeyHint {
-    std::string_view key;
-    std::string_view message;
-};
-
-using Keys = std::initializer_list<std::string_view>;
-
-class Reader {
+class Reader : public YamlReader {
   public:
-    Reader(const SourceFile& source, Diagnostics& diagnostics)
-        : source_(source), diagnostics_(diagnostics) {}
+    using YamlReader::YamlReader;
 
-    // The buffered diagnostics, in the order of the file.
-    void flush();
-
-    std::optional<YAML::Node> parse();
     Experiment experiment(const YAML::Node& root);
 
   private:
-    template <typename... Args>
-    void error(Location at, const char* code, fmt::format_string<Args...> format, Args&&... args) {
-        buffer_.push_back(
-            {Severity::Error, code, fmt::format(format, std::forward<Args>(args)...), at});
-    }
-    template <typename... Args>
-    void warning(Location at, const char* code, fmt::format_string<Args...> format,
-                 Args&&... args) {
-        buffer_.push_back(
-            {Severity::Warning, code, fmt::format(format, std::forward<Args>(args)...), at});
-    }
-
-    Location at(const YAML::Mark& mark) const;
-    Location where(const Item& item) const;
-    Location offset_location(const YAML::Node& scalar, std::size_t offset) const;
-    std::string describe(const YAML::Node& node) const;
-    void wrong_type(const Item& item, std::string_view expected);
-
-    std::optional<MapView> map_of(const Item& item, std::string_view context,
-                                  std::span<const std::string_view> allowed,
-                                  std::span<const KeyHint> hints = {});
-    std::optional<MapView> map(const Item& item, std::string_view context, Keys allowed,
-                               std::span<const KeyHint> hints = {}) {
-        return map_of(item, context, std::span(allowed.begin(), allowed.size()), hints);
-    }
-    void require(const MapView& map, std::string_view context, Keys required);
-    std::optional<std::vector<Item>> list(const Item& item, std::string_view expected);
-
-    std::optional<std::string> scalar_text(const Item& item, std::string_view expected);
-    std::optional<std::string> name(const Item& item);
-    std::optional<double> number(const Item& item);
-    std::optional<std::int64_t> integer(const Item& item);
-    std::optional<std::int64_t> integer_in(const Item& item, std::int64_t low, std::int64_t high);
-    std::optional<double> positive(const Item& item);
-    std::optional<double> non_negative(const Item& item);
-    std::optional<bool> boolean(const Item& item);
     std::optional<Point2> point(const Item& item);
     std::optional<Interval> interval(const Item& item);
-    template <typename T, typename Read>
-    std::optional<T> read_key(const MapView& map, std::string_view key, Read read);
-
     void read_header(const MapView& top, Experiment& e);
     void read_params(const Field& field, Experiment& e);
     void read_robot(const Field& field, Experiment& e);
@@ -259,283 +92,12 @@ class Reader {
     void check_structure(const StructureExpectation& s, const Expectation& x, const Experiment& e);
     void check_settling(const Expectation& x, const Experiment& e);
 
-    std::size_t errors() const {
-        return static_cast<std::size_t>(
-            std::count_if(buffer_.begin(), buffer_.end(),
-                          [](const Diagnostic& d) { return d.severity == Severity::Error; }));
-    }
-
-    const SourceFile& source_;
-    Diagnostics& diagnostics_;
-    std::vector<Diagnostic> buffer_;
     // Checks across sections run only on sections that loaded cleanly, so that one mistake
     // does not cascade into reports about its consequences.
     bool world_known_ = true;  // robot, arena
     bool robots_known_ = true; // robots
     bool seeds_known_ = true;
 };
-
-// ---- Locations, descriptions, the buffer
-
-// yaml-cpp marks are 0-based and count bytes; locations are 1-based and count code points.
-Location Reader::at(const YAML::Mark& mark) const {
-    if (mark.is_null() || mark.line < 0 || mark.column < 0) {
-        return {};
-    }
-    auto line = static_cast<std::uint32_t>(mark.line) + 1;
-    std::string_view text = source_.line(line);
-    auto bytes = static_cast<std::size_t>(mark.column);
-    std::size_t shown = count_code_points(text.substr(0, std::min(bytes, text.size())));
-    std::size_t beyond = bytes > text.size() ? bytes - text.size() : 0;
-    return {line, static_cast<std::uint32_t>(shown + beyond + 1)};
-}
-
-Location Reader::where(const Item& item) const {
-    if (!item.node.IsDefined() || item.node.IsNull()) {
-        return item.fallback;
-    }
-    Location location = at(item.node.Mark());
-    return location.valid() ? location : item.fallback;
-}
-
-// The location `offset` bytes into a one-line scalar, quoted or not; else the scalar's own.
-Location Reader::offset_location(const YAML::Node& scalar, std::size_t offset) const {
-    YAML::Mark mark = scalar.Mark();
-    Location start = at(mark);
-    if (!start.valid()) {
-        return start;
-    }
-    std::string_view line = source_.line(start.line);
-    auto column = static_cast<std::size_t>(mark.column);
-    std::string_view rest = column <= line.size() ? line.substr(column) : std::string_view{};
-    const std::string& text = scalar.Scalar();
-    bool quoted = !rest.empty() && (rest[0] == '"' || rest[0] == '\'');
-    std::string_view body = quoted ? rest.substr(1) : rest;
-    if (body.substr(0, text.size()) != text) {
-        return start;
-    }
-    YAML::Mark moved = mark;
-    moved.column += static_cast<int>((quoted ? 1 : 0) + std::min(offset, text.size()));
-    return at(moved);
-}
-
-std::string Reader::describe(const YAML::Node& node) const {
-    switch (node.Type()) {
-    case YAML::NodeType::Null:
-    case YAML::NodeType::Undefined:
-        return "nothing";
-    case YAML::NodeType::Sequence:
-        return node.size() == 1 ? "a list of 1 item"
-                                : fmt::format("a list of {} items", node.size());
-    case YAML::NodeType::Map:
-        return "a map";
-    case YAML::NodeType::Scalar:
-        break;
-    }
-    std::string text = node.Scalar();
-    if (count_code_points(text) > 40) {
-        text = text.substr(0, 40) + "...";
-    }
-    return node.Tag() == "!" ? fmt::format("the quoted text \"{}\"", text)
-                             : fmt::format("'{}'", text);
-}
-
-void Reader::wrong_type(const Item& item, std::string_view expected) {
-    if (!item.node.IsDefined() || item.node.IsNull()) {
-        error(where(item), "missing-value", "{} has no value; expected {}", item.what, expected);
-        return;
-    }
-    error(where(item), "wrong-type", "expected {} for {}, found {}", expected, item.what,
-          describe(item.node));
-}
-
-void Reader::flush() {
-    std::stable_sort(buffer_.begin(), buffer_.end(), [](const Diagnostic& a, const Diagnostic& b) {
-        auto key = [](const Location& l) { return std::pair(l.line, l.column); };
-        return key(a.location) < key(b.location);
-    });
-    for (Diagnostic& d : buffer_) {
-        diagnostics_.add(d.severity, d.location, std::move(d.code), std::move(d.message));
-    }
-    buffer_.clear();
-}
-
-// ---- Structure: maps, lists, scalars
-
-std::optional<MapView> Reader::map_of(const Item& item, std::string_view context,
-                                      std::span<const std::string_view> allowed,
-                                      std::span<const KeyHint> hints) {
-    if (!item.node.IsMap()) {
-        wrong_type(item, fmt::format("a map ({})", context));
-        return std::nullopt;
-    }
-    MapView view{{}, where(item), {}};
-    std::vector<std::pair<std::string, Location>> seen;
-    for (const auto& entry : item.node) {
-        Location key_location = at(entry.first.Mark());
-        if (!entry.first.IsScalar()) {
-            error(key_location, "wrong-type", "a key in {} must be a name, found {}", context,
-                  describe(entry.first));
-            continue;
-        }
-        std::string key = entry.first.Scalar();
-        auto first =
-            std::find_if(seen.begin(), seen.end(), [&](const auto& s) { return s.first == key; });
-        if (first != seen.end()) {
-            error(key_location, "duplicate-key", "'{}' is given twice in {} (first on line {})",
-                  key, context, first->second.line);
-            continue;
-        }
-        seen.emplace_back(key, key_location);
-        if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) {
-            view.fields.emplace_back(key, entry.second, key_location);
-            continue;
-        }
-        view.unknown.push_back(key);
-        auto hint = std::find_if(hints.begin(), hints.end(),
-                                 [&](const KeyHint& h) { return h.key == key; });
-        if (hint != hints.end()) {
-            error(key_location, "unknown-key", "unknown key '{}' in {}: {}", key, context,
-                  hint->message);
-        } else {
-            error(key_location, "unknown-key", "unknown key '{}' in {}{}", key, context,
-                  suggestion(key, allowed));
-        }
-    }
-    return view;
-}
-
-// A missing key that a misspelt one already stands for is not reported twice.
-void Reader::require(const MapView& map, std::string_view context, Keys required) {
-    for (std::string_view key : required) {
-        bool misspelt =
-            std::any_of(map.unknown.begin(), map.unknown.end(),
-                        [&](const std::string& wrong) { return edit_distance(wrong, key) <= 2; });
-        if (!map.has(key) && !misspelt) {
-            error(map.location, "missing-key", "{} needs '{}'", context, key);
-        }
-    }
-}
-
-std::optional<std::vector<Item>> Reader::list(const Item& item, std::string_view expected) {
-    if (!item.node.IsSequence()) {
-        wrong_type(item, expected);
-        return std::nullopt;
-    }
-    std::vector<Item> items;
-    Location list_location = where(item);
-    for (std::size_t i = 0; i < item.node.size(); ++i) {
-        items.push_back(
-            {item.node[i], list_location, fmt::format("item {} of {}", i + 1, item.what)});
-    }
-    return items;
-}
-
-std::optional<std::string> Reader::scalar_text(const Item& item, std::string_view expected) {
-    if (!item.node.IsScalar()) {
-        wrong_type(item, expected);
-        return std::nullopt;
-    }
-    return item.node.Scalar();
-}
-
-std::optional<std::string> Reader::name(const Item& item) {
-    auto text = scalar_text(item, "a name");
-    if (text && !is_name(*text)) {
-        error(where(item), "wrong-type",
-              "expected a name (letters, digits and '_', not starting with a digit) for {}, "
-              "found {}",
-              item.what, describe(item.node));
-        return std::nullopt;
-    }
-    return text;
-}
-
-std::optional<double> Reader::number(const Item& item) {
-    if (!item.node.IsScalar() || item.node.Tag() == "!" || !looks_real(item.node.Scalar())) {
-        wrong_type(item, "a number");
-        return std::nullopt;
-    }
-    std::string_view text = without_plus(item.node.Scalar());
-    double value = 0;
-    auto [end, status] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (status != std::errc{} || end != text.data() + text.size() || !std::isfinite(value)) {
-        error(where(item), "out-of-range", "{} is too large: {}", item.what, describe(item.node));
-        return std::nullopt;
-    }
-    return value;
-}
-
-std::optional<std::int64_t> Reader::integer(const Item& item) {
-    bool scalar = item.node.IsScalar() && item.node.Tag() != "!";
-    if (scalar && !looks_integer(item.node.Scalar()) && looks_real(item.node.Scalar())) {
-        error(where(item), "wrong-type", "expected a whole number for {}, found {}", item.what,
-              describe(item.node));
-        return std::nullopt;
-    }
-    if (!scalar || !looks_integer(item.node.Scalar())) {
-        wrong_type(item, "a whole number");
-        return std::nullopt;
-    }
-    std::string_view text = without_plus(item.node.Scalar());
-    std::int64_t value = 0;
-    auto [end, status] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (status != std::errc{} || end != text.data() + text.size()) {
-        error(where(item), "out-of-range", "{} is too large: {}", item.what, describe(item.node));
-        return std::nullopt;
-    }
-    return value;
-}
-
-std::optional<std::int64_t> Reader::integer_in(const Item& item, std::int64_t low,
-                                               std::int64_t high) {
-    auto value = integer(item);
-    if (value && *value < low) {
-        error(where(item), "out-of-range", "{} must be at least {}, found {}", item.what, low,
-              *value);
-        return std::nullopt;
-    }
-    if (value && *value > high) {
-        error(where(item), "out-of-range", "{} must be at most {}, found {}", item.what, high,
-              *value);
-        return std::nullopt;
-    }
-    return value;
-}
-
-std::optional<double> Reader::positive(const Item& item) {
-    auto value = number(item);
-    if (value && *value <= 0) {
-        error(where(item), "out-of-range", "{} must be greater than 0, found {}", item.what,
-              *value);
-        return std::nullopt;
-    }
-    return value;
-}
-
-std::optional<double> Reader::non_negative(const Item& item) {
-    auto value = number(item);
-    if (value && *value < 0) {
-        error(where(item), "out-of-range", "{} must not be negative, found {}", item.what, *value);
-        return std::nullopt;
-    }
-    return value;
-}
-
-// YAML 1.2 core booleans only: 'yes', 'on' and friends are text, not truth values.
-std::optional<bool> Reader::boolean(const Item& item) {
-    if (item.node.IsScalar() && item.node.Tag() != "!") {
-        const std::string& text = item.node.Scalar();
-        if (text == "true" || text == "True" || text == "TRUE") {
-            return true;
-        }
-        if (text == "false" || text == "False" || text == "FALSE") {
-            return false;
-        }
-    }
-    wrong_type(item, "true or false");
-    return std::nullopt;
-}
 
 std::optional<Point2> Reader::point(const Item& item) {
     if (!item.node.IsSequence() || item.node.size() != 2) {
@@ -568,145 +130,6 @@ std::optional<Interval> Reader::interval(const Item& item) {
         return std::nullopt;
     }
     return Interval{*low, *high};
-}
-
-// The value of an optional key read with `read`; absent: nullopt without a diagnostic.
-template <typename T, typename Read>
-std::optional<T> Reader::read_key(const MapView& map, std::string_view key, Read read) {
-    const Field* f = map.get(key);
-    if (!f) {
-        return std::nullopt;
-    }
-    return read(f->item());
-}
-
-// ---- The document
-
-// Walks the documents of `text` without building them. yaml-cpp 0.7's LoadAll loops forever on
-// a stray token such as a top-level ',' (its parser returns the same empty document again and
-// again: yaml-cpp issue 1040), and Load silently drops what follows the first document; so the
-// documents are counted here, at most three, and a repeated empty document at one place is
-// reported as the syntax error it is.
-class DocumentProbe : public YAML::EventHandler {
-  public:
-    void OnDocumentStart(const YAML::Mark&) override {
-        depth_ = 0;
-        first_.reset();
-        null_root_ = false;
-    }
-    void OnDocumentEnd() override {}
-    void OnNull(const YAML::Mark& mark, YAML::anchor_t) override {
-        null_root_ = depth_ == 0 && !first_;
-        seen(mark);
-    }
-    void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { seen(mark); }
-    void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
-                  const std::string&) override {
-        seen(mark);
-    }
-    void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
-                         YAML::EmitterStyle::value) override {
-        seen(mark);
-        ++depth_;
-    }
-    void OnSequenceEnd() override { --depth_; }
-    void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
-                    YAML::EmitterStyle::value) override {
-        seen(mark);
-        ++depth_;
-    }
-    void OnMapEnd() override { --depth_; }
-
-    std::optional<YAML::Mark> first() const { return first_; }
-    bool null_root() const { return null_root_; }
-
-  private:
-    void seen(const YAML::Mark& mark) {
-        if (!first_) {
-            first_ = mark;
-        }
-    }
-    int depth_ = 0;
-    std::optional<YAML::Mark> first_;
-    bool null_root_ = false;
-};
-
-void probe_documents(const std::string& text, std::optional<YAML::Mark>& stuck,
-                     std::optional<YAML::Mark>& second) {
-    std::istringstream in(text);
-    YAML::Parser parser(in);
-    DocumentProbe probe;
-    std::optional<YAML::Mark> previous_null;
-    for (int document = 0; document < 3 && parser.HandleNextDocument(probe); ++document) {
-        std::optional<YAML::Mark> first = probe.first();
-        if (probe.null_root() && previous_null && first && first->pos == previous_null->pos) {
-            stuck = first;
-            return;
-        }
-        previous_null = probe.null_root() ? first : std::nullopt;
-        if (document == 1 && !second) {
-            second = first.value_or(YAML::Mark());
-        }
-    }
-}
-
-std::optional<YAML::Node> Reader::parse() {
-    const std::string& text = source_.text();
-    if (!utf8_valid(text)) {
-        std::size_t bad = 0;
-        while (bad < text.size() && utf8_sequence_length(text, bad) != 0) {
-            bad += utf8_sequence_length(text, bad);
-        }
-        error(source_.location_of(bad), "invalid-utf8", "the file is not valid UTF-8");
-        return std::nullopt;
-    }
-    std::optional<YAML::Mark> stuck;
-    std::optional<YAML::Mark> second;
-    YAML::Node root;
-    try {
-        probe_documents(text, stuck, second);
-        if (!stuck) {
-            root = YAML::Load(text);
-        }
-    } catch (const YAML::Exception& e) {
-        error(at(e.mark), "yaml-syntax", "invalid YAML: {}", e.msg);
-        return std::nullopt;
-    } catch (const std::exception& e) {
-        error({}, "yaml-syntax", "invalid YAML: {}", e.what());
-        return std::nullopt;
-    }
-    if (stuck) {
-        Location location = at(*stuck);
-        std::string_view line = source_.line(location.line);
-        auto column = static_cast<std::size_t>(stuck->column);
-        char c = column < line.size() ? line[column] : ' ';
-        if (std::isgraph(static_cast<unsigned char>(c))) {
-            error(location, "yaml-syntax", "invalid YAML: unexpected '{}'", c);
-        } else {
-            error(location, "yaml-syntax", "invalid YAML: unexpected text");
-        }
-        return std::nullopt;
-    }
-    if (second) {
-        // Point at the '---' that starts the second document, when there is one.
-        Location location = at(*second);
-        for (std::uint32_t line = location.line; line > 1; --line) {
-            if (source_.line(line - 1).substr(0, 3) == "---") {
-                location = {line - 1, 1};
-                break;
-            }
-        }
-        error(location, "multiple-documents",
-              "an experiment file holds one YAML document; this is a second one");
-        return std::nullopt;
-    }
-    if (!root.IsDefined() || root.IsNull()) {
-        error({}, "empty-file",
-              "the file holds no experiment; it needs 'experiment', 'genome', 'robots' and "
-              "'steps'");
-        return std::nullopt;
-    }
-    return root;
 }
 
 constexpr KeyHint top_hints[] = {
@@ -865,7 +288,7 @@ bool Reader::read_preset(const Item& item, Experiment& e) {
     std::vector<std::string> models = robot_model_names();
     std::vector<std::string_view> names(models.begin(), models.end());
     error(where(item), "unknown-value", "unknown robot preset '{}'{}", *text,
-          suggestion(*text, names));
+          did_you_mean_or_expected(*text, names));
     return false;
 }
 
@@ -1087,7 +510,7 @@ std::optional<Placement> Reader::read_central_periphery(const MapView& place) {
 // ---- The world
 
 void Reader::read_neighbourhood(const Field* field, Experiment& e) {
-    e.neighbourhood.cutoff = default_cutoff_diameters * e.robot.diameter;
+    e.neighbourhood.cutoff = sim::default_cutoff_diameters * e.robot.diameter;
     if (!field) {
         return;
     }
@@ -1099,12 +522,12 @@ void Reader::read_neighbourhood(const Field* field, Experiment& e) {
         constexpr std::string_view models[] = {"delaunay", "unit_disk"};
         auto text = scalar_text(model->item(), "a neighbourhood model (delaunay or unit_disk)");
         if (text && *text == "delaunay") {
-            e.neighbourhood.model = NeighbourhoodKind::TrimmedDelaunay;
+            e.neighbourhood.model = sim::NeighbourhoodModel::TrimmedDelaunay;
         } else if (text && *text == "unit_disk") {
-            e.neighbourhood.model = NeighbourhoodKind::UnitDisk;
+            e.neighbourhood.model = sim::NeighbourhoodModel::UnitDisk;
         } else if (text) {
             error(where(model->item()), "unknown-value", "unknown neighbourhood model '{}'{}",
-                  *text, suggestion(*text, models));
+                  *text, did_you_mean_or_expected(*text, models));
         }
     }
     if (auto cutoff =
@@ -1130,7 +553,7 @@ void Reader::read_neighbourhood(const Field* field, Experiment& e) {
             e.neighbourhood.linked_always = false;
         } else if (text) {
             error(where(linked->item()), "unknown-value", "unknown 'linked' setting '{}'{}", *text,
-                  suggestion(*text, choices));
+                  did_you_mean_or_expected(*text, choices));
         }
     }
 }
@@ -1246,7 +669,7 @@ std::optional<OverseerEvent> Reader::event_kind(const Item& item) {
     std::vector<std::string_view> keys = event_keys();
     std::string advice = *text == "recruitment"
                              ? std::string(": ") + std::string(event_hints[0].message)
-                             : suggestion(*text, keys);
+                             : did_you_mean_or_expected(*text, keys);
     error(where(item), "unknown-value", "unknown overseer event '{}'{}", *text, advice);
     return std::nullopt;
 }
@@ -1963,145 +1386,11 @@ void Reader::check_placements(const Experiment& e) {
     check_overlaps(e);
 }
 
-// ---- Trees as s-expressions
-
-class TreeParser {
-  public:
-    explicit TreeParser(std::string_view text) : text_(text) {}
-
-    std::variant<TreeNode, TreeParseError> parse() {
-        TreeNode root;
-        skip_space();
-        if (at_end()) {
-            return TreeParseError{pos_, "the tree is empty"};
-        }
-        if (!node(root, 0)) {
-            return *error_;
-        }
-        skip_space();
-        if (!at_end()) {
-            return TreeParseError{pos_, "unexpected text after the tree's closing ')'"};
-        }
-        return root;
-    }
-
-  private:
-    bool at_end() const { return pos_ >= text_.size(); }
-    void skip_space() {
-        while (!at_end() && std::isspace(static_cast<unsigned char>(text_[pos_]))) {
-            ++pos_;
-        }
-    }
-    bool fail(std::size_t at, std::string message) {
-        error_ = TreeParseError{at, std::move(message)};
-        return false;
-    }
-    std::string name() {
-        std::size_t start = pos_;
-        while (!at_end() && text_[pos_] != '(' && text_[pos_] != ')' &&
-               !std::isspace(static_cast<unsigned char>(text_[pos_]))) {
-            ++pos_;
-        }
-        return std::string(text_.substr(start, pos_ - start));
-    }
-    // A name, or '(' name tree* ')'.
-    bool node(TreeNode& out, std::size_t depth) {
-        if (text_[pos_] == ')') {
-            return fail(pos_, "unexpected ')'");
-        }
-        if (text_[pos_] != '(') {
-            out.label = name();
-            return true;
-        }
-        std::size_t open = pos_++;
-        if (depth >= max_tree_depth) {
-            return fail(open, fmt::format("nested more than {} deep", max_tree_depth));
-        }
-        skip_space();
-        if (at_end() || text_[pos_] == '(' || text_[pos_] == ')') {
-            return at_end() ? fail(open, "this '(' is never closed")
-                            : fail(pos_, "expected the node's name after '('");
-        }
-        out.label = name();
-        for (;;) {
-            skip_space();
-            if (at_end()) {
-                return fail(open, "this '(' is never closed");
-            }
-            if (text_[pos_] == ')') {
-                ++pos_;
-                return true;
-            }
-            out.children.emplace_back();
-            if (!node(out.children.back(), depth + 1)) {
-                return false;
-            }
-        }
-    }
-
-    std::string_view text_;
-    std::size_t pos_ = 0;
-    std::optional<TreeParseError> error_;
-};
-
-TreeNode path_of(const std::string& port, std::int64_t length) {
-    TreeNode tail{fmt::format("{}{}", port, length), {}};
-    for (std::int64_t i = length - 1; i >= 1; --i) {
-        TreeNode node{fmt::format("{}{}", port, i), {}};
-        node.children.push_back(std::move(tail));
-        tail = std::move(node);
-    }
-    return tail;
-}
-
 } // namespace
 
 std::size_t Expectation::required_passes() const {
     double needed = std::ceil(share * double(seeds.size()) - 1e-9);
     return static_cast<std::size_t>(std::max(needed, 0.0));
-}
-
-std::variant<TreeNode, TreeParseError> parse_tree(std::string_view text) {
-    return TreeParser(text).parse();
-}
-
-std::string canonical_tree(const TreeNode& root) {
-    std::vector<std::string> children;
-    for (const TreeNode& child : root.children) {
-        children.push_back(canonical_tree(child));
-    }
-    std::sort(children.begin(), children.end());
-    std::string out = "(";
-    for (const std::string& child : children) {
-        out += child;
-    }
-    return out + ")";
-}
-
-std::size_t tree_size(const TreeNode& root) {
-    std::size_t size = 1;
-    for (const TreeNode& child : root.children) {
-        size += tree_size(child);
-    }
-    return size;
-}
-
-TreeNode chain_tree(const ChainShape& chain) {
-    std::string port = chain.port.value_or("n");
-    TreeNode next;
-    for (std::int64_t position = chain.length - 1; position >= 0; --position) {
-        TreeNode node{fmt::format("{}{}", port, position), {}};
-        if (position < chain.length - 1) {
-            node.children.push_back(std::move(next));
-        }
-        for (const Legs& legs : chain.legs) {
-            if (std::find(legs.at.begin(), legs.at.end(), position) != legs.at.end()) {
-                node.children.push_back(path_of(legs.port, legs.length));
-            }
-        }
-        next = std::move(node);
-    }
-    return next;
 }
 
 std::optional<Experiment> load_experiment(const SourceFile& source, Diagnostics& diagnostics) {
@@ -2145,4 +1434,22 @@ ExperimentLoad load_experiment_file(const std::string& path) {
     return load;
 }
 
-} // namespace devo::sim
+TreeNode chain_tree(const ChainShape& chain) {
+    std::string port = chain.port.value_or("n");
+    TreeNode next;
+    for (std::int64_t position = chain.length - 1; position >= 0; --position) {
+        TreeNode node{fmt::format("{}{}", port, position), {}};
+        if (position < chain.length - 1) {
+            node.children.push_back(std::move(next));
+        }
+        for (const Legs& legs : chain.legs) {
+            if (std::find(legs.at.begin(), legs.at.end(), position) != legs.at.end()) {
+                node.children.push_back(path_of(legs.port, legs.length));
+            }
+        }
+        next = std::move(node);
+    }
+    return next;
+}
+
+} // namespace devo::experiment

@@ -1,9 +1,48 @@
-// Line index and offset-to-location mapping for source files.
-#include "compiler/source.h"
+// Source files: reading them, their line index and offset-to-location mapping.
+#include "support/source.h"
+
+#include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 
 namespace devo {
+
+std::unique_ptr<SourceFile> read_source(const std::string& path, std::string& error,
+                                        const char* kind) {
+    std::error_code ec;
+    auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status)) {
+        error = "no such file";
+        return nullptr;
+    }
+    if (std::filesystem::is_directory(status)) {
+        error = fmt::format("is a directory, not {} file", kind);
+        return nullptr;
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        error = fmt::format("cannot open: {}", std::strerror(errno));
+        return nullptr;
+    }
+    std::string text;
+    char buffer[1 << 16];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+        text.append(buffer, static_cast<std::size_t>(in.gcount()));
+        if (text.size() > max_source_bytes) {
+            error = fmt::format("larger than {} MB; not {}", max_source_bytes >> 20, kind);
+            return nullptr;
+        }
+    }
+    if (in.bad()) {
+        error = fmt::format("cannot read: {}", std::strerror(errno));
+        return nullptr;
+    }
+    return std::make_unique<SourceFile>(path, std::move(text));
+}
 
 SourceFile::SourceFile(std::string name, std::string text)
     : name_(std::move(name)), text_(std::move(text)) {

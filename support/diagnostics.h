@@ -1,7 +1,7 @@
 // Diagnostics as data: collected records, printed clang-style with the source line and a caret.
 #pragma once
 
-#include "compiler/source.h"
+#include "support/source.h"
 
 #include <fmt/format.h>
 
