@@ -64,20 +64,54 @@ devo_fuzz_target(experiment devo_sim_experiment
 file(GLOB shipped_genomes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/genomes/*.genome)
 add_test(NAME shipped_genomes_check_clean COMMAND devo check --werror ${shipped_genomes})
 
+# Tests of a command's exit status (exactly: a crash or another status fails them) and of
+# what it printed: MATCH over stdout and stderr, STDERR over stderr alone, REJECT over neither
+# (tests/exit_status.cmake).
+function(devo_status_test name)
+  # PARSE_ARGV keeps a regular expression's semicolons; an empty one is not checked.
+  cmake_parse_arguments(PARSE_ARGV 1 CHECK "" "STATUS;MATCH;STDERR;REJECT" "COMMAND")
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -DSTATUS=${CHECK_STATUS} "-DMATCH=${CHECK_MATCH}"
+                   "-DSTDERR=${CHECK_STDERR}" "-DREJECT=${CHECK_REJECT}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake -- ${CHECK_COMMAND})
+endfunction()
+# The common case: STATUS, and MATCH over both streams.
+function(devo_exit_test name status match)
+  devo_status_test(${name} STATUS ${status} MATCH "${match}" COMMAND ${ARGN})
+endfunction()
+set(devo $<TARGET_FILE:devo>)
+# A command-line mistake's stderr: CLI11's one-line reason and the pointer to --help.
+set(usage_hint "\nRun 'devo --help' for usage\\.\n$")
+
+# The checker itself fails on a wrong status and on a crash.
+devo_status_test(exit_status.refuses_a_wrong_status STATUS 1
+                 STDERR "exit status 3, expected 0\n"
+                 COMMAND ${CMAKE_COMMAND} -DSTATUS=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake
+                         -- sh -c "exit 3")
+devo_status_test(exit_status.refuses_a_crash STATUS 1
+                 STDERR "exit status [^\n0-9][^\n]*, expected 0\n"
+                 COMMAND ${CMAKE_COMMAND} -DSTATUS=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake
+                         -- sh -c "kill -SEGV $$")
+
 # The command line: help works, misuse is a one-line reason and exit 2, bad files exit 1.
 add_test(NAME cli.help COMMAND devo --help)
 add_test(NAME cli.check_help COMMAND devo check --help)
-add_test(NAME cli.no_subcommand COMMAND devo)
-add_test(NAME cli.unknown_subcommand COMMAND devo frobnicate)
-add_test(NAME cli.check_without_files COMMAND devo check)
-add_test(NAME cli.check_unknown_flag COMMAND devo check --frob ${PROJECT_SOURCE_DIR}/genomes/chain.genome)
-add_test(NAME cli.check_missing_file COMMAND devo check ${CMAKE_CURRENT_BINARY_DIR}/no-such.genome)
-add_test(NAME cli.check_directory COMMAND devo check ${PROJECT_SOURCE_DIR}/genomes)
-set_tests_properties(cli.no_subcommand cli.unknown_subcommand cli.check_without_files
-                     cli.check_unknown_flag cli.check_missing_file cli.check_directory
-                     PROPERTIES WILL_FAIL TRUE)
-set_tests_properties(cli.check_missing_file PROPERTIES
-                     FAIL_REGULAR_EXPRESSION "Segmentation|terminate|Aborted")
+devo_status_test(cli.no_subcommand STATUS 2
+                 STDERR "^devo: A subcommand is required${usage_hint}" COMMAND ${devo})
+devo_status_test(cli.unknown_subcommand STATUS 2
+                 STDERR "^devo: [^\n]+${usage_hint}" COMMAND ${devo} frobnicate)
+devo_status_test(cli.check_without_files STATUS 2
+                 STDERR "^devo: files is required${usage_hint}" COMMAND ${devo} check)
+devo_status_test(cli.check_unknown_flag STATUS 2
+                 STDERR "^devo: The following argument was not expected: --frob${usage_hint}"
+                 COMMAND ${devo} check --frob ${PROJECT_SOURCE_DIR}/genomes/chain.genome)
+devo_status_test(cli.check_missing_file STATUS 1
+                 MATCH "no-such.genome: FAILED \\(1 error\\(s\\), 0 warning\\(s\\)\\)\n"
+                 STDERR "^[^\n]*/no-such.genome: error: no such file \\[unreadable-file\\]\n$"
+                 COMMAND ${devo} check ${CMAKE_CURRENT_BINARY_DIR}/no-such.genome)
+devo_status_test(cli.check_directory STATUS 1
+                 STDERR "^[^\n]*/genomes: error: is a directory, not a genome file \\[unreadable-file\\]\n$"
+                 COMMAND ${devo} check ${PROJECT_SOURCE_DIR}/genomes)
 
 # Image robustness (issue 3): every shipped genome's image, mutated (bit flips, truncations,
 # splices, random corruptions), is refused with a reason or runs within its bounds; hand-made
@@ -117,33 +151,34 @@ target_compile_definitions(experiment_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_S
 gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 30)
 
 # devo isa: every opcode with its format's name (the table once indexed past its names).
-add_test(NAME cli.isa_lists_every_format COMMAND devo isa)
-set_tests_properties(cli.isa_lists_every_format PROPERTIES
-                     PASS_REGULAR_EXPRESSION "JUMP_IF_NE_SMALL +i16 i8 +1 +0"
-                     FAIL_REGULAR_EXPRESSION " [?] ")
+devo_status_test(cli.isa_lists_every_format STATUS 0 MATCH "JUMP_IF_NE_SMALL +i16 i8 +1 +0"
+                 REJECT " [?] " COMMAND ${devo} isa)
 
 # devo sim and devo test on the command line.
-add_test(NAME cli.sim_runs_an_experiment
-         COMMAND devo sim ${PROJECT_SOURCE_DIR}/genomes/chain_9.experiment --seed 3 --out ${CMAKE_CURRENT_BINARY_DIR}/sim-out)
-set_tests_properties(cli.sim_runs_an_experiment PROPERTIES
-                     PASS_REGULAR_EXPRESSION "chain-9 seed 3: (passed|FAILED) after [0-9]+ steps")
-add_test(NAME cli.sim_missing_experiment COMMAND devo sim ${CMAKE_CURRENT_BINARY_DIR}/none.experiment)
-add_test(NAME cli.sim_bad_set COMMAND devo sim ${PROJECT_SOURCE_DIR}/genomes/chain_9.experiment --set nope=1)
-add_test(NAME cli.test_missing_path COMMAND devo test ${CMAKE_CURRENT_BINARY_DIR}/none.experiment)
-add_test(NAME cli.build_bad_symbol COMMAND devo build --emit cpp --symbol 9abc ${PROJECT_SOURCE_DIR}/genomes/chain.genome)
-add_test(NAME cli.sim_unknown_engine COMMAND devo sim --engine foo ${PROJECT_SOURCE_DIR}/genomes/chain_9.experiment)
-add_test(NAME cli.test_zero_jobs COMMAND devo test -j 0 ${PROJECT_SOURCE_DIR}/genomes/chain_9.experiment)
-set_tests_properties(cli.sim_missing_experiment cli.sim_bad_set cli.test_missing_path PROPERTIES WILL_FAIL TRUE)
-set_tests_properties(cli.build_bad_symbol PROPERTIES PASS_REGULAR_EXPRESSION "devo: --symbol: not a C identifier: 9abc")
-set_tests_properties(cli.sim_unknown_engine PROPERTIES PASS_REGULAR_EXPRESSION "devo: --engine: foo not in")
-set_tests_properties(cli.test_zero_jobs PROPERTIES PASS_REGULAR_EXPRESSION "devo: --jobs: Value 0 not in range 1 to 256")
-# Command-line mistakes exit 2 with a one-line reason (docs/cli.md, Exit status).
-function(devo_exit_test name status match)
-    add_test(NAME ${name}
-             COMMAND ${CMAKE_COMMAND} -DSTATUS=${status} "-DMATCH=${match}"
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake -- ${ARGN})
-endfunction()
 set(chain9 ${PROJECT_SOURCE_DIR}/genomes/chain_9.experiment)
+devo_status_test(cli.sim_runs_an_experiment STATUS 0
+                 MATCH "chain-9 seed 3: (passed|FAILED) after [0-9]+ steps"
+                 COMMAND ${devo} sim ${chain9} --seed 3 --out ${CMAKE_CURRENT_BINARY_DIR}/sim-out)
+devo_status_test(cli.sim_missing_experiment STATUS 1
+                 STDERR "^[^\n]*/none.experiment: error: no such file \\[unreadable-file\\]\n$"
+                 COMMAND ${devo} sim ${CMAKE_CURRENT_BINARY_DIR}/none.experiment)
+devo_status_test(cli.sim_bad_set STATUS 2
+                 STDERR "^[^\n]*/chain_9.experiment: error: --set nope=1: genome 'chain' has no parameter 'nope'; it has [^\n]* \\[bad-set\\]\n$"
+                 COMMAND ${devo} sim ${chain9} --set nope=1)
+devo_status_test(cli.test_missing_path STATUS 1
+                 MATCH "FAIL [^\n]*/none.experiment: does not load\n0 passed, 1 failed\n"
+                 STDERR "^[^\n]*/none.experiment: error: no such file \\[unreadable-file\\]\n$"
+                 COMMAND ${devo} test ${CMAKE_CURRENT_BINARY_DIR}/none.experiment)
+devo_status_test(cli.build_bad_symbol STATUS 2
+                 STDERR "^devo: --symbol: not a C identifier: 9abc${usage_hint}"
+                 COMMAND ${devo} build --emit cpp --symbol 9abc ${PROJECT_SOURCE_DIR}/genomes/chain.genome)
+devo_status_test(cli.sim_unknown_engine STATUS 2
+                 STDERR "^devo: --engine: foo not in {vm,cpp}${usage_hint}"
+                 COMMAND ${devo} sim --engine foo ${chain9})
+devo_status_test(cli.test_zero_jobs STATUS 2
+                 STDERR "^devo: --jobs: Value 0 not in range 1 to 256${usage_hint}"
+                 COMMAND ${devo} test -j 0 ${chain9})
+# Command-line mistakes exit 2 with a one-line reason (docs/cli.md, Exit status).
 devo_exit_test(cli.sim_negative_seed 2 "--seed: Value -1 not in range 0 to 4294967295"
                $<TARGET_FILE:devo> sim ${chain9} --seed -1)
 devo_exit_test(cli.sim_seed_past_32_bits 2 "--seed: Value 4294967296 not in range"
@@ -168,8 +203,6 @@ devo_exit_test(cli.sim_set_out_of_range 2 "-4 is outside the range 1..64 of 'x_N
                $<TARGET_FILE:devo> sim ${chain9} --set x_N=-4)
 devo_exit_test(cli.sim_set_real_for_int 2 "parameter 'x_N' is an integer, not 3.5"
                $<TARGET_FILE:devo> sim ${chain9} --set x_N=3.5)
-devo_exit_test(cli.sim_missing_experiment_exits_1 1 "none.experiment"
-               $<TARGET_FILE:devo> sim ${CMAKE_CURRENT_BINARY_DIR}/none.experiment)
 devo_exit_test(cli.test_directory_without_experiments 2 "devo: [^\n]*/docs holds no .experiment files"
                $<TARGET_FILE:devo> test ${PROJECT_SOURCE_DIR}/docs)
 # An unwritable --out fails before the run; --trace-every 0 writes no trace.
@@ -211,13 +244,9 @@ devo_exit_test(cli.sim_steps_override 0 "chain-9 seed 1: FAILED after 5 steps"
 devo_exit_test(cli.sim_steps_zero 2 "devo: --steps: Value 0 not in range 1 to 1000000000"
                $<TARGET_FILE:devo> sim ${chain9} --steps 0)
 # A failing experiment names its failing seeds (the first ten), and devo test exits 1.
-add_test(NAME cli.test_names_failing_seeds
-         COMMAND devo test ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)
-set_tests_properties(cli.test_names_failing_seeds PROPERTIES PASS_REGULAR_EXPRESSION
-                     "FAIL too-short: 0 of 12 seeds passed \\(need 6\\); settle step median [^\n]*; failed seeds 1, 2, 3, 4, 5, 6, 7, 8, 9, 10 and 2 more\n0 passed, 1 failed")
-add_test(NAME cli.test_failing_experiment_exits_1
-         COMMAND devo test ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)
-set_tests_properties(cli.test_failing_experiment_exits_1 PROPERTIES WILL_FAIL TRUE)
+devo_exit_test(cli.test_names_failing_seeds 1
+               "FAIL too-short: 0 of 12 seeds passed \\(need 6\\); settle step median [^\n]*; failed seeds 1, 2, 3, 4, 5, 6, 7, 8, 9, 10 and 2 more\n0 passed, 1 failed"
+               ${devo} test ${CMAKE_CURRENT_SOURCE_DIR}/data/too_short.experiment)
 
 # The generated C++: warning-free under the strictest flags, for every shipped genome; and a
 # compiler that fails is a one-line reason naming its log.
@@ -225,11 +254,11 @@ foreach(genome chain branched t_shape body_limbs)
   add_test(NAME cpp_engine.${genome}_compiles_warning_free
            COMMAND sh -c "'$<TARGET_FILE:devo>' build --emit cpp '${PROJECT_SOURCE_DIR}/genomes/${genome}.genome' -o '${CMAKE_CURRENT_BINARY_DIR}/${genome}.generated.cpp' && '${CMAKE_CXX_COMPILER}' -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -Wshadow -Werror -fno-exceptions -fno-rtti -I'${PROJECT_SOURCE_DIR}' '${CMAKE_CURRENT_BINARY_DIR}/${genome}.generated.cpp'")
 endforeach()
-add_test(NAME cpp_engine.failing_compiler_is_reported
-         COMMAND devo sim --engine cpp ${PROJECT_SOURCE_DIR}/genomes/chain_9.experiment --out ${CMAKE_CURRENT_BINARY_DIR}/sim-out)
+devo_status_test(cpp_engine.failing_compiler_is_reported STATUS 1
+                 STDERR "^devo: [^\n]*/chain_9.experiment: engine cpp: cannot compile the generated C\\+\\+ with false \\(log: [^\n]*/failing-cache/genome-[0-9a-f]+\\.log\\)\n$"
+                 COMMAND ${devo} sim --engine cpp ${chain9} --out ${CMAKE_CURRENT_BINARY_DIR}/sim-out)
 set_tests_properties(cpp_engine.failing_compiler_is_reported PROPERTIES
-                     ENVIRONMENT "DEVO_CXX=false;DEVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/failing-cache"
-                     PASS_REGULAR_EXPRESSION "engine cpp: cannot compile the generated C\\+\\+ with false \\(log: .*failing-cache/genome-[0-9a-f]+\\.log\\)")
+                     ENVIRONMENT "DEVO_CXX=false;DEVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/failing-cache")
 
 # Every shipped experiment reaches its bar, on every engine (the longest tests: started first).
 add_test(NAME phenotype.genomes COMMAND devo test ${PROJECT_SOURCE_DIR}/genomes)

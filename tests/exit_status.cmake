@@ -1,6 +1,9 @@
-# Runs a command and checks its exit status and what it printed:
-#   cmake -DSTATUS=2 -DMATCH=<regex> -P exit_status.cmake -- <command> <args>...
-# Passes when the command exits with STATUS and its stdout plus stderr match MATCH.
+# Runs a command and checks its exit status exactly, and what it printed:
+#   cmake -DSTATUS=2 [-DMATCH=<regex>] [-DSTDERR=<regex>] [-DREJECT=<regex>]
+#         -P exit_status.cmake -- <command> <args>...
+# Passes when the command exits with STATUS (a crash is no status: it fails), its stdout plus
+# stderr match MATCH, its stderr alone matches STDERR, and neither stream matches REJECT; an
+# empty or absent expression is not checked.
 set(command "")
 set(seen_separator FALSE)
 math(EXPR last "${CMAKE_ARGC} - 1")
@@ -14,10 +17,19 @@ endforeach()
 if(NOT command)
     message(FATAL_ERROR "exit_status.cmake: no command after --")
 endif()
+if("${STATUS}" STREQUAL "")
+    message(FATAL_ERROR "exit_status.cmake: no -DSTATUS=")
+endif()
 execute_process(COMMAND ${command} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT "${status}" STREQUAL "${STATUS}")
     message(FATAL_ERROR "exit status ${status}, expected ${STATUS}\n${out}${err}")
 endif()
-if(DEFINED MATCH AND NOT "${out}${err}" MATCHES "${MATCH}")
+if(NOT "${MATCH}" STREQUAL "" AND NOT "${out}${err}" MATCHES "${MATCH}")
     message(FATAL_ERROR "output does not match '${MATCH}':\n${out}${err}")
+endif()
+if(NOT "${STDERR}" STREQUAL "" AND NOT "${err}" MATCHES "${STDERR}")
+    message(FATAL_ERROR "stderr does not match '${STDERR}':\n${err}")
+endif()
+if(NOT "${REJECT}" STREQUAL "" AND "${out}${err}" MATCHES "${REJECT}")
+    message(FATAL_ERROR "output matches '${REJECT}', which it must not:\n${out}${err}")
 endif()
