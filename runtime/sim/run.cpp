@@ -1,5 +1,6 @@
 // Running experiments: binding to the genome, placement, the overseer, expectations, outputs.
 #include "runtime/sim/run.h"
+#include "runtime/sim/portable_random.h"
 
 #include "compiler/bytecode.h"
 #include "compiler/front_end.h"
@@ -417,10 +418,9 @@ constexpr int placement_draws = 1000;
 // Positions of every robot of the experiment, group by group, from the run's seed. Given
 // positions (grids, `at` lists) are taken as they are (the loader checked that they do not
 // overlap); a random placement draws again while the body would overlap a robot already
-// placed, given or drawn.
+// placed, given or drawn. Every draw is unit_interval's, the same with any standard library.
 std::vector<AgentSetup> place_robots(const PreparedExperiment& p, std::uint64_t seed) {
     std::mt19937_64 random(seed * 0x9E3779B97F4A7C15ull + 1);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
     const double half_w = p.world.arena_width / 2 - p.world.robot.radius;
     const double half_h = p.world.arena_height / 2 - p.world.robot.radius;
     PlacedBodies placed(2 * p.world.robot.radius);
@@ -435,17 +435,17 @@ std::vector<AgentSetup> place_robots(const PreparedExperiment& p, std::uint64_t 
             [&](const auto& place) {
                 using T = std::decay_t<decltype(place)>;
                 if constexpr (std::is_same_v<T, UniformPlacement>) {
-                    x = place.x.min + unit(random) * (place.x.max - place.x.min);
-                    y = place.y.min + unit(random) * (place.y.max - place.y.min);
+                    x = place.x.min + unit_interval(random) * (place.x.max - place.x.min);
+                    y = place.y.min + unit_interval(random) * (place.y.max - place.y.min);
                 } else if constexpr (std::is_same_v<T, CentralPlacement>) {
-                    double r = place.radius * std::sqrt(unit(random));
-                    double a = unit(random) * 6.283185307179586;
+                    double r = place.radius * std::sqrt(unit_interval(random));
+                    double a = unit_interval(random) * 6.283185307179586;
                     x = place.center.x + r * std::cos(a);
                     y = place.center.y + r * std::sin(a);
                 } else if constexpr (std::is_same_v<T, PeripheryPlacement>) {
                     double inner2 = place.inner * place.inner, outer2 = place.outer * place.outer;
-                    double r = std::sqrt(inner2 + unit(random) * (outer2 - inner2));
-                    double a = unit(random) * 6.283185307179586;
+                    double r = std::sqrt(inner2 + unit_interval(random) * (outer2 - inner2));
+                    double a = unit_interval(random) * 6.283185307179586;
                     x = place.center.x + r * std::cos(a);
                     y = place.center.y + r * std::sin(a);
                 } else if constexpr (std::is_same_v<T, GridPlacement>) {
@@ -487,7 +487,7 @@ std::vector<AgentSetup> place_robots(const PreparedExperiment& p, std::uint64_t 
                 }
                 placed.add(x, y);
             }
-            double heading = (unit(random) - 0.5) * 6.283185307179586;
+            double heading = (unit_interval(random) - 0.5) * 6.283185307179586;
             out.push_back({p.group_roles[g], x, y, heading});
         }
     }

@@ -1,10 +1,13 @@
 // The engines agree: every shipped experiment, run on the VM and on the generated C++, gives
-// the same world (positions, headings, every slot of every agent, links) step after step.
+// the same world (positions, headings, every slot of every agent, links) step after step; and
+// the robots' placement is pinned.
+#include "runtime/sim/portable_random.h"
 #include "runtime/sim/run.h"
 #include "tests/core/static_world.h"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <random>
@@ -255,6 +258,40 @@ rule talk { broadcast tick(random(0, 1000000)); move random_walk; }
     EXPECT_GT(heard, 200 * 100) << "agents hear several neighbours a step";
     EXPECT_EQ(hashes[0], hashes[1]) << "2 threads";
     EXPECT_EQ(hashes[0], hashes[2]) << "3 threads";
+}
+
+// Placement's draws bit for bit: a draw is its word's top 53 bits over 2^53, the low bits
+// dropped (not rounded, as a distribution may). The words of a default-seeded std::mt19937_64
+// are the standard's: the first 14514284786278117030 (low bits 1702 of 2048: rounding would
+// give ...ed6p-1), the 10,000th 9981545732273789042.
+TEST(Placement, DrawsAreTheTopBitsOfTheGeneratorsWords) {
+    std::mt19937_64 words;
+    EXPECT_EQ(devo::sim::unit_interval(words), 0x1.92da3239eded5p-1);
+    words.discard(9998);
+    EXPECT_EQ(devo::sim::unit_interval(words), 0x1.150b25eb02fdbp-1);
+}
+
+// The world as placed (positions to a micrometre) for seeds 1 and 2 of a periphery (chain_9), a
+// central disc (t_shape), a uniform square (branched_13) and mixed groups (body_limbs), pinned:
+// placement draws from the generator's words (sim::unit_interval), so these hold with any standard
+// library, and a change to how robots are placed changes them.
+TEST(Placement, PinnedForEachKindOfRegion) {
+    const std::pair<const char*, std::array<std::uint64_t, 2>> pinned[] = {
+        {"chain_9", {0xa5ec6c534517e611ull, 0xf23882226342c24full}},
+        {"t_shape", {0x6c6b50678f13af8eull, 0x6b45ddfd92989df5ull}},
+        {"branched_13", {0xf78bffd274800b5full, 0x96e283689bd3de3dull}},
+        {"body_limbs", {0x71315456f242898cull, 0x646516f2552430bdull}},
+    };
+    for (const auto& [name, hashes] : pinned) {
+        std::string error;
+        auto prepared = prepare_on_test_engine(name, 1, error);
+        ASSERT_TRUE(prepared) << error;
+        for (std::uint64_t seed : {1, 2}) {
+            const std::uint64_t placed = hashes_of_run(*prepared, seed, 1).front();
+            EXPECT_EQ(placed, hashes[seed - 1])
+                << name << " seed " << seed << ": 0x" << std::hex << placed;
+        }
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ThreadsAgree, testing::ValuesIn(shipped_experiments()),

@@ -2,6 +2,7 @@
 #include "runtime/sim/geometry.h"
 #include "runtime/sim/grid.h"
 #include "runtime/sim/neighbourhood.h"
+#include "runtime/sim/portable_random.h"
 #include "runtime/sim/run.h"
 #include "runtime/sim/world.h"
 #include "tests/core/static_world.h"
@@ -133,14 +134,16 @@ devo::sim::WorldConfig thesis_world(std::uint32_t seed, std::vector<std::int32_t
     return config;
 }
 
+// `agents` robots in a square of side 2 * `half` (the first of role 0, the others of role 1),
+// drawn from `seed` the same with any standard library.
 std::vector<devo::sim::AgentSetup> scattered(int agents, std::uint32_t seed, double half) {
-    std::mt19937 random(seed);
-    std::uniform_real_distribution<double> coordinate(-half, half);
-    std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
+    std::mt19937_64 random(seed);
+    auto coordinate = [&] { return (2 * devo::sim::unit_interval(random) - 1) * half; };
+    auto angle = [&] { return (2 * devo::sim::unit_interval(random) - 1) * 3.14159; };
     std::vector<devo::sim::AgentSetup> out;
     for (int i = 0; i < agents; ++i) {
-        out.push_back({static_cast<std::uint8_t>(i == 0 ? 0 : 1), coordinate(random),
-                       coordinate(random), angle(random)});
+        out.push_back(
+            {static_cast<std::uint8_t>(i == 0 ? 0 : 1), coordinate(), coordinate(), angle()});
     }
     return out;
 }
@@ -651,7 +654,7 @@ TEST(World, SameSeedSameWorldHash) {
     EXPECT_NE(first, run(43));
     // Pinned: a change to the core, the genome or the physics that alters a run changes this
     // constant, and the reviewer decides whether it should (Box2D's determinism test).
-    EXPECT_EQ(first, 0x3fd7f49ef4db34faull) << std::hex << "hash 0x" << first;
+    EXPECT_EQ(first, 0xa916630180bde06full) << std::hex << "hash 0x" << first;
 }
 
 } // namespace
