@@ -6,9 +6,9 @@
 // accepted image could break. Set DEVO_FUZZ_IMAGE_MEMORY_ONLY=1 to skip those bounds checks
 // and look for memory errors only.
 //
-//   cmake --build build-fuzz --target fuzz_image
+//   cmake --preset fuzz && cmake --build --preset fuzz
 //   UBSAN_OPTIONS=halt_on_error=1 build-fuzz/tests/fuzz_image -max_len=8192 CORPUS SEEDS
-// with SEEDS = tests/fuzz/corpus/image
+// with SEEDS = tests/fuzz/corpus/image, as CI runs it for 30 s
 // (the fuzz preset's UBSan only reports and goes on unless halt_on_error is set).
 //
 // The checksum fix-up: an image carries its size (header offset 8) and an FNV-1a checksum of
