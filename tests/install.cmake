@@ -49,7 +49,7 @@ endif()
 # the reason names it.
 file(APPEND "${headers}/agent.h" "\n#error installed header read\n")
 run_devo(out status sim "${experiment}" --engine cpp --seed 3 --out "${ROOT}/out")
-if(status EQUAL 0 OR NOT out MATCHES "${headers}/agent.h:[0-9]+:[0-9]+: error: #error installed header read")
+if(NOT status STREQUAL "1" OR NOT out MATCHES "${headers}/agent.h:[0-9]+:[0-9]+: error: #error installed header read")
     message(FATAL_ERROR "an edited installed header did not reach the compile: status ${status}\n${out}")
 endif()
 

@@ -5,8 +5,8 @@ file(MAKE_DIRECTORY "${OUT}")
 file(WRITE "${OUT}/${NAME}.json" "an earlier run\n")
 execute_process(COMMAND "${DEVO}" sim "${EXPERIMENT}" --out "${OUT}" RESULT_VARIABLE status
                 OUTPUT_QUIET ERROR_QUIET)
-if(status EQUAL 0)
-    message(FATAL_ERROR "devo sim ${EXPERIMENT} was expected to fail")
+if(NOT status STREQUAL "1") # exactly: a crash is no status
+    message(FATAL_ERROR "devo sim ${EXPERIMENT}: exit status ${status}, expected 1")
 endif()
 file(READ "${OUT}/${NAME}.json" kept)
 if(NOT kept STREQUAL "an earlier run\n")
