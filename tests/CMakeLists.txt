@@ -23,7 +23,7 @@ target_compile_definitions(front_end_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SO
 gtest_discover_tests(front_end_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(core_tests core/phenotype_test.cpp core/core_test.cpp core/disasm_golden_test.cpp core/bounds_test.cpp
-                          core/fixed_test.cpp)
+                          core/fixed_test.cpp core/isa_test.cpp)
 target_link_libraries(core_tests PRIVATE devo_front devo_core devo_cpp_engine GTest::gtest_main)
 target_compile_options(core_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(core_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -120,8 +120,9 @@ int32_t Interpreter::call(Agent& agent, uint16_t function) const {
 #define PUSH(v) (stack[sp++] = (v))
 #if DEVO_VM_THREADED
     // Each handler jumps straight to the next one: one indirect jump per handler predicts far
-    // better than the switch's single one. The table has a label for every opcode of isa.h.
-#define DEVO_VM_LABEL(name, format, pops, pushes, meaning) &&op_##name,
+    // better than the switch's single one. The table has a label for every opcode of isa.h, at
+    // its byte (isa.h keeps its rows in byte order).
+#define DEVO_VM_LABEL(name, byte, format, operands, pops, pushes, meaning) &&op_##name,
     static void* const handlers[] = {DEVO_OPCODES(DEVO_VM_LABEL)};
 #undef DEVO_VM_LABEL
 #define TARGET(name)                                                                               \
