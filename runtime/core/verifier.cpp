@@ -102,6 +102,8 @@ struct Verifier {
     bool function_index(uint16_t f, bool optional, FunctionKind kind);
     bool functions();
     bool code(uint16_t f);
+    bool operands(uint16_t f, uint32_t pc, isa::OperandKind kind, const uint8_t* a, int& height);
+    bool query(uint16_t f, uint32_t pc, const uint8_t* a, int& height);
     bool bounds();
 };
 
@@ -425,7 +427,6 @@ bool Verifier::functions() {
 // every jump target's depth is known before it is reached). Sub-functions are verified first
 // (their index is smaller), which bounds query nesting and computes the worst-case steps.
 bool Verifier::code(uint16_t f) {
-    using isa::Format;
     using isa::Opcode;
     FunctionInfo& info = p.functions[f];
     const uint8_t* code = p.code + info.code_offset;
@@ -462,7 +463,7 @@ bool Verifier::code(uint16_t f) {
             return DEVO_FAIL("unreachable code", f, pc);
         }
         uint8_t byte = code[pc];
-        if (byte >= isa::opcode_count) {
+        if (!isa::is_opcode(byte)) {
             return DEVO_FAIL("unknown opcode", f, pc);
         }
         Opcode op = static_cast<Opcode>(byte);
@@ -472,150 +473,33 @@ bool Verifier::code(uint16_t f) {
             return DEVO_FAIL("instruction runs past the end of its function", f, pc);
         }
         const uint8_t* a = code + pc + 1;
-        uint32_t u8 = a[0];
-        uint32_t u16 = static_cast<uint32_t>(a[0] | a[1] << 8);
-        int32_t i16 = static_cast<int16_t>(u16);
-        int pops = oi.pops;
-        switch (op) {
-        case Opcode::LOAD:
-        case Opcode::STORE:
-        case Opcode::NFIELD:
-        case Opcode::LOAD_DEFINED:
-        case Opcode::NFIELD_CURRENT:
-            if (u16 >= p.slot_count) {
-                return DEVO_FAIL("slot index out of range", f, pc);
-            }
-            if ((op == Opcode::NFIELD || op == Opcode::NFIELD_CURRENT) && !p.slots[u16].broadcast) {
-                return DEVO_FAIL("reads a private slot of a neighbour", f, pc);
-            }
-            if (op == Opcode::STORE && p.slots[u16].kind != SlotKind::State &&
-                p.slots[u16].kind != SlotKind::Relay) {
-                return DEVO_FAIL("stores into a slot the core owns", f, pc);
-            }
-            break;
-        case Opcode::PARAM:
-            if (u16 >= p.param_count) {
-                return DEVO_FAIL("parameter index out of range", f, pc);
-            }
-            break;
-        case Opcode::LOCAL_GET:
-        case Opcode::LOCAL_SET:
-            if (u8 >= p.locals) {
-                return DEVO_FAIL("local index out of range", f, pc);
-            }
-            break;
-        case Opcode::CURRENT:
-            if (u8 >= ProgramLimits::query_depth) {
-                return DEVO_FAIL("query depth out of range", f, pc);
-            }
-            break;
-        case Opcode::FIELD:
-            if (u8 >= ProgramLimits::fields) {
-                return DEVO_FAIL("message field index out of range", f, pc);
-            }
-            break;
-        case Opcode::IS_CLASS:
-            if (u8 >= p.class_count) {
-                return DEVO_FAIL("class index out of range", f, pc);
-            }
-            break;
-        case Opcode::LINKED:
-            if (u8 != isa::any_port && ((u8 & isa::link_any_end_of) ? (u8 & 0x7F) >= p.port_count
-                                                                    : u8 >= 2u * p.port_count)) {
-                return DEVO_FAIL("port index out of range", f, pc);
-            }
-            break;
-        case Opcode::PORT_OPEN:
-        case Opcode::PORT_CLOSE:
-            if (u8 >= 2u * p.port_count) {
-                return DEVO_FAIL("port end out of range", f, pc);
-            }
-            break;
-        case Opcode::SOURCE_BECOME:
-        case Opcode::SOURCE_STOP:
-        case Opcode::HANDOVER:
-            if (u8 >= p.gradient_count) {
-                return DEVO_FAIL("gradient index out of range", f, pc);
-            }
-            break;
-        case Opcode::SEND:
-        case Opcode::BROADCAST:
-            if (u8 >= p.message_count) {
-                return DEVO_FAIL("message index out of range", f, pc);
-            }
-            pops = p.messages[u8].field_count + (op == Opcode::SEND ? 1 : 0);
-            break;
-        case Opcode::MOVE:
-            if (u8 > static_cast<uint32_t>(isa::Motion::Halt)) {
-                return DEVO_FAIL("unknown motion", f, pc);
-            }
-            break;
-        case Opcode::QUERY: {
-            uint8_t kind = a[0];
-            uint8_t query_depth = a[1];
-            uint16_t filter = static_cast<uint16_t>(a[6] | a[7] << 8);
-            uint16_t value = static_cast<uint16_t>(a[8] | a[9] << 8);
-            if (kind > static_cast<uint8_t>(isa::QueryKind::ArgMax)) {
-                return DEVO_FAIL("unknown query kind", f, pc);
-            }
-            if (query_depth >= ProgramLimits::query_depth) {
-                return DEVO_FAIL("queries nested too deeply", f, pc);
-            }
-            bool wants_value = kind >= static_cast<uint8_t>(isa::QueryKind::Min);
-            if ((value != isa::no_function) != wants_value) {
-                return DEVO_FAIL("query value function missing or unexpected", f, pc);
-            }
-            const uint16_t subs[2] = {filter, value};
-            for (uint16_t sub : subs) {
-                if (sub == isa::no_function) {
-                    continue;
-                }
-                if (sub >= f || p.functions[sub].kind != FunctionKind::Value) {
-                    return DEVO_FAIL("query function must be an earlier value function", f, pc);
-                }
-                // Nesting is bounded along the chain of sub-functions, not by the depth
-                // operand: each level costs interpreter stack and multiplies the work.
-                int below = 1 + p.functions[sub].query_height;
-                if (below > ProgramLimits::query_depth) {
-                    return DEVO_FAIL("queries nested too deeply", f, pc);
-                }
-                height = below > height ? below : height;
-            }
-            break;
+        if (!operands(f, pc, oi.operands, a, height)) {
+            return false;
         }
-        case Opcode::JUMP:
-        case Opcode::JUMP_IF_FALSE:
-        case Opcode::JUMP_IF_TRUE:
-        case Opcode::KEEP_IF_FALSE:
-        case Opcode::KEEP_IF_TRUE:
-        case Opcode::JUMP_IF_NE_SMALL:
-        case Opcode::JUMP_IF_EQ_SMALL: {
-            if (i16 < 0) {
+        // (A row with variable pops names a message: isa.h checks it.)
+        int pops = isa::pops_of(oi, oi.pops < 0 ? p.messages[a[0]].field_count : 0);
+        if (isa::is_jump(op)) {
+            // A jump pops its POPS on both ways out; KEEP_IF_x pushes its value back at the
+            // target (PUSHES), and only JUMP does not fall through.
+            int32_t offset = static_cast<int16_t>(a[0] | a[1] << 8);
+            if (offset < 0) {
                 return DEVO_FAIL("backward jump (genome code has no loops)", f, pc);
             }
-            uint32_t target = pc + size_of + static_cast<uint32_t>(i16);
+            uint32_t target = pc + size_of + static_cast<uint32_t>(offset);
             if (target >= length) {
                 return DEVO_FAIL("jump target outside the function", f, pc);
             }
-            int after = depth - (op == Opcode::JUMP ? 0 : 1);
-            int at_target =
-                (op == Opcode::KEEP_IF_FALSE || op == Opcode::KEEP_IF_TRUE) ? depth : after;
             if (depth < pops) {
                 return DEVO_FAIL("stack underflow", f, pc);
             }
             if (pending_count == static_cast<int>(sizeof pending / sizeof pending[0])) {
                 return DEVO_FAIL("too many open branches for the verifier", f, pc);
             }
-            pending[pending_count++] = {target, at_target};
-            depth = after;
-            if (op == Opcode::JUMP) {
-                reachable = false;
-            }
+            pending[pending_count++] = {target, depth - pops + oi.pushes};
+            depth -= pops;
+            reachable = op != Opcode::JUMP;
             pc += size_of;
             continue;
-        }
-        default:
-            break;
         }
         if (depth < pops) {
             return DEVO_FAIL("stack underflow", f, pc);
@@ -646,6 +530,100 @@ bool Verifier::code(uint16_t f) {
     }
     info.max_stack = static_cast<uint8_t>(max_depth);
     info.query_height = static_cast<uint8_t>(height);
+    return true;
+}
+
+// Checks the operands `a` of the instruction at `pc` of function `f` by their kind (isa.h's
+// OPERANDS column) against the program's tables. Jump offsets are checked with the stack
+// depths, in code(); a query's sub-functions raise `height`, the query nesting below `f`.
+bool Verifier::operands(uint16_t f, uint32_t pc, isa::OperandKind kind, const uint8_t* a,
+                        int& height) {
+    using K = isa::OperandKind;
+    const uint32_t u8 = a[0];
+    switch (kind) {
+    case K::None:
+    case K::Constant:
+    case K::Jump:
+    case K::JumpOnConstant:
+        return true;
+    case K::Slot:
+    case K::WritableSlot:
+    case K::BroadcastSlot: {
+        uint32_t slot = static_cast<uint32_t>(a[0] | a[1] << 8);
+        if (slot >= p.slot_count) {
+            return DEVO_FAIL("slot index out of range", f, pc);
+        }
+        if (kind == K::BroadcastSlot && !p.slots[slot].broadcast) {
+            return DEVO_FAIL("reads a private slot of a neighbour", f, pc);
+        }
+        bool writable =
+            p.slots[slot].kind == SlotKind::State || p.slots[slot].kind == SlotKind::Relay;
+        return kind != K::WritableSlot || writable ||
+               DEVO_FAIL("stores into a slot the core owns", f, pc);
+    }
+    case K::Param:
+        return static_cast<uint32_t>(a[0] | a[1] << 8) < p.param_count ||
+               DEVO_FAIL("parameter index out of range", f, pc);
+    case K::Local:
+        return u8 < p.locals || DEVO_FAIL("local index out of range", f, pc);
+    case K::QueryDepth:
+        return u8 < ProgramLimits::query_depth || DEVO_FAIL("query depth out of range", f, pc);
+    case K::Field:
+        return u8 < ProgramLimits::fields || DEVO_FAIL("message field index out of range", f, pc);
+    case K::Class:
+        return u8 < p.class_count || DEVO_FAIL("class index out of range", f, pc);
+    case K::LinkSelector: {
+        bool any_end_of = (u8 & isa::link_any_end_of) != 0;
+        bool bad = any_end_of ? (u8 & 0x7F) >= p.port_count : u8 >= 2u * p.port_count;
+        return u8 == isa::any_port || !bad || DEVO_FAIL("port index out of range", f, pc);
+    }
+    case K::PortEnd:
+        return u8 < 2u * p.port_count || DEVO_FAIL("port end out of range", f, pc);
+    case K::Gradient:
+        return u8 < p.gradient_count || DEVO_FAIL("gradient index out of range", f, pc);
+    case K::Message:
+    case K::MessageToClasses: // (any class mask: bits past the last class select nobody)
+        return u8 < p.message_count || DEVO_FAIL("message index out of range", f, pc);
+    case K::Motion:
+        return u8 <= static_cast<uint32_t>(isa::Motion::Halt) || DEVO_FAIL("unknown motion", f, pc);
+    case K::Query:
+        return query(f, pc, a, height);
+    }
+    return DEVO_FAIL("unknown operand kind", f, pc);
+}
+
+// QUERY operands: kind u8, depth u8, classes u32, filter u16, value u16.
+bool Verifier::query(uint16_t f, uint32_t pc, const uint8_t* a, int& height) {
+    uint8_t kind = a[0];
+    uint8_t query_depth = a[1];
+    uint16_t filter = static_cast<uint16_t>(a[6] | a[7] << 8);
+    uint16_t value = static_cast<uint16_t>(a[8] | a[9] << 8);
+    if (kind > static_cast<uint8_t>(isa::QueryKind::ArgMax)) {
+        return DEVO_FAIL("unknown query kind", f, pc);
+    }
+    if (query_depth >= ProgramLimits::query_depth) {
+        return DEVO_FAIL("queries nested too deeply", f, pc);
+    }
+    bool wants_value = kind >= static_cast<uint8_t>(isa::QueryKind::Min);
+    if ((value != isa::no_function) != wants_value) {
+        return DEVO_FAIL("query value function missing or unexpected", f, pc);
+    }
+    const uint16_t subs[2] = {filter, value};
+    for (uint16_t sub : subs) {
+        if (sub == isa::no_function) {
+            continue;
+        }
+        if (sub >= f || p.functions[sub].kind != FunctionKind::Value) {
+            return DEVO_FAIL("query function must be an earlier value function", f, pc);
+        }
+        // Nesting is bounded along the chain of sub-functions, not by the depth operand: each
+        // level costs interpreter stack and multiplies the work.
+        int below = 1 + p.functions[sub].query_height;
+        if (below > ProgramLimits::query_depth) {
+            return DEVO_FAIL("queries nested too deeply", f, pc);
+        }
+        height = below > height ? below : height;
+    }
     return true;
 }
 
