@@ -30,8 +30,9 @@ std::string constant(std::int32_t value) {
 
 class FunctionWriter {
   public:
-    FunctionWriter(const core::Program& program, std::uint16_t function, std::string& out)
-        : program_(program), function_(function), out_(out) {}
+    FunctionWriter(const core::Program& program, std::uint16_t function, std::string& out,
+                   OpcodeCounts* emitted)
+        : program_(program), function_(function), out_(out), emitted_(emitted) {}
 
     void write() {
         const core::FunctionInfo& info = program_.functions[function_];
@@ -58,6 +59,9 @@ class FunctionWriter {
             }
             if (reachable) {
                 reachable = instruction(op, code + pc + 1, next, depth);
+                if (emitted_ != nullptr) {
+                    ++(*emitted_)[code[pc]];
+                }
             }
             pc = next;
         }
@@ -82,31 +86,14 @@ class FunctionWriter {
                 reachable = true;
             }
             if (reachable) {
-                std::uint32_t to =
-                    next + static_cast<std::uint32_t>(static_cast<std::int16_t>(read_u16(a)));
-                switch (op) {
-                case Opcode::JUMP:
-                    targets_[to] = depth;
-                    reachable = false;
-                    break;
-                case Opcode::JUMP_IF_FALSE:
-                case Opcode::JUMP_IF_TRUE:
-                case Opcode::JUMP_IF_NE_SMALL:
-                case Opcode::JUMP_IF_EQ_SMALL:
-                    targets_[to] = depth - 1;
-                    break;
-                case Opcode::KEEP_IF_FALSE:
-                case Opcode::KEEP_IF_TRUE:
-                    targets_[to] = depth; // the jump keeps the value; falling through pops it
-                    depth -= 1;
-                    break;
-                case Opcode::RETURN:
-                case Opcode::RETURN_VALUE:
-                    reachable = false;
-                    break;
-                default:
-                    break;
+                if (isa::is_jump(op)) {
+                    std::uint32_t to =
+                        next + static_cast<std::uint32_t>(static_cast<std::int16_t>(read_u16(a)));
+                    // KEEP_IF_x arrives with its value kept (PUSHES); falling through pops it.
+                    targets_[to] = depth - pops(op, a) + isa::info(op).pushes;
                 }
+                reachable =
+                    op != Opcode::JUMP && op != Opcode::RETURN && op != Opcode::RETURN_VALUE;
                 depth += effect(op, a);
                 max_depth_ = std::max(max_depth_, depth);
             }
@@ -114,13 +101,15 @@ class FunctionWriter {
         }
     }
 
-    int effect(Opcode op, const std::uint8_t* a) const {
+    // The values `op` pops (a message's fields for SEND and BROADCAST).
+    int pops(Opcode op, const std::uint8_t* a) const {
         const isa::OpcodeInfo& info = isa::info(op);
-        if (info.pops >= 0) {
-            return info.pushes - info.pops;
-        }
-        int fields = program_.messages[a[0]].field_count;
-        return -(fields + (op == Opcode::SEND ? 1 : 0));
+        return isa::pops_of(info, info.pops < 0 ? program_.messages[a[0]].field_count : 0);
+    }
+    // The change of depth on falling through to the next instruction: a jump pops its values
+    // on both ways out and pushes only at its target.
+    int effect(Opcode op, const std::uint8_t* a) const {
+        return (isa::is_jump(op) ? 0 : isa::info(op).pushes) - pops(op, a);
     }
 
     std::string v(int i) const { return fmt::format("v{}", i); }
@@ -150,17 +139,43 @@ class FunctionWriter {
         const int top = depth - 1;
         std::uint32_t to =
             next + static_cast<std::uint32_t>(static_cast<std::int16_t>(read_u16(a)));
-        if (semantics::is_binary(op)) {
+        switch (op) {
+        case Opcode::ADD:
+        case Opcode::SUB:
+        case Opcode::MUL:
+        case Opcode::DIV:
+        case Opcode::MOD:
+        case Opcode::MIN:
+        case Opcode::MAX:
+        case Opcode::HADD:
+        case Opcode::HSUB:
+        case Opcode::HMUL:
+        case Opcode::HDIV:
+        case Opcode::HMOD:
+        case Opcode::HMIN:
+        case Opcode::HMAX:
+        case Opcode::EQ:
+        case Opcode::NE:
+        case Opcode::LT:
+        case Opcode::LE:
+        case Opcode::GT:
+        case Opcode::GE:
+        case Opcode::HLT:
+        case Opcode::HLE:
+        case Opcode::HGT:
+        case Opcode::HGE:
+        case Opcode::DEFINED_OR:
             line(fmt::format("{0} = S::binary(O::{1}, {0}, {2});", v(top - 1), isa::name(op),
                              v(top)));
-            depth += effect(op, a);
-            return true;
-        }
-        if (semantics::is_unary(op)) {
+            break;
+        case Opcode::NEG:
+        case Opcode::ABS:
+        case Opcode::HNEG:
+        case Opcode::HABS:
+        case Opcode::NOT:
+        case Opcode::DEFINED:
             line(fmt::format("{0} = S::unary(O::{1}, {0});", v(top), isa::name(op)));
-            return true;
-        }
-        switch (op) {
+            break;
         case Opcode::PUSH:
             line(fmt::format("{} = {};", v(depth), constant(read_i32(a))));
             break;
@@ -246,15 +261,13 @@ class FunctionWriter {
             line(fmt::format("if (S::binary(O::EQ, {}, {}) != 0) goto L{};", v(top),
                              static_cast<std::int8_t>(a[2]), to));
             break;
-        case Opcode::KEEP_IF_FALSE:
+        case Opcode::KEEP_IF_FALSE: // (falling through pops the value: effect())
             line(fmt::format("if ({} == 0) goto L{};", v(top), to));
-            --depth; // falling through pops the value
-            return true;
+            break;
         case Opcode::KEEP_IF_TRUE:
             line(fmt::format("if ({} != 0) goto L{};", v(top), to));
-            --depth;
-            return true;
-        case Opcode::POP:
+            break;
+        case Opcode::POP: // the depth alone drops the value
             break;
         case Opcode::PORT_OPEN:
             line(fmt::format("a.open_port({});", a[0]));
@@ -297,7 +310,7 @@ class FunctionWriter {
         case Opcode::RETURN_VALUE:
             line(fmt::format("return {};", v(top)));
             return false;
-        default:
+        case Opcode::Count: // (not an opcode: the verifier refuses the byte)
             break;
         }
         depth += effect(op, a);
@@ -341,7 +354,10 @@ class FunctionWriter {
         case isa::QueryKind::Count:
             line("        ++count;");
             break;
-        default:
+        case isa::QueryKind::Min:
+        case isa::QueryKind::Max:
+        case isa::QueryKind::ArgMin:
+        case isa::QueryKind::ArgMax:
             line(fmt::format("        const int32_t x = f{}(a);", value));
             line("        if (x == undefined) continue;");
             line(fmt::format("        if (best == undefined || x {} best) {{ best = x; "
@@ -362,6 +378,7 @@ class FunctionWriter {
     const core::Program& program_;
     std::uint16_t function_;
     std::string& out_;
+    OpcodeCounts* emitted_;
     std::map<std::uint32_t, int> targets_;
     int max_depth_ = 0;
 };
@@ -372,7 +389,8 @@ std::uint32_t image_checksum(const core::Program& program) {
     return static_cast<std::uint32_t>(read_i32(program.image + 16));
 }
 
-std::string emit_cpp(const core::Program& program, const std::string& symbol) {
+std::string emit_cpp(const core::Program& program, const std::string& symbol,
+                     OpcodeCounts* emitted) {
     std::string name(reinterpret_cast<const char*>(program.name), program.name_length);
     std::string out = fmt::format(
         "// Generated by devo from genome `{}` (image of {} bytes, checksum 0x{:08x}).\n"
@@ -392,7 +410,7 @@ std::string emit_cpp(const core::Program& program, const std::string& symbol) {
     }
     out += "\n";
     for (std::uint16_t f = 0; f < program.function_count; ++f) {
-        FunctionWriter(program, f, out).write();
+        FunctionWriter(program, f, out, emitted).write();
     }
     out += "class Code final : public devo::core::GenomeCode {\n"
            "  public:\n"

@@ -7,6 +7,7 @@
 
 #include "runtime/core/program.h"
 
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -19,7 +20,11 @@ namespace devo {
 //   extern const uint32_t <symbol>_agent_layout;     core::Agent::layout_signature() it was built
 //   with
 // A loader must refuse the engine for any image whose checksum or size differ.
-std::string emit_cpp(const core::Program& program, const std::string& symbol = "devo_genome");
+// `emitted`, if given, counts the instructions translated, by opcode byte (a test shows that
+// every opcode of isa.h is translated over its genomes).
+using OpcodeCounts = std::array<std::uint32_t, isa::opcode_count>;
+std::string emit_cpp(const core::Program& program, const std::string& symbol = "devo_genome",
+                     OpcodeCounts* emitted = nullptr);
 
 // The body checksum stored in an image's header.
 std::uint32_t image_checksum(const core::Program& program);

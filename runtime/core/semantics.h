@@ -1,4 +1,4 @@
-// Genome operator semantics, defined once: the VM, the generated C++ and the JIT use these.
+// Genome operator semantics, defined once: the VM and the generated C++ both use these.
 // Integer arithmetic wraps (two's complement); x / 0 = x % 0 = 0; gradient values carry
 // UNDEFINED (INT32_MIN) through arithmetic, and ordering comparisons with it are false.
 #pragma once
@@ -110,45 +110,6 @@ constexpr int32_t clamp(int32_t value, int32_t low, int32_t high) {
 
 // The operators as instructions: the one map from an arithmetic, comparison or test opcode to
 // its meaning. The VM calls these with a constant opcode; the C++ back end emits calls to them.
-constexpr bool is_binary(isa::Opcode op) {
-    using O = isa::Opcode;
-    switch (op) {
-    case O::ADD:
-    case O::SUB:
-    case O::MUL:
-    case O::DIV:
-    case O::MOD:
-    case O::MIN:
-    case O::MAX:
-    case O::HADD:
-    case O::HSUB:
-    case O::HMUL:
-    case O::HDIV:
-    case O::HMOD:
-    case O::HMIN:
-    case O::HMAX:
-    case O::EQ:
-    case O::NE:
-    case O::LT:
-    case O::LE:
-    case O::GT:
-    case O::GE:
-    case O::HLT:
-    case O::HLE:
-    case O::HGT:
-    case O::HGE:
-    case O::DEFINED_OR:
-        return true;
-    default:
-        return false;
-    }
-}
-constexpr bool is_unary(isa::Opcode op) {
-    using O = isa::Opcode;
-    return op == O::NEG || op == O::ABS || op == O::HNEG || op == O::HABS || op == O::NOT ||
-           op == O::DEFINED;
-}
-
 constexpr int32_t binary(isa::Opcode op, int32_t a, int32_t b) {
     using O = isa::Opcode;
     switch (op) {

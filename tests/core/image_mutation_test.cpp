@@ -654,7 +654,7 @@ class Random {
 // ---------------------------------------------------------------- the mutation tests
 
 TEST(ImageMutation, ShippedImagesRunWithinBounds) {
-    ASSERT_EQ(shipped().size(), 5u); // the four of genomes/ and nested_queries
+    ASSERT_EQ(shipped().size(), 6u); // the four of genomes/, every_opcode and nested_queries
     for (const Shipped& s : shipped()) {
         EXPECT_EQ(run_world(*s.program, 40), nullptr) << s.name;
         EXPECT_EQ(s.layout.code, static_cast<std::size_t>(s.program->code - s.image.data()))

@@ -1,11 +1,17 @@
 // The instruction set as the wire format fixes it: every opcode's byte pinned (an image sent
-// to a robot must mean the same after the table changes).
-#include "runtime/core/isa.h"
+// to a robot must mean the same after the table changes), and every opcode of isa.h encoded
+// by the bytecode back end and translated by the C++ back end over the test genomes, whose
+// instructions then behave the same on the VM and in the generated C++.
+#include "compiler/emit_cpp.h"
+#include "tests/core/static_world.h"
 
 #include <gtest/gtest.h>
 
-#include <iterator>
+#include <algorithm>
+#include <filesystem>
 #include <set>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -106,6 +112,114 @@ TEST(Isa, OpcodeBytesArePinned) {
     for (int byte = isa::opcode_count; byte < 256; ++byte) {
         EXPECT_FALSE(isa::is_opcode(static_cast<std::uint8_t>(byte))) << byte;
     }
+}
+
+// Instructions by opcode byte, over every function of a verified program.
+devo::OpcodeCounts encoded(const core::Program& p) {
+    devo::OpcodeCounts counts{};
+    for (std::uint16_t f = 0; f < p.function_count; ++f) {
+        const std::uint8_t* code = p.code + p.functions[f].code_offset;
+        for (std::uint32_t pc = 0; pc < p.functions[f].code_bytes;) {
+            ++counts[code[pc]];
+            auto op = static_cast<Opcode>(code[pc]);
+            pc += 1 + static_cast<std::uint32_t>(isa::operand_bytes(isa::info(op).format));
+        }
+    }
+    return counts;
+}
+
+// POP, which no genome compiles to (the language has no expression statement), in a program
+// built by hand: a rule that pushes a value and drops it.
+std::vector<std::uint8_t> pop_image() {
+    ir::Module m;
+    m.name = "pop";
+    m.phases = {"main"};
+    m.enter_phase = {isa::no_function};
+    ir::Function f{"drop", ir::FunctionKind::Body, {}, 0};
+    f.code = {{Opcode::PHASE}, {Opcode::POP}, {Opcode::RETURN}};
+    m.functions.push_back(f);
+    m.rules.push_back({"drop", 0, ir::every_phase});
+    return encode_image(m);
+}
+
+std::vector<std::filesystem::path> test_genomes() {
+    std::vector<std::filesystem::path> paths;
+    for (const char* folder : {"/genomes", "/tests/core/genomes"}) {
+        for (const auto& entry :
+             std::filesystem::directory_iterator(std::string(DEVO_SOURCE_DIR) + folder)) {
+            if (entry.path().extension() == ".genome") {
+                paths.push_back(entry.path());
+            }
+        }
+    }
+    std::sort(paths.begin(), paths.end());
+    return paths;
+}
+
+TEST(BackEnds, EveryOpcodeIsEncodedAndTranslatedToCpp) {
+    std::vector<std::vector<std::uint8_t>> images;
+    for (const auto& path : test_genomes()) {
+        images.push_back(
+            devo::testing::compile_file(path.string(), devo::testing::Engine::Vm).image);
+    }
+    images.push_back(pop_image());
+    devo::OpcodeCounts in_images{};
+    devo::OpcodeCounts in_cpp{};
+    for (const auto& image : images) {
+        core::Program program;
+        core::VerifyError error =
+            core::load_program(image.data(), static_cast<std::uint32_t>(image.size()), program);
+        ASSERT_TRUE(error.ok()) << error.reason;
+        devo::OpcodeCounts counts = encoded(program);
+        devo::OpcodeCounts emitted{};
+        emit_cpp(program, "devo_genome", &emitted);
+        for (int op = 0; op < isa::opcode_count; ++op) {
+            // Verified code has no unreachable instruction: the C++ back end translates each.
+            EXPECT_EQ(emitted[op], counts[op]) << isa::opcode_names[op];
+            in_images[op] += counts[op];
+            in_cpp[op] += emitted[op];
+        }
+    }
+    for (int op = 0; op < isa::opcode_count; ++op) {
+        EXPECT_GT(in_images[op], 0u) << isa::opcode_names[op]
+                                     << " is in no test genome's image: add it to one of "
+                                        "tests/core/genomes";
+        EXPECT_GT(in_cpp[op], 0u) << isa::opcode_names[op] << " was never translated to C++";
+    }
+}
+
+// Every slot of every agent, after each step; `heard`: whether a message reached its handler.
+std::vector<std::int32_t> run_every_opcode(devo::testing::Engine engine, bool& heard) {
+    auto g = devo::testing::compile_file(
+        std::string(DEVO_SOURCE_DIR) + "/tests/core/genomes/every_opcode.genome", engine);
+    std::vector<int> roles = {g.role("origin"), g.role("plain"), g.role("plain"), g.role("plain"),
+                              g.role("plain")};
+    devo::testing::StaticWorld world(g, {{0, 0}, {1, 0.5}, {2, -0.3}, {2.5, 1}, {3.5, 0.2}},
+                                     {{0, 1}, {1, 2}, {1, 3}, {2, 3}, {3, 4}}, roles);
+    std::vector<std::int32_t> trace;
+    for (int step = 0; step < 24; ++step) {
+        if (step == 12) {
+            world.set_phase(1);
+        }
+        world.step();
+        for (int a = 0; a < world.size(); ++a) {
+            for (int s = 0; s < g.program->slot_count; ++s) {
+                trace.push_back(world.agent(a).slot(s));
+            }
+            heard = heard || world.value(a, "heard") != 0;
+        }
+    }
+    return trace;
+}
+
+TEST(BackEnds, EveryOpcodeBehavesTheSameInTheVmAndTheGeneratedCpp) {
+    bool heard_vm = false, heard_cpp = false;
+    std::vector<std::int32_t> vm = run_every_opcode(devo::testing::Engine::Vm, heard_vm);
+    std::vector<std::int32_t> cpp = run_every_opcode(devo::testing::Engine::Cpp, heard_cpp);
+    EXPECT_EQ(vm, cpp);
+    EXPECT_TRUE(heard_vm) << "no broadcast message reached a handler: BROADCAST and SENDER untried";
+    std::set<std::int32_t> values(vm.begin(), vm.end());
+    EXPECT_GT(values.size(), 20u) << "the genome computes too little to tell the engines apart";
 }
 
 } // namespace
