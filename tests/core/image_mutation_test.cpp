@@ -1290,6 +1290,71 @@ TEST(ImageVerifier, RefusesOperandIndicesOutOfRange) {
                       linked->instr.pc);
 }
 
+// The first value out of range for an operand of `kind` in `p`, and the refusal it must get;
+// no reason for kinds that index nothing (every case listed: a new kind needs its own).
+std::pair<std::uint32_t, const char*> out_of_range(isa::OperandKind kind, const Program& p) {
+    using K = isa::OperandKind;
+    switch (kind) {
+    case K::None:
+    case K::Constant:
+    case K::Query: // (RefusesBadQueryOperands)
+    case K::Jump:  // (the RefusesJump... tests)
+    case K::JumpOnConstant:
+        return {0, nullptr};
+    case K::Slot:
+    case K::WritableSlot:
+    case K::BroadcastSlot:
+        return {p.slot_count, "slot index out of range"};
+    case K::Param:
+        return {p.param_count, "parameter index out of range"};
+    case K::Local:
+        return {p.locals, "local index out of range"};
+    case K::QueryDepth:
+        return {core::ProgramLimits::query_depth, "query depth out of range"};
+    case K::Field:
+        return {core::ProgramLimits::fields, "message field index out of range"};
+    case K::Class:
+        return {p.class_count, "class index out of range"};
+    case K::LinkSelector:
+        return {2u * p.port_count, "port index out of range"};
+    case K::PortEnd:
+        return {2u * p.port_count, "port end out of range"};
+    case K::Gradient:
+        return {p.gradient_count, "gradient index out of range"};
+    case K::Message:
+    case K::MessageToClasses:
+        return {p.message_count, "message index out of range"};
+    case K::Motion:
+        return {static_cast<std::uint32_t>(isa::Motion::Halt) + 1, "unknown motion"};
+    }
+    return {0, nullptr};
+}
+
+TEST(ImageVerifier, RefusesEveryIndexOperandOutOfRangeByItsKind) {
+    // Every opcode whose operand indexes a table (by isa.h's operand kind), found in the test
+    // genomes, given the first index past that table.
+    int tried = 0;
+    for (int byte = 0; byte < isa::opcode_count; ++byte) {
+        auto op = static_cast<Opcode>(byte);
+        const isa::OpcodeInfo& info = isa::info(op);
+        if (out_of_range(info.operands, Program{}).second == nullptr) {
+            continue;
+        }
+        auto at = find_op(op);
+        ASSERT_TRUE(at) << isa::name(op) << " is in no test genome";
+        auto [bad, reason] = out_of_range(info.operands, *at->genome->program);
+        ASSERT_LT(bad, isa::operand_bytes(info.format) == 2 ? 0x10000u : 0x100u);
+        std::uint32_t pc = at->instr.pc + 1;
+        auto v = isa::operand_bytes(info.format) == 2
+                     ? patch_code(*at->genome, at->instr.function, pc, {lo(bad), hi(bad)})
+                     : patch_code(*at->genome, at->instr.function, pc, {lo(bad)});
+        EXPECT_REFUSED_AT(refusal(v), reason, at->instr.function, at->instr.pc,
+                          << isa::name(op) << " " << bad);
+        ++tried;
+    }
+    EXPECT_GE(tried, 20);
+}
+
 TEST(ImageVerifier, RefusesReturnsOfTheWrongKindOrMissing) {
     const Shipped& g = genome("chain");
     int left_on_stack = 0;
