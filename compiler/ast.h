@@ -1,6 +1,7 @@
 // The genome AST: what the parser builds from the parse tree and the checker annotates.
 #pragma once
 
+#include "compiler/operators.h"
 #include "compiler/source.h"
 
 #include <cstdint>
@@ -45,21 +46,7 @@ struct Type {
 struct Expr;
 using ExprPtr = std::unique_ptr<Expr>;
 
-enum class BinaryOp {
-    Or,
-    And,
-    Equal,
-    NotEqual,
-    Less,
-    LessEqual,
-    Greater,
-    GreaterEqual,
-    Add,
-    Subtract,
-    Multiply,
-    Divide,
-    Remainder
-};
+// BinaryOp: compiler/operators.h, the table of the binary operators.
 enum class UnaryOp { Not, Negate };
 enum class Quantifier { Exists, Count, Min, Max, ArgMin, ArgMax };
 enum class PortEnd { In, Out };

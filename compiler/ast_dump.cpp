@@ -56,8 +56,6 @@ std::string Dumper::type(const ast::Type& t) const {
 }
 
 void Dumper::expr(int depth, const ast::Expr& e) {
-    static const char* binary_names[] = {"or", "and", "==", "!=", "<", "<=", ">",
-                                         ">=", "+",   "-",  "*",  "/", "%"};
     static const char* quantifiers[] = {"exists", "count", "min", "max", "argmin", "argmax"};
     std::string t = " : " + type(e.type);
     std::visit(
@@ -115,7 +113,7 @@ void Dumper::expr(int depth, const ast::Expr& e) {
                      e.location);
                 expr(depth + 1, *node.operand);
             } else if constexpr (std::is_same_v<T, ast::Binary>) {
-                line(depth, fmt::format("binary {}{}", binary_names[static_cast<int>(node.op)], t),
+                line(depth, fmt::format("binary {}{}", ast::binary_operator(node.op).symbol, t),
                      e.location);
                 expr(depth + 1, *node.left);
                 expr(depth + 1, *node.right);

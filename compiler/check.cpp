@@ -1508,11 +1508,11 @@ Info Checker::binary(ast::Binary& b, Location at) {
         return Info::error();
     }
     using Op = ast::BinaryOp;
-    if (b.op == Op::Or || b.op == Op::And) {
+    const ast::BinaryOperator& op = ast::binary_operator(b.op);
+    if (op.kind == ast::OperatorKind::Logical) {
         if (!left.is(TypeKind::Bool) || !right.is(TypeKind::Bool)) {
             const Info& bad = left.is(TypeKind::Bool) ? right : left;
-            d_.error(at, "type-mismatch", "'{}' takes bools, not {}", b.op == Op::Or ? "or" : "and",
-                     a(bad.type));
+            d_.error(at, "type-mismatch", "'{}' takes bools, not {}", op.symbol, a(bad.type));
             return Info::error();
         }
         Info info = Info::of(Type::of(TypeKind::Bool));
@@ -1528,7 +1528,7 @@ Info Checker::binary(ast::Binary& b, Location at) {
         merge_flags(info, right);
         return info;
     }
-    if (b.op >= Op::Equal && b.op <= Op::GreaterEqual) {
+    if (op.kind == ast::OperatorKind::Equality || op.kind == ast::OperatorKind::Ordering) {
         return compare(b.op, left, right, at);
     }
     if (b.op == Op::Divide || b.op == Op::Remainder) {
@@ -1544,7 +1544,7 @@ Info Checker::binary(ast::Binary& b, Location at) {
 Info Checker::compare(ast::BinaryOp op, const Info& left, const Info& right, Location at) {
     using Op = ast::BinaryOp;
     auto numeric = [](const Info& i) { return i.is(TypeKind::Int) || i.is(TypeKind::Hops); };
-    bool ordering = op != Op::Equal && op != Op::NotEqual;
+    bool ordering = ast::binary_operator(op).kind == ast::OperatorKind::Ordering;
     Info info = Info::of(Type::of(TypeKind::Bool));
     info.constant = left.constant && right.constant;
     merge_flags(info, left);
@@ -1631,9 +1631,7 @@ Info Checker::compare(ast::BinaryOp op, const Info& left, const Info& right, Loc
 
 Info Checker::arithmetic(ast::BinaryOp op, const Info& left, const Info& right, Location at) {
     using Op = ast::BinaryOp;
-    static const char* symbols[] = {"or", "and", "==", "!=", "<", "<=", ">",
-                                    ">=", "+",   "-",  "*",  "/", "%"};
-    const char* symbol = symbols[static_cast<int>(op)];
+    const char* symbol = ast::binary_operator(op).symbol;
     auto is_number = [](const Info& i) {
         return i.is(TypeKind::Int) || i.is(TypeKind::Hops) || i.is(TypeKind::Real);
     };

@@ -536,11 +536,11 @@ void Lowerer::query(const ast::Query& q, std::uint32_t line) {
 }
 
 void Lowerer::binary(const ast::Binary& b, const View& view) {
-    using Op = ast::BinaryOp;
-    if (b.op == Op::And || b.op == Op::Or) {
+    const ast::BinaryOperator& op = ast::binary_operator(b.op);
+    if (op.kind == ast::OperatorKind::Logical) {
         int end = new_label();
         expr(*b.left, view);
-        emit(b.op == Op::And ? Opcode::KEEP_IF_FALSE : Opcode::KEEP_IF_TRUE, end);
+        emit(op.opcode, end); // the short-circuit jump
         expr(*b.right, view);
         place(end);
         return;
@@ -549,43 +549,7 @@ void Lowerer::binary(const ast::Binary& b, const View& view) {
     expr(*b.right, view);
     bool hops =
         b.left->type.kind == ast::TypeKind::Hops || b.right->type.kind == ast::TypeKind::Hops;
-    switch (b.op) {
-    case Op::Equal:
-        emit(Opcode::EQ);
-        break;
-    case Op::NotEqual:
-        emit(Opcode::NE);
-        break;
-    case Op::Less:
-        emit(hops ? Opcode::HLT : Opcode::LT);
-        break;
-    case Op::LessEqual:
-        emit(hops ? Opcode::HLE : Opcode::LE);
-        break;
-    case Op::Greater:
-        emit(hops ? Opcode::HGT : Opcode::GT);
-        break;
-    case Op::GreaterEqual:
-        emit(hops ? Opcode::HGE : Opcode::GE);
-        break;
-    case Op::Add:
-        emit(hops ? Opcode::HADD : Opcode::ADD);
-        break;
-    case Op::Subtract:
-        emit(hops ? Opcode::HSUB : Opcode::SUB);
-        break;
-    case Op::Multiply:
-        emit(hops ? Opcode::HMUL : Opcode::MUL);
-        break;
-    case Op::Divide:
-        emit(hops ? Opcode::HDIV : Opcode::DIV);
-        break;
-    case Op::Remainder:
-        emit(hops ? Opcode::HMOD : Opcode::MOD);
-        break;
-    default:
-        break;
-    }
+    emit(hops ? op.hops_opcode : op.opcode);
 }
 
 void Lowerer::expr(const ast::Expr& e, const View& view) {

@@ -529,17 +529,9 @@ std::vector<ast::ExprPtr> AstBuilder::arguments(P::ArgumentsContext* a) {
 }
 
 ast::BinaryOp binary_op(const std::string& text) {
-    static const std::pair<const char*, ast::BinaryOp> table[] = {
-        {"or", ast::BinaryOp::Or},      {"and", ast::BinaryOp::And},
-        {"==", ast::BinaryOp::Equal},   {"!=", ast::BinaryOp::NotEqual},
-        {"<", ast::BinaryOp::Less},     {"<=", ast::BinaryOp::LessEqual},
-        {">", ast::BinaryOp::Greater},  {">=", ast::BinaryOp::GreaterEqual},
-        {"+", ast::BinaryOp::Add},      {"-", ast::BinaryOp::Subtract},
-        {"*", ast::BinaryOp::Multiply}, {"/", ast::BinaryOp::Divide},
-        {"%", ast::BinaryOp::Remainder}};
-    for (const auto& [name, op] : table) {
-        if (text == name) {
-            return op;
+    for (std::size_t i = 0; i < std::size(ast::binary_operators); ++i) {
+        if (text == ast::binary_operators[i].symbol) {
+            return static_cast<ast::BinaryOp>(i);
         }
     }
     return ast::BinaryOp::Or;
