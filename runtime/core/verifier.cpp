@@ -539,7 +539,8 @@ bool Verifier::code(uint16_t f) {
 bool Verifier::operands(uint16_t f, uint32_t pc, isa::OperandKind kind, const uint8_t* a,
                         int& height) {
     using K = isa::OperandKind;
-    const uint32_t u8 = a[0];
+    // An instruction without operands may end the code section: read nothing past it.
+    const uint32_t u8 = kind == K::None ? 0 : a[0];
     switch (kind) {
     case K::None:
     case K::Constant:
