@@ -2,6 +2,7 @@
 #include "compiler/cpp_engine.h"
 
 #include "compiler/emit_cpp.h"
+#include "runtime/core/hash.h"
 
 #include <fmt/format.h>
 
@@ -69,11 +70,10 @@ std::string default_cache_dir() {
 }
 
 std::uint64_t hash64(const std::string& text) {
-    std::uint64_t hash = 1469598103934665603ull; // FNV-1a, 64 bits
-    for (unsigned char c : text) {
-        hash = (hash ^ c) * 1099511628211ull;
-    }
-    return hash;
+    core::Fnv1a64 hash;
+    hash.add_bytes(reinterpret_cast<const std::uint8_t*>(text.data()),
+                   static_cast<std::uint32_t>(text.size()));
+    return hash.value();
 }
 
 // Runs `argv` with stdout and stderr written to `log`; true when it exits with status 0.

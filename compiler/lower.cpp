@@ -1,6 +1,8 @@
 // Lowering: the checked AST to the genome IR (slot layout, tables, and code per entry point).
 #include "compiler/lower.h"
 
+#include "runtime/core/program.h"
+
 #include <cassert>
 #include <functional>
 #include <map>
@@ -22,11 +24,8 @@ int bits_for(std::int64_t values) {
 }
 
 std::uint32_t fnv1a(const std::string& text) {
-    std::uint32_t hash = 2166136261u;
-    for (unsigned char c : text) {
-        hash = (hash ^ c) * 16777619u;
-    }
-    return hash;
+    return core::fnv1a(reinterpret_cast<const std::uint8_t*>(text.data()),
+                       static_cast<std::uint32_t>(text.size()));
 }
 
 // How a name bound inside code is read.

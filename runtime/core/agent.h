@@ -513,8 +513,8 @@ class Agent {
 };
 
 constexpr uint32_t Agent::layout_signature() {
-    uint32_t h = 2166136261u; // FNV-1a over 32-bit words
-    auto mix = [&h](uint32_t v) { h = (h ^ v) * 16777619u; };
+    Fnv1a32 h; // over each size and offset's four bytes
+    auto mix = [&h](uint32_t v) { h.add_little_endian(v, 4); };
     mix(sizeof(Agent));
     mix(__builtin_offsetof(Agent, neighbour_count_));
     mix(__builtin_offsetof(Agent, motion_));
@@ -542,7 +542,7 @@ constexpr uint32_t Agent::layout_signature() {
     mix(sizeof(NeighbourEntry));
     mix(sizeof(Link));
     mix(sizeof(Message));
-    return h;
+    return h.value();
 }
 
 // How slot `slot` is read from broadcast records.

@@ -24,6 +24,7 @@
 // checksum is FNV-1a over every byte of the image but its own four (image_checksum).
 #pragma once
 
+#include "runtime/core/hash.h"
 #include "runtime/core/isa.h"
 
 #include <stddef.h>
@@ -252,7 +253,8 @@ struct Program {
 // accepted image can make the interpreter read or write outside the image or the agent.
 VerifyError load_program(const uint8_t* bytes, uint32_t size, Program& program);
 
-// FNV-1a, the image's checksum and the genome's source hash.
+// FNV-1a (hash.h) of `size` bytes from `hash` on: the image's checksum and the genome's source
+// hash.
 uint32_t fnv1a(const uint8_t* bytes, uint32_t size, uint32_t hash = 2166136261u);
 // The checksum an image's header carries (offset 16): FNV-1a of every byte of the image but
 // the checksum itself, so that a flipped bit in the version, size or source hash is caught

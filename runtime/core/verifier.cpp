@@ -17,10 +17,9 @@
 namespace devo::core {
 
 uint32_t fnv1a(const uint8_t* bytes, uint32_t size, uint32_t hash) {
-    for (uint32_t i = 0; i < size; ++i) {
-        hash = (hash ^ bytes[i]) * 16777619u;
-    }
-    return hash;
+    Fnv1a32 h(hash);
+    h.add_bytes(bytes, size);
+    return h.value();
 }
 
 uint32_t image_checksum(const uint8_t* image, uint32_t size) {

@@ -1,6 +1,7 @@
 // The host simulator's step: neighbourhood, sense, genome (every agent core), physics.
 #include "runtime/sim/world.h"
 
+#include "runtime/core/hash.h"
 #include "runtime/sim/geometry.h"
 #include "runtime/sim/neighbourhood.h"
 
@@ -821,12 +822,8 @@ void World::step() {
 }
 
 std::uint64_t World::hash() const {
-    std::uint64_t h = 1469598103934665603ull;
-    auto mix = [&](std::uint64_t v) {
-        for (int i = 0; i < 8; ++i) {
-            h = (h ^ (v >> (8 * i) & 0xFF)) * 1099511628211ull;
-        }
-    };
+    core::Fnv1a64 h;
+    auto mix = [&](std::uint64_t v) { h.add_little_endian(v, 8); };
     for (std::size_t i = 0; i < agents_.size(); ++i) {
         // Positions to a micrometre: the hash does not depend on the last bits of a double.
         mix(static_cast<std::uint64_t>(std::llround(x_[i] * 1e6)));
@@ -837,7 +834,7 @@ std::uint64_t World::hash() const {
         }
         mix(static_cast<std::uint64_t>(agents_[i].link_count()));
     }
-    return h;
+    return h.value();
 }
 
 } // namespace devo::sim

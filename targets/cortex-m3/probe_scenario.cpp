@@ -24,12 +24,10 @@ constexpr int max_replies = 4;
 Neighbour scene[scene_size];
 Message replies[max_replies]; // delivered at the start of the next step
 int reply_count = 0;
-uint32_t hash = 2166136261u;
+devo::core::Fnv1a32 hash;
 
 void mix(uint32_t value) {
-    for (int i = 0; i < 4; ++i) {
-        hash = (hash ^ ((value >> (8 * i)) & 0xFFu)) * 16777619u;
-    }
+    hash.add_little_endian(value, 4);
 }
 
 // What neighbour `k` broadcasts in slot `s` at step `n`: the first neighbour carries every
@@ -148,7 +146,7 @@ void step(uint32_t n) {
 }
 
 uint32_t digest() {
-    return hash;
+    return hash.value();
 }
 
 namespace {
@@ -207,7 +205,7 @@ void trace_line(uint32_t n, char* out) {
     out = put(out, " record ");
     out = put_hex(out, devo::core::fnv1a(agent.record(), program.broadcast_bytes()));
     out = put(out, " digest ");
-    out = put_hex(out, hash);
+    out = put_hex(out, hash.value());
     *out++ = '\n';
     *out = 0;
 }
