@@ -8,7 +8,13 @@
 #include <benchmark/benchmark.h>
 
 #include <map>
+#include <optional>
 #include <random>
+
+#include <sched.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -121,26 +127,68 @@ void register_all() {
     }
 }
 
-// The branched genome with the sense and genome stages on two threads (WorldConfig::threads;
-// the run is the same): whole_step_2_threads/ENGINE/robots:N/refresh:K. Not the issue's
-// one-core figure; what a second core adds.
-void register_two_threads() {
+// A child process that keeps one core busy while it lives (a busy loop pinned to the last
+// core this process may use), as another program would: the two-thread rows with the other
+// core busy.
+class BusyCore {
+  public:
+    BusyCore() {
+        cpu_set_t allowed;
+        CPU_ZERO(&allowed);
+        sched_getaffinity(0, sizeof allowed, &allowed);
+        int last = 0;
+        for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+            last = CPU_ISSET(cpu, &allowed) ? cpu : last;
+        }
+        child_ = fork();
+        if (child_ == 0) { // only async-signal-safe calls here: the parent has threads
+            cpu_set_t one;
+            CPU_ZERO(&one);
+            CPU_SET(last, &one);
+            sched_setaffinity(0, sizeof one, &one);
+            volatile unsigned spin = 0;
+            for (;;) {
+                spin = spin + 1;
+            }
+        }
+    }
+    ~BusyCore() {
+        if (child_ > 0) {
+            kill(child_, SIGKILL);
+            waitpid(child_, nullptr, 0);
+        }
+    }
+    BusyCore(const BusyCore&) = delete;
+    BusyCore& operator=(const BusyCore&) = delete;
+
+  private:
+    pid_t child_;
+};
+
+// One thread against two, with the other core idle and busy (BusyCore), side by side in one
+// run: threads/ENGINE/robots:N/refresh:K/threads:T/busy:B, wall-clock time (a busy core slows
+// a run without charging its threads). Run it unpinned: the busy loop takes the last core.
+void register_threads() {
     for (auto [engine, name] :
          {std::pair{devo::testing::Engine::Vm, "vm"}, {devo::testing::Engine::Cpp, "cpp"}}) {
         auto run = [engine = engine](benchmark::State& state) {
-            whole_step(state, Workload::Branched, engine, 2);
+            std::optional<BusyCore> busy;
+            if (state.range(3) != 0) {
+                busy.emplace();
+            }
+            whole_step(state, Workload::Branched, engine, static_cast<int>(state.range(2)));
         };
-        std::string base = std::string("whole_step_2_threads/") + name;
+        std::string base = std::string("threads/") + name;
         benchmark::RegisterBenchmark(base.c_str(), run)
-            ->ArgNames({"robots", "refresh"})
-            ->ArgsProduct({{1000, 10000}, {1, 10}})
+            ->ArgNames({"robots", "refresh", "threads", "busy"})
+            ->ArgsProduct({{1000, 10000}, {10}, {1, 2}, {0, 1}})
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
     }
 }
 
 // Registered before main runs, so BENCHMARK_MAIN sees them.
-const bool registered = (register_all(), register_two_threads(), true);
+const bool registered = (register_all(), register_threads(), true);
 
 } // namespace
 

@@ -1,15 +1,24 @@
+// The thread pool of workers.h: home ranges of parts, taken from the back by idle threads, and
+// waits that spin a few microseconds, then sleep.
 #include "runtime/sim/workers.h"
+
+#include <algorithm>
+#include <chrono>
 
 namespace devo::sim {
 
 namespace {
 
-// A step of a thousand agents takes a fraction of a millisecond, and the stages that run on one
-// thread (physics, the neighbourhood) a good part of it: while there is a core for each thread,
-// they wait for the next stage spinning (about half a millisecond) before they sleep, since
-// waking a sleeping thread costs about as much as a stage's part. With more threads than cores
-// a spinning thread would take the core of one with work: they sleep at once.
-constexpr int most_spins = 25000;
+// A stage's part at a thousand agents is a few microseconds, and the stages that run on one
+// thread (physics, the neighbourhood) tens of them: a worker that has done its parts spins this
+// long for the next run before it sleeps. Short, so that on a core another process needs it
+// gives the core back at once and stays a thread that mostly sleeps (the scheduler then runs it
+// as soon as it wakes, rather than taking the core from it in the middle of a part).
+constexpr auto spin_time = std::chrono::microseconds(20);
+// A gap this long between two looks at the clock while spinning means the scheduler took the
+// core away: another process wants it, and the next waits sleep at once.
+constexpr auto preempted_gap = std::chrono::microseconds(50);
+constexpr int quiet_waits = 1000; // how many waits sleep at once after that
 
 void relax() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -17,26 +26,86 @@ void relax() {
 #endif
 }
 
-// Waits until `value` is no longer `old`.
+// Spins until `value` is no longer `old`, for at most spin_time; returns whether it changed.
+// `preempted` is set if the core was taken away meanwhile.
 template <class T>
-void wait_change(const std::atomic<T>& value, T old, int spins) {
-    for (int i = 0; i < spins; ++i) {
+bool spin_change(const std::atomic<T>& value, T old, bool& preempted) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    auto last = start;
+    for (int i = 1;; ++i) {
         if (value.load(std::memory_order_acquire) != old) {
-            return;
+            return true;
         }
         relax();
+        if (i % 64 == 0) {
+            const auto now = Clock::now();
+            preempted = now - last > preempted_gap;
+            if (preempted || now - start > spin_time) {
+                return false;
+            }
+            last = now;
+        }
+    }
+}
+
+// Waits until `value` is no longer `old`: spins first if `spin`, then sleeps.
+template <class T>
+void wait_change(const std::atomic<T>& value, T old, bool spin, bool& preempted) {
+    if (spin && spin_change(value, old, preempted)) {
+        return;
     }
     while (value.load(std::memory_order_acquire) == old) {
         value.wait(old, std::memory_order_acquire);
     }
 }
 
+// A range of parts packed in one word, so that a thread claims a part in one compare-exchange:
+// the run's generation (a claim in a later run than the claimer's fails), then [front, back).
+constexpr std::uint64_t pack(std::uint32_t generation, std::uint32_t front, std::uint32_t back) {
+    return std::uint64_t{generation} << 32 | std::uint64_t{front} << 16 | back;
+}
+constexpr std::uint32_t generation_of(std::uint64_t range) {
+    return static_cast<std::uint32_t>(range >> 32);
+}
+constexpr std::uint32_t front_of(std::uint64_t range) {
+    return (range >> 16) & 0xFFFF;
+}
+constexpr std::uint32_t back_of(std::uint64_t range) {
+    return range & 0xFFFF;
+}
+
 } // namespace
 
-Workers::Workers(int threads)
-    : spins_(threads <= static_cast<int>(std::thread::hardware_concurrency()) ? most_spins : 0) {
-    for (int p = 1; p < threads; ++p) {
-        pool_.emplace_back([this, p] { work(p); });
+// On a cache line of its own: the threads claim from different ranges at once.
+struct alignas(64) Workers::Range {
+    std::atomic<std::uint64_t> packed{0};
+
+    // The next part of run `generation` from the front (the home thread) or the back (a thread
+    // whose own range is done), or -1 if none is left.
+    int claim(std::uint32_t generation, bool front) {
+        std::uint64_t range = packed.load(std::memory_order_acquire);
+        for (;;) {
+            const std::uint32_t first = front_of(range), end = back_of(range);
+            if (generation_of(range) != generation || first >= end) {
+                return -1;
+            }
+            const std::uint64_t taken =
+                front ? pack(generation, first + 1, end) : pack(generation, first, end - 1);
+            if (packed.compare_exchange_weak(range, taken, std::memory_order_acq_rel,
+                                             std::memory_order_acquire)) {
+                return static_cast<int>(front ? first : end - 1);
+            }
+        }
+    }
+};
+
+Workers::Workers(int threads, int parts_per_thread)
+    : parts_(threads <= 1 ? 1 : threads * parts_per_thread), parts_per_thread_(parts_per_thread),
+      spin_(threads <= static_cast<int>(std::thread::hardware_concurrency())),
+      ranges_(std::make_unique<Range[]>(static_cast<std::size_t>(std::max(threads, 1)))) {
+    for (int t = 1; t < threads; ++t) {
+        pool_.emplace_back([this, t] { work(t); });
     }
 }
 
@@ -50,41 +119,68 @@ Workers::~Workers() {
 }
 
 void Workers::run_part(int p) const {
-    const auto parts = static_cast<std::size_t>(threads());
+    const auto parts = static_cast<std::size_t>(parts_);
     const auto index = static_cast<std::size_t>(p);
     (*part_)(p, count_ * index / parts, count_ * (index + 1) / parts);
 }
 
-void Workers::run(std::size_t count,
-                  const std::function<void(int, std::size_t, std::size_t)>& part) {
+void Workers::run(std::size_t count, const Part& part) {
     part_ = &part;
     count_ = count;
     if (pool_.empty()) {
         run_part(0);
         return;
     }
-    pending_.store(static_cast<int>(pool_.size()), std::memory_order_release);
-    generation_.fetch_add(1, std::memory_order_acq_rel); // publishes part_ and count_
+    const std::uint32_t generation = generation_.load(std::memory_order_relaxed) + 1;
+    done_.store(0, std::memory_order_relaxed);
+    for (int t = 0; t < threads(); ++t) {
+        const auto first = static_cast<std::uint32_t>(t * parts_per_thread_);
+        ranges_[static_cast<std::size_t>(t)].packed.store(
+            pack(generation, first, first + static_cast<std::uint32_t>(parts_per_thread_)),
+            std::memory_order_release);
+    }
+    generation_.store(generation, std::memory_order_release); // publishes part_ and count_
     generation_.notify_all();
-    run_part(0);
-    for (int left = pending_.load(std::memory_order_acquire); left != 0;
-         left = pending_.load(std::memory_order_acquire)) {
-        wait_change(pending_, left, spins_);
+    take_parts(0, generation);
+    wait_done();
+}
+
+// Runs parts of run `generation` until none is left unclaimed: the thread's own range first,
+// then the others' from their backs.
+void Workers::take_parts(int thread, std::uint32_t generation) {
+    const int threads = this->threads();
+    for (int k = 0; k < threads; ++k) {
+        Range& range = ranges_[static_cast<std::size_t>((thread + k) % threads)];
+        for (int p = range.claim(generation, k == 0); p >= 0; p = range.claim(generation, k == 0)) {
+            run_part(p);
+            if (done_.fetch_add(1, std::memory_order_acq_rel) + 1 == parts_) {
+                done_.notify_one();
+            }
+        }
     }
 }
 
-void Workers::work(int p) {
+// Waits for the parts that workers began (on a core of their own, about one part's time).
+void Workers::wait_done() {
+    bool preempted = false;
+    for (int done = done_.load(std::memory_order_acquire); done != parts_;
+         done = done_.load(std::memory_order_acquire)) {
+        wait_change(done_, done, spin_, preempted);
+    }
+}
+
+void Workers::work(int thread) {
     std::uint32_t seen = 0;
+    int quiet = 0; // waits left that sleep at once, the core being wanted elsewhere
     for (;;) {
-        wait_change(generation_, seen, spins_);
+        bool preempted = false;
+        wait_change(generation_, seen, spin_ && quiet == 0, preempted);
+        quiet = preempted ? quiet_waits : std::max(quiet - 1, 0);
         seen = generation_.load(std::memory_order_acquire);
         if (stop_.load(std::memory_order_acquire)) {
             return;
         }
-        run_part(p);
-        if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
-            pending_.notify_one();
-        }
+        take_parts(thread, seen);
     }
 }
 

@@ -1,13 +1,19 @@
-// Threads for the stages of a step whose agents are independent of one another (World::sense,
-// World::run_genomes): the agents are cut into as many contiguous parts as there are threads,
-// the calling thread takes the first, and the stage ends when every part has. Which thread runs
-// which agent changes nothing an agent computes, so a run is the same on any number of threads.
+// A pool of threads for work cut into independent parts (the world's sense and genome stages,
+// `devo test`'s seeds), that never waits for a thread another process keeps off its core.
+//
+// A run cuts 0 .. count - 1 into parts() contiguous parts, the same parts whichever thread runs
+// them, so that a caller keeping each part's output apart and joining them in part order gets
+// the same result on any number of threads. Each thread has a home range of parts, taken from
+// its front; a thread whose range is done takes parts from the back of the others'. The calling
+// thread is one of them: it does not wait for a worker to wake, it takes the parts no worker
+// has begun, and waits only for parts that one has.
 #pragma once
 
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -15,30 +21,45 @@ namespace devo::sim {
 
 class Workers {
   public:
+    using Part = std::function<void(int, std::size_t, std::size_t)>;
+
     // `threads` >= 1 in all, counting the caller's: threads - 1 are started here.
-    explicit Workers(int threads);
+    // `parts_per_thread` >= 1: how finely a run is cut (finer balances better, at a small cost
+    // per part).
+    explicit Workers(int threads, int parts_per_thread = default_parts_per_thread);
     ~Workers();
     Workers(const Workers&) = delete;
     Workers& operator=(const Workers&) = delete;
 
-    int threads() const { return static_cast<int>(pool_.size()) + 1; }
+    static constexpr int default_parts_per_thread = 8;
 
-    // Calls part(p, begin, end) for p = 0 .. threads() - 1, [begin, end) the p-th of threads()
-    // contiguous runs of 0 .. count - 1 (part 0 on the calling thread), and returns when all
-    // have returned. `part` must not throw.
-    void run(std::size_t count, const std::function<void(int, std::size_t, std::size_t)>& part);
+    int threads() const { return static_cast<int>(pool_.size()) + 1; }
+    // How many parts every run is cut into: 1 on one thread.
+    int parts() const { return parts_; }
+
+    // Calls part(p, begin, end) once for each p = 0 .. parts() - 1, [begin, end) the p-th of
+    // parts() contiguous runs of 0 .. count - 1, on any of the threads, and returns when all
+    // have returned. A part runs on one thread at a time; `part` must not throw.
+    void run(std::size_t count, const Part& part);
 
   private:
-    void work(int p);
-    void run_part(int p) const;
+    struct Range; // a thread's home range of parts (workers.cpp)
 
-    int spins_; // how long a thread spins before it sleeps (workers.cpp)
+    void work(int thread);
+    void take_parts(int thread, std::uint32_t generation);
+    void run_part(int p) const;
+    void wait_done();
+
+    int parts_;
+    int parts_per_thread_;
+    bool spin_; // whether a waiting thread may spin at all (not with more threads than cores)
+    std::unique_ptr<Range[]> ranges_;
     std::vector<std::thread> pool_;
     // A new run is published by bumping `generation_`; each worker waits for the next value.
     std::atomic<std::uint32_t> generation_{0};
-    std::atomic<int> pending_{0}; // workers still in the current run
+    std::atomic<int> done_{0}; // parts of the current run that have returned
     std::atomic<bool> stop_{false};
-    const std::function<void(int, std::size_t, std::size_t)>* part_ = nullptr;
+    const Part* part_ = nullptr;
     std::size_t count_ = 0;
 };
 

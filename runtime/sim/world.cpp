@@ -89,9 +89,8 @@ World::World(const core::Program& program, const core::GenomeCode& code, WorldCo
         keep_record(i);
     }
     refresh_neighbourhood();
-    const int threads = std::max(config_.threads, 1);
-    parts_.resize(static_cast<std::size_t>(threads));
-    workers_ = std::make_unique<Workers>(threads); // one thread: no thread is started
+    workers_ = std::make_unique<Workers>(std::max(config_.threads, 1)); // one: none started
+    parts_.resize(static_cast<std::size_t>(workers_->parts()));
 }
 
 World::~World() = default;

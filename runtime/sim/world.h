@@ -149,8 +149,9 @@ class World {
     std::vector<core::Message> mail_;           // last step's outboxes, by sender
     std::vector<core::MotionCommand> commands_; // last step's motion commands, by agent
     std::vector<fixed::Vector> pulls_;          // their springs' pulls (Agent::spring_pull)
-    // Each thread's part of a stage (one part on one thread): its scratch, the outboxes its
-    // agents sent (run_genomes joins them in part order) and its count of unchanged steps.
+    // Each part of a stage (Workers::parts(), run by one thread at a time): its scratch, the
+    // outboxes its agents sent (run_genomes joins them in part order) and its count of
+    // unchanged steps.
     struct Part {
         std::vector<core::Neighbour> table;
         std::vector<core::Message> mail;

@@ -7,13 +7,13 @@
 #include "compiler/front_end.h"
 #include "compiler/lower.h"
 #include "runtime/sim/run.h"
+#include "runtime/sim/workers.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
@@ -355,6 +355,10 @@ int run_sim(const SimOptions& options) {
     return 0; // the run happened; whether its expectations held is reported, `devo test` asserts
 }
 
+// A seed's run takes milliseconds to seconds, and seeds differ: `devo test` cuts its seeds this
+// finely (about one a part for a hundred seeds on two threads), so the threads end together.
+constexpr int seed_parts_per_thread = 32;
+
 // devo test: every experiment over its seeds (or seeds 1..`seed_count`, when given, in place of
 // every block's); a line per expectation block and a final tally.
 int run_tests(const std::vector<std::string>& paths, const std::string& engine, int jobs,
@@ -401,8 +405,9 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
                 expectation.seeds = first_seeds;
             }
         }
-        // Every seed any block names runs once; runs are independent, so they share `jobs`
-        // threads, and the tallies do not depend on which thread ran what.
+        // Every seed any block names runs once; runs are independent, so they share a pool of
+        // `jobs` threads (one seed a part, near enough), and the tallies do not depend on which
+        // thread ran what.
         const auto& experiment = prepared->experiment;
         std::vector<std::uint64_t> seeds(experiment.seeds.begin(), experiment.seeds.end());
         for (const auto& expectation : experiment.expectations) {
@@ -412,9 +417,10 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
         seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
         std::vector<devo::sim::RunResult> runs(seeds.size());
         std::vector<std::string> unplaced(seeds.size()); // a seed's PlacementError
-        std::atomic<std::size_t> next{0};
-        auto worker = [&] {
-            for (std::size_t i = next++; i < seeds.size(); i = next++) {
+        const int threads = std::clamp(static_cast<int>(seeds.size()), 1, std::max(jobs, 1));
+        devo::sim::Workers pool(threads, seed_parts_per_thread);
+        pool.run(seeds.size(), [&](int, std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) {
                 std::unique_ptr<devo::sim::World> world;
                 try {
                     runs[i] = devo::sim::run_experiment(*prepared, seeds[i], world);
@@ -422,15 +428,7 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
                     unplaced[i] = error.what();
                 }
             }
-        };
-        std::vector<std::thread> threads;
-        for (int t = 1; t < std::min<int>(jobs, static_cast<int>(seeds.size())); ++t) {
-            threads.emplace_back(worker);
-        }
-        worker();
-        for (auto& thread : threads) {
-            thread.join();
-        }
+        });
         // A seed that could not be placed fails every block it is in; the first is shown.
         auto first_unplaced = std::find_if(unplaced.begin(), unplaced.end(),
                                            [](const std::string& e) { return !e.empty(); });
