@@ -111,17 +111,10 @@ struct SpringSum {
 };
 SpringSum spring_sum(const NeighbourEntry* table, int count, const SpringConstants* springs,
                      uint32_t classes);
-// The same numbers, the whole table at once, on a host with AVX-512 (the robot's processor has
-// no vector unit): its entries and the sine table read by permutations of registers, no
-// gather.
-#if !defined(DEVO_TARGET_PSISWARM) && defined(__AVX512F__) && defined(__AVX512DQ__) &&             \
-    defined(__AVX512BW__)
-#define DEVO_SPRING_LANES 1
-SpringSum spring_sum_lanes(const NeighbourEntry* table, int count, const SpringConstants* springs,
-                           uint32_t classes);
-#else
-#define DEVO_SPRING_LANES 0
-#endif
+// The clamp of a spring's force (thousandths): up to 255 of them sum in int32 (and in
+// divide_small's |n| < 2^31). 64-bit division would be a library routine on the robot.
+constexpr int32_t largest_spring_force = 1 << 23;
+// (On a host with AVX-512, spring_sum_lanes gives the same numbers: spring_lanes.h.)
 
 enum class MessageKind : uint8_t {
     User,        // a genome message; `code` is its index
@@ -434,6 +427,7 @@ class Agent {
     uint64_t memo_record_mask_[ProgramLimits::broadcast_bytes / 8];
     uint16_t memo_own_[ProgramLimits::slots];
     int32_t memo_slots_[ProgramLimits::slots];
+    void start_class_memo(const Program& program, const GenomeCode& code); // agent_memo.cpp
     void sense_memoised();
     template <int Words>
     int remember_classes(bool self_same, uint8_t* unknown);
@@ -470,6 +464,8 @@ class Agent {
     int32_t rest_angles_[CoreLimits::neighbours];
     int32_t rest_distances_[CoreLimits::neighbours];
     uint64_t rest_records_[CoreLimits::neighbours * ProgramLimits::broadcast_bytes / 8];
+    void start_step_memo(const Program& program, const GenomeCode& code); // agent_memo.cpp
+    void step_memoised();
     StepState step_state() const;
     void save_state();
     bool same_state() const;
@@ -501,6 +497,9 @@ class Agent {
     int value_free_count_ = 0;
     bool same_slots_but_values() const;
     uint64_t rest_field_mask_[ProgramLimits::broadcast_bytes / 8];
+#endif
+#if DEVO_STEP_MEMO || DEVO_CLASS_MEMO
+    void prefetch_memos() const; // what the memos read of a step (agent_memo.cpp)
 #endif
     NeighbourEntry neighbours_[CoreLimits::neighbours];
     // Entry n's record at 8 * program_->broadcast_words() * n. A field is read with an 8-byte

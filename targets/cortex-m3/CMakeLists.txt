@@ -4,8 +4,8 @@
 #   cmake --build build-m3
 # targets/cortex-m3/build.sh does this, checks, and prints the sizes (docs/firmware-build.md).
 #
-# - devo_core_m3: runtime/core/*.cpp with only the compiler's freestanding headers reachable,
-#   so the build fails if the core includes a host header;
+# - devo_core_m3: runtime/core/*.cpp but the host's speed paths, with only the compiler's
+#   freestanding headers reachable, so the build fails if the core includes a host header;
 # - header_check: proves that with the same flags a host header does not compile;
 # - size_probe.elf: core + VM + one genome image + our start-up, linked without any C or C++
 #   library for the PsiSwarm's LPC1768 (512 KB flash, 32 KB RAM), sizes printed;
@@ -80,6 +80,9 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/freestanding_flags.cmake"
 # ---------------------------------------------------------------- the agent core
 
 file(GLOB DEVO_CORE_SOURCES CONFIGURE_DEPENDS "${DEVO_ROOT}/runtime/core/*.cpp")
+# Not the host's speed paths (the memos and the AVX-512 spring lanes, off on the robot: agent.h,
+# spring_lanes.h): the robot's step is agent.cpp alone.
+list(FILTER DEVO_CORE_SOURCES EXCLUDE REGEX "/(agent_memo|spring_lanes)\\.cpp$")
 add_library(devo_core_m3 STATIC ${DEVO_CORE_SOURCES})
 target_compile_options(devo_core_m3 PRIVATE ${DEVO_M3_CXX_FLAGS} ${DEVO_M3_WARNINGS} -fstack-usage)
 

@@ -1,5 +1,6 @@
 // Unit tests of the agent core on small hand-built neighbour graphs: gradients, the link
 // handshake, links across contact loss, source hand-over, messages, springs.
+#include "runtime/core/spring_lanes.h"
 #include "tests/core/static_world.h"
 
 #include <gtest/gtest.h>
