@@ -19,6 +19,12 @@ constexpr auto spin_time = std::chrono::microseconds(20);
 // core away: another process wants it, and the next waits sleep at once.
 constexpr auto preempted_gap = std::chrono::microseconds(50);
 constexpr int quiet_waits = 1000; // how many waits sleep at once after that
+// A caller that waits this much longer than a part takes for the workers' last parts, one of
+// them began a part and lost its core (Workers::judge).
+constexpr auto stalled_wait = std::chrono::microseconds(50);
+constexpr auto long_part = std::chrono::milliseconds(1);
+constexpr int fewest_solo_runs = 8;
+constexpr int most_solo_runs = 4096; // about a second of steps at a thousand agents
 
 void relax() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -127,8 +133,11 @@ void Workers::run_part(int p) const {
 void Workers::run(std::size_t count, const Part& part) {
     part_ = &part;
     count_ = count;
-    if (pool_.empty()) {
-        run_part(0);
+    if (pool_.empty() || solo_runs_ > 0) {
+        solo_runs_ = std::max(solo_runs_ - 1, 0);
+        for (int p = 0; p < parts_; ++p) {
+            run_part(p);
+        }
         return;
     }
     const std::uint32_t generation = generation_.load(std::memory_order_relaxed) + 1;
@@ -141,32 +150,62 @@ void Workers::run(std::size_t count, const Part& part) {
     }
     generation_.store(generation, std::memory_order_release); // publishes part_ and count_
     generation_.notify_all();
-    take_parts(0, generation);
-    wait_done();
+    const auto start = std::chrono::steady_clock::now();
+    const int own = take_parts(0, generation);
+    const auto part_time = (std::chrono::steady_clock::now() - start) / std::max(own, 1);
+    // A worker's part takes about as long as one of the caller's. Parts of milliseconds or
+    // more (`devo test`'s seeds) lose little to a lost core, and differ more: not judged.
+    const auto waited = wait_done();
+    if (part_time < long_part) {
+        judge(waited > stalled_wait + 2 * part_time);
+    }
+}
+
+// After a run that a worker slowed (the caller waited for a part the worker began and could not
+// finish, off its core), the next runs are the caller's alone, twice as many each time it
+// happens again; after one that went well, half as many. So a pool whose cores are taken by
+// other processes costs about one thread's time, and probes now and then whether they are free
+// again. (A worker that is slow to wake costs nothing: the caller takes its parts.)
+void Workers::judge(bool bad) {
+    if (bad) {
+        solo_runs_ = backoff_;
+        backoff_ = std::min(backoff_ * 2, most_solo_runs);
+    } else {
+        backoff_ = std::max(backoff_ / 2, fewest_solo_runs);
+    }
 }
 
 // Runs parts of run `generation` until none is left unclaimed: the thread's own range first,
 // then the others' from their backs.
-void Workers::take_parts(int thread, std::uint32_t generation) {
+int Workers::take_parts(int thread, std::uint32_t generation) {
     const int threads = this->threads();
+    int taken = 0;
     for (int k = 0; k < threads; ++k) {
         Range& range = ranges_[static_cast<std::size_t>((thread + k) % threads)];
         for (int p = range.claim(generation, k == 0); p >= 0; p = range.claim(generation, k == 0)) {
             run_part(p);
+            ++taken;
             if (done_.fetch_add(1, std::memory_order_acq_rel) + 1 == parts_) {
                 done_.notify_one();
             }
         }
     }
+    return taken;
 }
 
-// Waits for the parts that workers began (on a core of their own, about one part's time).
-void Workers::wait_done() {
+// Waits for the parts that workers began (on a core of their own, about one part's time), and
+// says how long it waited.
+std::chrono::nanoseconds Workers::wait_done() {
+    if (done_.load(std::memory_order_acquire) == parts_) {
+        return {};
+    }
+    const auto start = std::chrono::steady_clock::now();
     bool preempted = false;
     for (int done = done_.load(std::memory_order_acquire); done != parts_;
          done = done_.load(std::memory_order_acquire)) {
         wait_change(done_, done, spin_, preempted);
     }
+    return std::chrono::steady_clock::now() - start;
 }
 
 void Workers::work(int thread) {

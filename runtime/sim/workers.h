@@ -6,10 +6,12 @@
 // the same result on any number of threads. Each thread has a home range of parts, taken from
 // its front; a thread whose range is done takes parts from the back of the others'. The calling
 // thread is one of them: it does not wait for a worker to wake, it takes the parts no worker
-// has begun, and waits only for parts that one has.
+// has begun, and waits only for parts that one has. When the workers do not help (their cores
+// are busy with other processes), the caller runs alone for a while (Workers::judge).
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -46,9 +48,10 @@ class Workers {
     struct Range; // a thread's home range of parts (workers.cpp)
 
     void work(int thread);
-    void take_parts(int thread, std::uint32_t generation);
+    int take_parts(int thread, std::uint32_t generation);
     void run_part(int p) const;
-    void wait_done();
+    std::chrono::nanoseconds wait_done();
+    void judge(bool bad);
 
     int parts_;
     int parts_per_thread_;
@@ -59,6 +62,10 @@ class Workers {
     std::atomic<std::uint32_t> generation_{0};
     std::atomic<int> done_{0}; // parts of the current run that have returned
     std::atomic<bool> stop_{false};
+    // The caller's alone: how many runs are left to it, and how many the next bad run leaves
+    // (judge).
+    int solo_runs_ = 0;
+    int backoff_ = 8;
     const Part* part_ = nullptr;
     std::size_t count_ = 0;
 };
