@@ -100,7 +100,8 @@ devo_fuzz_target(image devo_core COMPILE_OPTIONS ${DEVO_NO_VPTR_CHECK}
                  ENVIRONMENT "${DEVO_SANITIZER_ENV}")
 
 # The host simulator (issue 4).
-add_executable(sim_tests sim/world_test.cpp sim/overseer_test.cpp sim/engines_test.cpp)
+add_executable(sim_tests sim/world_test.cpp sim/overseer_test.cpp sim/engines_test.cpp
+                         sim/workers_test.cpp)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json REQUIRED CONFIG)
 target_link_libraries(sim_tests PRIVATE nlohmann_json::nlohmann_json Threads::Threads devo_cpp_engine devo_sim_run devo_sim devo_front devo_core devo_neighbourhood GTest::gtest_main)
