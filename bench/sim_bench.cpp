@@ -127,6 +127,24 @@ void register_all() {
     }
 }
 
+// The branched genome with the sense and genome stages on two threads (WorldConfig::threads;
+// the run is the same): whole_step_2_threads/ENGINE/robots:N/refresh:K. Not the issue's
+// one-core figure; what a second core adds.
+void register_two_threads() {
+    for (auto [engine, name] :
+         {std::pair{devo::testing::Engine::Vm, "vm"}, {devo::testing::Engine::Cpp, "cpp"}}) {
+        auto run = [engine = engine](benchmark::State& state) {
+            whole_step(state, Workload::Branched, engine, 2);
+        };
+        std::string base = std::string("whole_step_2_threads/") + name;
+        benchmark::RegisterBenchmark(base.c_str(), run)
+            ->ArgNames({"robots", "refresh"})
+            ->ArgsProduct({{1000, 10000}, {1, 10}})
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+    }
+}
+
 // A child process that keeps one core busy while it lives (a busy loop pinned to the last
 // core this process may use), as another program would: the two-thread rows with the other
 // core busy.
@@ -188,7 +206,7 @@ void register_threads() {
 }
 
 // Registered before main runs, so BENCHMARK_MAIN sees them.
-const bool registered = (register_all(), register_threads(), true);
+const bool registered = (register_all(), register_two_threads(), register_threads(), true);
 
 } // namespace
 
