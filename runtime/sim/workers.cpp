@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include <sched.h>
+
 namespace devo::sim {
 
 namespace {
@@ -15,6 +17,7 @@ namespace {
 // gives the core back at once and stays a thread that mostly sleeps (the scheduler then runs it
 // as soon as it wakes, rather than taking the core from it in the middle of a part).
 constexpr auto spin_time = std::chrono::microseconds(20);
+constexpr auto pause_time = std::chrono::microseconds(2); // then sched_yield (spin_change)
 // A gap this long between two looks at the clock while spinning means the scheduler took the
 // core away: another process wants it, and the next waits sleep at once.
 constexpr auto preempted_gap = std::chrono::microseconds(50);
@@ -23,8 +26,9 @@ constexpr int quiet_waits = 1000; // how many waits sleep at once after that
 // them began a part and lost its core (Workers::judge).
 constexpr auto stalled_wait = std::chrono::microseconds(50);
 constexpr auto long_part = std::chrono::milliseconds(1);
+constexpr int judged_window = 64; // runs whose workers' share of parts is judged together
 constexpr int fewest_solo_runs = 8;
-constexpr int most_solo_runs = 4096; // about a second of steps at a thousand agents
+constexpr int most_solo_runs = 4096; // about half a second of steps at a thousand agents
 
 void relax() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -33,23 +37,31 @@ void relax() {
 }
 
 // Spins until `value` is no longer `old`, for at most spin_time; returns whether it changed.
-// `preempted` is set if the core was taken away meanwhile.
+// After the first microseconds each look yields the core, to a thread that may be what is
+// waited for (a worker woken on the caller's core) or to another process. `preempted` is set
+// if the core was taken away for long meanwhile.
 template <class T>
 bool spin_change(const std::atomic<T>& value, T old, bool& preempted) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     auto last = start;
+    bool yielding = false;
     for (int i = 1;; ++i) {
         if (value.load(std::memory_order_acquire) != old) {
             return true;
         }
-        relax();
-        if (i % 64 == 0) {
+        if (yielding) {
+            sched_yield();
+        } else {
+            relax();
+        }
+        if (yielding || i % 64 == 0) {
             const auto now = Clock::now();
             preempted = now - last > preempted_gap;
             if (preempted || now - start > spin_time) {
                 return false;
             }
+            yielding = now - start > pause_time;
             last = now;
         }
     }
@@ -157,21 +169,31 @@ void Workers::run(std::size_t count, const Part& part) {
     // more (`devo test`'s seeds) lose little to a lost core, and differ more: not judged.
     const auto waited = wait_done();
     if (part_time < long_part) {
-        judge(waited > stalled_wait + 2 * part_time);
+        judge(waited > stalled_wait + 2 * part_time, parts_ - own);
     }
 }
 
 // After a run that a worker slowed (the caller waited for a part the worker began and could not
-// finish, off its core), the next runs are the caller's alone, twice as many each time it
-// happens again; after one that went well, half as many. So a pool whose cores are taken by
-// other processes costs about one thread's time, and probes now and then whether they are free
-// again. (A worker that is slow to wake costs nothing: the caller takes its parts.)
-void Workers::judge(bool bad) {
-    if (bad) {
+// finish, off its core), or a window of runs in which the workers took few parts (their cores,
+// or this process's share of the machine, are taken by others: waking them only costs the
+// caller time), the next runs are the caller's alone, twice as many each time it happens
+// again; after a good window, half as many. So a pool whose cores are wanted elsewhere costs
+// about one thread's time, and probes now and then whether they are free again.
+void Workers::judge(bool stalled, int worker_parts) {
+    window_runs_ += 1;
+    window_worker_parts_ += worker_parts;
+    const bool window_done = window_runs_ == judged_window;
+    // A fair share is (threads - 1) / threads of the parts; a quarter of it is too few.
+    const bool few = window_done && 4 * threads() * window_worker_parts_ <
+                                        (threads() - 1) * parts_ * judged_window;
+    if (stalled || few) {
         solo_runs_ = backoff_;
         backoff_ = std::min(backoff_ * 2, most_solo_runs);
-    } else {
+    } else if (window_done) {
         backoff_ = std::max(backoff_ / 2, fewest_solo_runs);
+    }
+    if (stalled || window_done) {
+        window_runs_ = window_worker_parts_ = 0;
     }
 }
 

@@ -51,7 +51,7 @@ class Workers {
     int take_parts(int thread, std::uint32_t generation);
     void run_part(int p) const;
     std::chrono::nanoseconds wait_done();
-    void judge(bool bad);
+    void judge(bool stalled, int worker_parts);
 
     int parts_;
     int parts_per_thread_;
@@ -66,6 +66,8 @@ class Workers {
     // (judge).
     int solo_runs_ = 0;
     int backoff_ = 8;
+    int window_runs_ = 0;         // runs judged since the last verdict
+    int window_worker_parts_ = 0; // the parts workers took in them
     const Part* part_ = nullptr;
     std::size_t count_ = 0;
 };
