@@ -12,11 +12,13 @@ namespace devo::sim {
 namespace {
 
 // A stage's part at a thousand agents is a few microseconds, and the stages that run on one
-// thread (physics, the neighbourhood) tens of them: a worker that has done its parts spins this
-// long for the next run before it sleeps. Short, so that on a core another process needs it
-// gives the core back at once and stays a thread that mostly sleeps (the scheduler then runs it
-// as soon as it wakes, rather than taking the core from it in the middle of a part).
-constexpr auto spin_time = std::chrono::microseconds(20);
+// thread (physics, the neighbourhood) tens of them: a worker that has done its parts waits this
+// long for the next run, awake, before it sleeps (waking it would cost about a part). Awake
+// but yielding its core after the first microseconds (spin_change), so that a thread or a
+// process that needs the core gets it, and the worker stays a thread that mostly sleeps (the
+// scheduler then runs it as soon as it wakes, rather than taking the core from it in the
+// middle of a part).
+constexpr auto spin_time = std::chrono::microseconds(100);
 constexpr auto pause_time = std::chrono::microseconds(2); // then sched_yield (spin_change)
 // A gap this long between two looks at the clock while spinning means the scheduler took the
 // core away: another process wants it, and the next waits sleep at once.
@@ -177,19 +179,21 @@ void Workers::run(std::size_t count, const Part& part) {
 // finish, off its core), or a window of runs in which the workers took few parts (their cores,
 // or this process's share of the machine, are taken by others: waking them only costs the
 // caller time), the next runs are the caller's alone, twice as many each time it happens
-// again; after a good window, half as many. So a pool whose cores are wanted elsewhere costs
-// about one thread's time, and probes now and then whether they are free again.
+// again; after a window in which they took near their share, half as many. So a pool whose
+// cores are wanted elsewhere costs about one thread's time, and probes now and then whether
+// they are free again.
 void Workers::judge(bool stalled, int worker_parts) {
     window_runs_ += 1;
     window_worker_parts_ += worker_parts;
     const bool window_done = window_runs_ == judged_window;
-    // A fair share is (threads - 1) / threads of the parts; a quarter of it is too few.
-    const bool few = window_done && 4 * threads() * window_worker_parts_ <
-                                        (threads() - 1) * parts_ * judged_window;
-    if (stalled || few) {
+    // A fair share is (threads - 1) / threads of the parts: under a quarter of it is too few,
+    // three quarters of it is good.
+    const int fair_quarters = (threads() - 1) * parts_ * judged_window;
+    const int quarters = 4 * threads() * window_worker_parts_;
+    if (stalled || (window_done && quarters < fair_quarters)) {
         solo_runs_ = backoff_;
         backoff_ = std::min(backoff_ * 2, most_solo_runs);
-    } else if (window_done) {
+    } else if (window_done && quarters >= 3 * fair_quarters) {
         backoff_ = std::max(backoff_ / 2, fewest_solo_runs);
     }
     if (stalled || window_done) {
