@@ -28,9 +28,10 @@ constexpr int quiet_waits = 1000; // how many waits sleep at once after that
 // them began a part and lost its core (Workers::judge).
 constexpr auto stalled_wait = std::chrono::microseconds(50);
 constexpr auto long_part = std::chrono::milliseconds(1);
-constexpr int judged_window = 64; // runs whose workers' share of parts is judged together
-constexpr int fewest_solo_runs = 8;
-constexpr int most_solo_runs = 4096; // about half a second of steps at a thousand agents
+constexpr int judged_window = 16; // runs whose workers' share of parts is judged together
+// How long the caller runs alone after a bad verdict: from this, doubling to that.
+constexpr auto shortest_solo = std::chrono::milliseconds(2);
+constexpr auto longest_solo = std::chrono::seconds(1);
 
 void relax() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -147,8 +148,7 @@ void Workers::run_part(int p) const {
 void Workers::run(std::size_t count, const Part& part) {
     part_ = &part;
     count_ = count;
-    if (pool_.empty() || solo_runs_ > 0) {
-        solo_runs_ = std::max(solo_runs_ - 1, 0);
+    if (pool_.empty() || std::chrono::steady_clock::now() < solo_until_) {
         for (int p = 0; p < parts_; ++p) {
             run_part(p);
         }
@@ -178,8 +178,9 @@ void Workers::run(std::size_t count, const Part& part) {
 // After a run that a worker slowed (the caller waited for a part the worker began and could not
 // finish, off its core), or a window of runs in which the workers took few parts (their cores,
 // or this process's share of the machine, are taken by others: waking them only costs the
-// caller time), the next runs are the caller's alone, twice as many each time it happens
-// again; after a window in which they took near their share, half as many. So a pool whose
+// caller time), the runs of the next milliseconds are the caller's alone, twice as long each
+// time it happens again (up to a second); after a window in which they took near their share,
+// half as long. So a pool whose
 // cores are wanted elsewhere costs about one thread's time, and probes now and then whether
 // they are free again.
 void Workers::judge(bool stalled, int worker_parts) {
@@ -191,10 +192,10 @@ void Workers::judge(bool stalled, int worker_parts) {
     const int fair_quarters = (threads() - 1) * parts_ * judged_window;
     const int quarters = 4 * threads() * window_worker_parts_;
     if (stalled || (window_done && quarters < fair_quarters)) {
-        solo_runs_ = backoff_;
-        backoff_ = std::min(backoff_ * 2, most_solo_runs);
+        solo_until_ = std::chrono::steady_clock::now() + solo_time_;
+        solo_time_ = std::min<std::chrono::nanoseconds>(solo_time_ * 2, longest_solo);
     } else if (window_done && quarters >= 3 * fair_quarters) {
-        backoff_ = std::max(backoff_ / 2, fewest_solo_runs);
+        solo_time_ = std::max<std::chrono::nanoseconds>(solo_time_ / 2, shortest_solo);
     }
     if (stalled || window_done) {
         window_runs_ = window_worker_parts_ = 0;

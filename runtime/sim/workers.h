@@ -62,10 +62,10 @@ class Workers {
     std::atomic<std::uint32_t> generation_{0};
     std::atomic<int> done_{0}; // parts of the current run that have returned
     std::atomic<bool> stop_{false};
-    // The caller's alone: how many runs are left to it, and how many the next bad run leaves
+    // Runs are the caller's alone until `solo_until_`; the next bad verdict adds `solo_time_`
     // (judge).
-    int solo_runs_ = 0;
-    int backoff_ = 8;
+    std::chrono::steady_clock::time_point solo_until_{};
+    std::chrono::nanoseconds solo_time_ = std::chrono::milliseconds(2);
     int window_runs_ = 0;         // runs judged since the last verdict
     int window_worker_parts_ = 0; // the parts workers took in them
     const Part* part_ = nullptr;

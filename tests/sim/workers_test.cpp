@@ -92,7 +92,7 @@ TEST(Workers, CallerRunsAloneAfterAStall) {
     // a loaded machine): a few tries.
     bool alone = false;
     for (int attempt = 0; attempt < 5 && !alone; ++attempt) {
-        alone = alone_after_a_stall(workers, 8);
+        alone = alone_after_a_stall(workers, 4); // 4 runs: about 1.3 ms, under the 2 ms alone
     }
     EXPECT_TRUE(alone);
 }
