@@ -11,15 +11,17 @@ namespace devo::sim {
 
 namespace {
 
-// A stage's part at a thousand agents is a few microseconds, and the stages that run on one
-// thread (physics, the neighbourhood) tens of them: a worker that has done its parts waits this
-// long for the next run, awake, before it sleeps (waking it would cost about a part). Awake
-// but yielding its core after the first microseconds (spin_change), so that a thread or a
-// process that needs the core gets it, and the worker stays a thread that mostly sleeps (the
+// A step of a thousand agents takes about 200 microseconds, and the stages that run on one
+// thread (physics, the neighbourhood) up to half of it: a worker that has done its parts waits
+// this long for the next run, awake, before it sleeps (waking it would cost about a part).
+// Awake but, after the first microseconds, yielding its core at each look (spin_change), so
+// that a thread or a process that needs the core gets it; and once the core was taken away,
+// the next waits sleep at once, so that the worker stays a thread that mostly sleeps (the
 // scheduler then runs it as soon as it wakes, rather than taking the core from it in the
-// middle of a part).
-constexpr auto spin_time = std::chrono::microseconds(100);
-constexpr auto pause_time = std::chrono::microseconds(2); // then sched_yield (spin_change)
+// middle of a part). Measured (docs/performance.md): shorter waits, or yielding sooner, lose
+// a few percent of two threads' gain on an idle machine.
+constexpr auto spin_time = std::chrono::microseconds(500);
+constexpr auto pause_time = std::chrono::microseconds(20); // then sched_yield (spin_change)
 // A gap this long between two looks at the clock while spinning means the scheduler took the
 // core away: another process wants it, and the next waits sleep at once.
 constexpr auto preempted_gap = std::chrono::microseconds(50);

@@ -4,7 +4,8 @@
 // A run cuts 0 .. count - 1 into parts() contiguous parts, the same parts whichever thread runs
 // them, so that a caller keeping each part's output apart and joining them in part order gets
 // the same result on any number of threads. Each thread has a home range of parts, taken from
-// its front; a thread whose range is done takes parts from the back of the others'. The calling
+// its front; a thread whose range is done takes parts from the back of the others' (with one
+// part per thread, the part of a worker that has not woken yet). The calling
 // thread is one of them: it does not wait for a worker to wake, it takes the parts no worker
 // has begun, and waits only for parts that one has. When the workers do not help (their cores
 // are busy with other processes), the caller runs alone for a while (Workers::judge).
@@ -26,14 +27,15 @@ class Workers {
     using Part = std::function<void(int, std::size_t, std::size_t)>;
 
     // `threads` >= 1 in all, counting the caller's: threads - 1 are started here.
-    // `parts_per_thread` >= 1: how finely a run is cut (finer balances better, at a small cost
-    // per part).
+    // `parts_per_thread` >= 1: how finely a run is cut. Finer balances better, but moves agents
+    // between cores from run to run: the world's stages, whose parts take about as long, keep
+    // one part per thread (measured: 8 lose 3-4% of two threads' gain at a thousand agents).
     explicit Workers(int threads, int parts_per_thread = default_parts_per_thread);
     ~Workers();
     Workers(const Workers&) = delete;
     Workers& operator=(const Workers&) = delete;
 
-    static constexpr int default_parts_per_thread = 8;
+    static constexpr int default_parts_per_thread = 1;
 
     int threads() const { return static_cast<int>(pool_.size()) + 1; }
     // How many parts every run is cut into: 1 on one thread.

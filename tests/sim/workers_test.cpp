@@ -49,6 +49,7 @@ TEST(Workers, EveryPartOnceWithItsRange) {
 
 TEST(Workers, OnePartOnOneThread) {
     EXPECT_EQ(Workers(1).parts(), 1);
+    EXPECT_EQ(Workers(2).parts(), 2);
     EXPECT_EQ(Workers(2, 8).parts(), 16);
 }
 
@@ -87,7 +88,7 @@ bool alone_after_a_stall(Workers& workers, int runs) {
 }
 
 TEST(Workers, CallerRunsAloneAfterAStall) {
-    Workers workers(2);
+    Workers workers(2, 8);
     // Not judged when the caller's own parts took a millisecond each (it lost its core too, on
     // a loaded machine): a few tries.
     bool alone = false;
