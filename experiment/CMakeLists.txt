@@ -11,6 +11,7 @@ target_compile_options(devo_experiment_files PRIVATE ${DEVO_WARNINGS})
 # Running experiments: binding to the genome, placement, the run with the overseer, phenotype
 # checks, outputs.
 find_package(nlohmann_json REQUIRED CONFIG)
-add_library(devo_experiment STATIC binding.cpp placement.cpp phenotype.cpp run.cpp outputs.cpp)
+add_library(devo_experiment STATIC binding.cpp placement.cpp phenotype.cpp run.cpp outputs.cpp
+                                   test_runner.cpp)
 target_link_libraries(devo_experiment PUBLIC devo_sim devo_experiment_files devo_front devo_cpp_engine PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(devo_experiment PRIVATE ${DEVO_WARNINGS})

@@ -5,6 +5,7 @@
 #include "compiler/emit_cpp.h"
 #include "compiler/pipeline.h"
 #include "experiment/outputs.h"
+#include "experiment/test_runner.h"
 #include "targets/psiswarm/profile.h"
 
 #include <CLI/CLI.hpp>
@@ -12,7 +13,6 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
@@ -22,7 +22,6 @@
 #include <iterator>
 #include <map>
 #include <memory>
-#include <numeric>
 #include <optional>
 #include <string>
 #include <thread>
@@ -439,103 +438,16 @@ int run_tests(const std::vector<std::string>& paths, const std::string& engine, 
             continue;
         }
         if (seed_count) {
-            std::vector<std::uint64_t> first_seeds(static_cast<std::size_t>(*seed_count));
-            std::iota(first_seeds.begin(), first_seeds.end(), std::uint64_t{1});
-            prepared->experiment.seeds = first_seeds;
-            for (auto& expectation : prepared->experiment.expectations) {
-                expectation.seeds = first_seeds;
-            }
+            devo::experiment::use_first_seeds(*prepared, *seed_count);
         }
-        // Every seed any block names runs once; runs are independent, so they share `jobs`
-        // threads, and the tallies do not depend on which thread ran what.
-        const auto& experiment = prepared->experiment;
-        std::vector<std::uint64_t> seeds(experiment.seeds.begin(), experiment.seeds.end());
-        for (const auto& expectation : experiment.expectations) {
-            seeds.insert(seeds.end(), expectation.seeds.begin(), expectation.seeds.end());
-        }
-        std::sort(seeds.begin(), seeds.end());
-        seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
-        std::vector<devo::experiment::RunResult> runs(seeds.size());
-        std::vector<std::string> unplaced(seeds.size()); // a seed's PlacementError
-        std::atomic<std::size_t> next{0};
-        auto worker = [&] {
-            for (std::size_t i = next++; i < seeds.size(); i = next++) {
-                std::unique_ptr<devo::sim::World> world;
-                try {
-                    runs[i] = devo::experiment::run_experiment(*prepared, seeds[i], world);
-                } catch (const devo::experiment::PlacementError& error) {
-                    unplaced[i] = error.what();
-                }
-            }
-        };
-        std::vector<std::thread> threads;
-        for (int t = 1; t < std::min<int>(jobs, static_cast<int>(seeds.size())); ++t) {
-            threads.emplace_back(worker);
-        }
-        worker();
-        for (auto& thread : threads) {
-            thread.join();
-        }
+        devo::experiment::TestRun run = devo::experiment::run_seeds(*prepared, jobs);
         // A seed that could not be placed fails every block it is in; the first is shown.
-        auto first_unplaced = std::find_if(unplaced.begin(), unplaced.end(),
-                                           [](const std::string& e) { return !e.empty(); });
-        if (first_unplaced != unplaced.end()) {
-            std::fputs(fmt::format("devo: {}\n", *first_unplaced).c_str(), stderr);
+        if (!run.first_placement_error.empty()) {
+            std::fputs(fmt::format("devo: {}\n", run.first_placement_error).c_str(), stderr);
         }
-        for (std::size_t e = 0; e < experiment.expectations.size(); ++e) {
-            const auto& expectation = experiment.expectations[e];
-            const auto& block_seeds =
-                expectation.seeds.empty() ? experiment.seeds : expectation.seeds;
-            std::size_t good = 0;
-            std::vector<std::int64_t> settled;
-            std::vector<std::uint64_t> failed_seeds;
-            for (std::uint64_t seed : block_seeds) {
-                auto at = std::lower_bound(seeds.begin(), seeds.end(), seed) - seeds.begin();
-                const devo::experiment::RunResult& run = runs[static_cast<std::size_t>(at)];
-                if (!unplaced[static_cast<std::size_t>(at)].empty()) {
-                    failed_seeds.push_back(seed);
-                    continue;
-                }
-                good += run.expectations_passed[e] ? 1 : 0;
-                if (!run.expectations_passed[e]) {
-                    failed_seeds.push_back(seed);
-                }
-                if (run.settled_at_block[e]) {
-                    settled.push_back(*run.settled_at_block[e]);
-                }
-            }
-            std::sort(settled.begin(), settled.end());
-            bool ok = good >= expectation.required_passes();
-            (ok ? passed : failed) += 1;
-            // The settle steps of the seeds that settled: median, and min / quartiles / max.
-            auto at = [&](double q) {
-                return settled[static_cast<std::size_t>(q *
-                                                        static_cast<double>(settled.size() - 1))];
-            };
-            std::string distribution =
-                settled.empty() ? "-"
-                                : fmt::format("{} ({} settled; min {}, quartiles {} {}, max {})",
-                                              at(0.5), settled.size(), settled.front(), at(0.25),
-                                              at(0.75), settled.back());
-            // The seeds that failed, for `devo sim EXPERIMENT --seed N` to show one.
-            constexpr std::size_t named = 10;
-            std::string failures;
-            if (!failed_seeds.empty()) {
-                std::vector<std::uint64_t> first(
-                    failed_seeds.begin(),
-                    failed_seeds.begin() +
-                        static_cast<std::ptrdiff_t>(std::min(named, failed_seeds.size())));
-                failures = fmt::format("; failed seeds {}", fmt::join(first, ", "));
-                if (failed_seeds.size() > named) {
-                    failures += fmt::format(" and {} more", failed_seeds.size() - named);
-                }
-            }
-            std::fputs(
-                fmt::format("{} {}: {} of {} seeds passed (need {}); settle step median {}{}\n",
-                            ok ? "ok  " : "FAIL", experiment.name, good, block_seeds.size(),
-                            expectation.required_passes(), distribution, failures)
-                    .c_str(),
-                stdout);
+        for (const devo::experiment::BlockTally& block : run.blocks) {
+            (block.ok() ? passed : failed) += 1;
+            std::fputs((devo::experiment::describe_block(*prepared, block) + "\n").c_str(), stdout);
             std::fflush(stdout);
         }
     }

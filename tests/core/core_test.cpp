@@ -1,6 +1,7 @@
 // Unit tests of the agent core on small hand-built neighbour graphs: gradients, the link
 // handshake, links across contact loss, source hand-over, messages, springs.
 #include "harness/static_world.h"
+#include "runtime/core/spring_lanes.h"
 
 #include <gtest/gtest.h>
 
