@@ -53,7 +53,7 @@ fi
 as_root=()
 if [ "$(id -u)" -ne 0 ]; then
   command -v sudo > /dev/null \
-    || die "${#missing[@]} packages to install, and you are neither root nor have sudo: run it as root (su -c './setup.sh ${1-}')"
+    || die "${#missing[@]} packages to install, and you are neither root nor have sudo: run it as root: su -c '$0${1:+ $1}'"
   as_root=(sudo)
 fi
 
