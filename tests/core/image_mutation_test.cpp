@@ -127,16 +127,8 @@ struct Shipped {
 const std::vector<Shipped>& shipped() {
     static const std::vector<Shipped> genomes = [] {
         // The shipped genomes, and tests/core/genomes for instructions they do not use.
-        std::vector<std::filesystem::path> paths;
-        for (const char* folder : {"/genomes", "/tests/core/genomes"}) {
-            for (const auto& entry :
-                 std::filesystem::directory_iterator(std::string(DEVO_SOURCE_DIR) + folder)) {
-                if (entry.path().extension() == ".genome") {
-                    paths.push_back(entry.path());
-                }
-            }
-        }
-        std::sort(paths.begin(), paths.end());
+        std::vector<std::filesystem::path> paths =
+            devo::testing::test_genome_files(DEVO_SOURCE_DIR);
         std::vector<Shipped> out;
         for (const auto& path : paths) {
             devo::testing::CompiledGenome g = devo::testing::compile_file(path.string());

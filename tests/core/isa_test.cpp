@@ -143,17 +143,7 @@ std::vector<std::uint8_t> pop_image() {
 }
 
 std::vector<std::filesystem::path> test_genomes() {
-    std::vector<std::filesystem::path> paths;
-    for (const char* folder : {"/genomes", "/tests/core/genomes"}) {
-        for (const auto& entry :
-             std::filesystem::directory_iterator(std::string(DEVO_SOURCE_DIR) + folder)) {
-            if (entry.path().extension() == ".genome") {
-                paths.push_back(entry.path());
-            }
-        }
-    }
-    std::sort(paths.begin(), paths.end());
-    return paths;
+    return devo::testing::test_genome_files(DEVO_SOURCE_DIR);
 }
 
 TEST(BackEnds, EveryOpcodeIsEncodedAndTranslatedToCpp) {
