@@ -14,6 +14,7 @@ run_packages=(
                                                  # links libuuid without depending on uuid-dev
   libcli11-dev libfmt-dev                        # command line, text formatting
   libcgal-dev libyaml-cpp-dev nlohmann-json3-dev # simulator: neighbourhoods, experiments, summaries
+  libeigen3-dev                                  # experiments: shape checks (principal axes)
 )
 # Developing devo.
 dev_packages=(

@@ -12,6 +12,12 @@ target_compile_options(devo_experiment_files PRIVATE ${DEVO_WARNINGS})
 # checks, outputs.
 find_package(nlohmann_json REQUIRED CONFIG)
 add_library(devo_experiment STATIC binding.cpp placement.cpp phenotype.cpp run.cpp outputs.cpp
-                                   test_runner.cpp)
+                                   shape.cpp test_runner.cpp)
 target_link_libraries(devo_experiment PUBLIC devo_sim devo_experiment_files devo_front devo_cpp_engine PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(devo_experiment PRIVATE ${DEVO_WARNINGS})
+# Eigen (header-only) for the shape checks' covariances and principal axes, in shape.cpp alone.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(devo_experiment PRIVATE Eigen3::Eigen)
+# 2x2 matrices gain nothing from vectors, and scalar code gives the same measures on every
+# processor (a run's summary does not depend on -march=native).
+set_source_files_properties(shape.cpp PROPERTIES COMPILE_DEFINITIONS EIGEN_DONT_VECTORIZE)

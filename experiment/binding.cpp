@@ -23,6 +23,16 @@ int find_index(const std::vector<std::string>& names, const std::string& name) {
 
 std::optional<std::int32_t> state_value(const ir::Slot& slot, const std::string& text,
                                         std::string& why) {
+    if (slot.kind == ir::SlotKind::PortEnd) { // closed 0, open 1, busy 2, as the genome writes them
+        static const std::vector<std::string> port_states = {"closed", "open", "busy"};
+        int state = find_index(port_states, text);
+        if (state < 0) {
+            why = fmt::format("port end '{}' is closed, open or busy, not '{}'{}", slot.name, text,
+                              did_you_mean(text, port_states));
+            return std::nullopt;
+        }
+        return state;
+    }
     if (!slot.members.empty()) {
         int member = find_index(slot.members, text);
         if (member < 0) {
@@ -315,7 +325,22 @@ std::optional<PreparedExperiment> prepare_experiment(const Experiment& experimen
                                   out.module.name, rc.role);
             }
         }
+        std::vector<const StateCount*> states;
         for (const StateCount& sc : e.counts.states) {
+            states.push_back(&sc);
+        }
+        for (const AgentGroup& group : e.groups) {
+            if (group.role && find_index(out.module.roles, *group.role) < 0) {
+                diagnostics.error(group.role_location, "unknown-role",
+                                  "genome '{}' has no role '{}'{}", out.module.name, *group.role,
+                                  did_you_mean(*group.role, out.module.roles));
+            }
+            for (const StateCount& sc : group.states) {
+                states.push_back(&sc);
+            }
+        }
+        for (const StateCount* state : states) {
+            const StateCount& sc = *state;
             const ir::Slot* slot = nullptr;
             std::vector<std::string> names;
             for (const auto& candidate : out.module.slots) {

@@ -82,6 +82,11 @@ class Reader : public YamlReader {
     std::optional<Legs> read_legs(const Item& item, std::int64_t chain_length);
     std::optional<TreeShape> read_tree(const Field& field);
     void read_counts(const Item& item, CountExpectations& counts);
+    void read_groups(const Item& item, Expectation& x);
+    std::optional<ShapeCheck> read_shape_check(const Item& item, const Expectation& x);
+    std::optional<std::string> group_name(const Item& item, const Expectation& x,
+                                          ShapeCheck& check);
+    std::optional<std::string> slot_name(const Item& item);
     std::optional<CountRange> count_range(const Item& item);
 
     void check_placements(const Experiment& e);
@@ -821,9 +826,9 @@ void Reader::read_expectations(const Field& field, Experiment& e) {
 }
 
 std::optional<Expectation> Reader::read_expectation(const Item& item, const Experiment& e) {
-    auto view = map(
-        item, "an expectation",
-        {"share", "seeds", "structure", "counts", "longest_link", "settled_by", "settled_after"});
+    auto view = map(item, "an expectation",
+                    {"share", "seeds", "structure", "counts", "groups", "shape", "longest_link",
+                     "settled_by", "settled_after"});
     if (!view) {
         return std::nullopt;
     }
@@ -861,6 +866,21 @@ std::optional<Expectation> Reader::read_expectation(const Item& item, const Expe
     if (const Field* f = view->get("counts")) {
         read_counts(f->item(), x.counts);
     }
+    if (const Field* f = view->get("groups")) {
+        read_groups(f->item(), x);
+    }
+    if (const Field* f = view->get("shape")) {
+        if (auto checks = list(f->item(), "a list of shape checks")) {
+            for (const Item& check : *checks) {
+                if (auto read = read_shape_check(check, x)) {
+                    x.shape.push_back(*read);
+                }
+            }
+        }
+    } else if (view->has("groups")) {
+        error(where(view->get("groups")->item()), "missing-key",
+              "'groups' are for 'shape' checks, and this expectation has none");
+    }
     x.longest_link =
         read_key<double>(*view, "longest_link", [&](const Item& i) { return positive(i); });
     x.longest_link_location =
@@ -871,9 +891,10 @@ std::optional<Expectation> Reader::read_expectation(const Item& item, const Expe
     x.settled_by_location = x.settled_by ? where(view->get("settled_by")->item()) : Location{};
     x.settled_after_location =
         x.settled_after ? where(view->get("settled_after")->item()) : Location{};
-    if (!view->has("structure") && !view->has("counts") && !view->has("longest_link")) {
+    if (!view->has("structure") && !view->has("counts") && !view->has("longest_link") &&
+        !view->has("shape")) {
         error(view->location, "missing-key",
-              "an expectation needs 'structure', 'counts' or 'longest_link'");
+              "an expectation needs 'structure', 'counts', 'shape' or 'longest_link'");
         return std::nullopt;
     }
     if (!ok) {
@@ -1091,7 +1112,7 @@ void Reader::read_counts(const Item& item, CountExpectations& counts) {
         }
         for (const auto& entry : f->value.IsMap() ? f->value : YAML::Node()) {
             Item key{entry.first, f->key_location, "a state's name"};
-            auto state = name(key);
+            auto state = slot_name(key);
             Item values{entry.second, where(key), fmt::format("state '{}'", state.value_or(""))};
             if (!state) {
                 continue;
@@ -1112,6 +1133,216 @@ void Reader::read_counts(const Item& item, CountExpectations& counts) {
             }
         }
     }
+}
+
+// `groups: { NAME: { role: R, state: { S: V, ... } }, ... }`.
+void Reader::read_groups(const Item& item, Expectation& x) {
+    if (!item.node.IsMap()) {
+        wrong_type(item, "a map of group names to { role, state }");
+        return;
+    }
+    for (const auto& entry : item.node) {
+        Item key{entry.first, where(item), "a group's name"};
+        auto group_name = name(key);
+        if (!group_name) {
+            continue;
+        }
+        auto view = map({entry.second, where(key), fmt::format("group '{}'", *group_name)},
+                        "a group", {"role", "state"});
+        if (!view) {
+            continue;
+        }
+        AgentGroup group;
+        group.name = *group_name;
+        group.location = where(key);
+        if (const Field* f = view->get("role")) {
+            group.role = name(f->item());
+            group.role_location = where(f->item());
+        }
+        if (const Field* f = view->get("state")) {
+            if (!f->value.IsMap()) {
+                wrong_type(f->item(), "a map of state names to values");
+            }
+            for (const auto& state : f->value.IsMap() ? f->value : YAML::Node()) {
+                Item state_key{state.first, f->key_location, "a state's name"};
+                auto state_name = slot_name(state_key);
+                Item value{state.second, where(state_key), "the state's value"};
+                auto text = scalar_text(value, "a value (an enum member, true/false or a number)");
+                if (state_name && text) {
+                    group.states.push_back(
+                        {*state_name, *text, {}, where(state_key), where(value)});
+                }
+            }
+        }
+        if (!view->has("role") && !view->has("state")) {
+            error(group.location, "missing-key",
+                  "group '{}' picks every agent; give it a 'role' or a 'state'", group.name);
+        }
+        bool known = std::any_of(x.groups.begin(), x.groups.end(),
+                                 [&](const AgentGroup& g) { return g.name == group.name; });
+        if (known) {
+            error(group.location, "duplicate-key", "group '{}' is defined twice", group.name);
+            continue;
+        }
+        x.groups.push_back(std::move(group));
+    }
+}
+
+// A state's name as counts and groups give it: a state, gradient or relay (a name), or a port
+// end (`X.in`, `X.out`).
+std::optional<std::string> Reader::slot_name(const Item& item) {
+    auto text = scalar_text(item, "a state's name");
+    if (!text) {
+        return std::nullopt;
+    }
+    std::string_view base = *text;
+    for (std::string_view end : {".in", ".out"}) {
+        if (base.size() > end.size() && base.ends_with(end)) {
+            base.remove_suffix(end.size());
+            break;
+        }
+    }
+    if (!looks_like_name(base)) {
+        error(where(item), "wrong-type",
+              "expected a state's name (letters, digits and '_', not starting with a digit) or a "
+              "port end such as X.out, found '{}'",
+              *text);
+        return std::nullopt;
+    }
+    return text;
+}
+
+// A group named in a shape check: one of the expectation's groups.
+std::optional<std::string> Reader::group_name(const Item& item, const Expectation& x,
+                                              ShapeCheck& check) {
+    auto text = name(item);
+    if (!text) {
+        return std::nullopt;
+    }
+    std::vector<std::string> names;
+    for (const AgentGroup& g : x.groups) {
+        names.push_back(g.name);
+    }
+    if (std::find(names.begin(), names.end(), *text) == names.end()) {
+        error(where(item), "unknown-group", "no group '{}' in this expectation's 'groups'{}", *text,
+              did_you_mean_or_list(*text, names, "it has", "it has none"));
+        return std::nullopt;
+    }
+    check.names.push_back({*text, where(item)});
+    return text;
+}
+
+// One entry of `shape`: `group` and exactly one measure, whose value carries its parameters.
+std::optional<ShapeCheck> Reader::read_shape_check(const Item& item, const Expectation& x) {
+    constexpr std::string_view measures[] = {"size",       "connected", "elongation",
+                                             "protrusion", "touches",   "angle"};
+    auto view = map(item, "a shape check",
+                    {"group", "size", "connected", "elongation", "protrusion", "touches", "angle"});
+    if (!view) {
+        return std::nullopt;
+    }
+    std::vector<std::string_view> given;
+    for (std::string_view m : measures) {
+        if (view->has(m)) {
+            given.push_back(m);
+        }
+    }
+    if (given.size() != 1) {
+        error(view->location, given.empty() ? "missing-key" : "conflicting-keys",
+              "a shape check measures one thing: give exactly one of size, connected, elongation, "
+              "protrusion, touches, angle{}",
+              given.empty() ? std::string() : fmt::format(" (found {})", fmt::join(given, ", ")));
+        return std::nullopt;
+    }
+    const Field* group = view->get("group");
+    if (!group) {
+        error(view->location, "missing-key", "a shape check needs 'group'");
+        return std::nullopt;
+    }
+    ShapeCheck c;
+    c.location = view->location;
+    auto first = group_name(group->item(), x, c);
+    bool ok = first.has_value();
+    c.group = first.value_or("");
+    const std::string_view measure = given.front();
+    const Field& f = *view->get(measure);
+    auto bounds = [&](const MapView& m) {
+        c.at_least =
+            read_key<double>(m, "at_least", [&](const Item& i) { return non_negative(i); });
+        c.at_most = read_key<double>(m, "at_most", [&](const Item& i) { return non_negative(i); });
+        if (!m.has("at_least") && !m.has("at_most")) {
+            error(m.location, "missing-key", "'{}' needs 'at_least' or 'at_most'", measure);
+            ok = false;
+        }
+    };
+    auto other = [&](const MapView& m, std::string_view key) {
+        const Field* named = m.get(key);
+        auto text = named ? group_name(named->item(), x, c) : std::nullopt;
+        ok = ok && text.has_value();
+        return text.value_or("");
+    };
+    if (measure == "size") {
+        c.measure = ShapeCheck::Measure::Size;
+        auto n = count_range(f.item());
+        ok = ok && n.has_value();
+        c.count = n.value_or(CountRange{});
+    } else if (measure == "connected") {
+        c.measure = ShapeCheck::Measure::Connected;
+        auto yes = boolean(f.item());
+        if (yes && !*yes) {
+            error(where(f.item()), "unsupported", "'connected' can only be required (true)");
+        }
+        ok = ok && yes.value_or(false);
+    } else if (measure == "touches") {
+        c.measure = ShapeCheck::Measure::Touches;
+        auto text = group_name(f.item(), x, c);
+        ok = ok && text.has_value();
+        c.other = text.value_or("");
+    } else if (measure == "elongation") {
+        c.measure = ShapeCheck::Measure::Elongation;
+        auto m = map(f.item(), "'elongation'", {"at_least", "at_most"});
+        ok = ok && m.has_value();
+        if (m) {
+            bounds(*m);
+        }
+    } else if (measure == "protrusion") {
+        c.measure = ShapeCheck::Measure::Protrusion;
+        auto m = map(f.item(), "'protrusion'", {"from", "at_least", "at_most"});
+        ok = ok && m.has_value();
+        if (m) {
+            require(*m, "'protrusion'", {"from"});
+            c.other = other(*m, "from");
+            bounds(*m);
+        }
+    } else { // angle
+        c.measure = ShapeCheck::Measure::Angle;
+        auto m = map(f.item(), "'angle'", {"to", "seen_from", "degrees", "tolerance"});
+        ok = ok && m.has_value();
+        if (m) {
+            require(*m, "'angle'", {"to", "seen_from", "degrees", "tolerance"});
+            c.other = other(*m, "to");
+            c.from = other(*m, "seen_from");
+            auto degrees =
+                read_key<double>(*m, "degrees", [&](const Item& i) { return non_negative(i); });
+            auto tolerance =
+                read_key<double>(*m, "tolerance", [&](const Item& i) { return non_negative(i); });
+            for (auto [value, key] : {std::pair{degrees, "degrees"}, {tolerance, "tolerance"}}) {
+                if (value && *value > 180) {
+                    error(where(m->get(key)->item()), "out-of-range",
+                          "'{}' is an angle between two directions, 0 to 180 degrees; found {}",
+                          key, *value);
+                    ok = false;
+                }
+            }
+            ok = ok && degrees && tolerance;
+            c.angle = degrees.value_or(0);
+            c.tolerance = tolerance.value_or(0);
+        }
+    }
+    if (!ok) {
+        return std::nullopt;
+    }
+    return c;
 }
 
 // `13`, or `[12, 13]`.

@@ -194,11 +194,44 @@ struct StructureExpectation {
     Location location;
 };
 
+// Agents picked for shape checks: those of `role` (if given) whose states hold every value of
+// `states` (text as written, resolved against the genome at binding).
+struct AgentGroup {
+    std::string name;
+    std::optional<std::string> role;
+    Location role_location;
+    std::vector<StateCount> states; // `range` unused
+    Location location;
+};
+
+// One check in space on groups of agents (docs/experiments.md, "shape", defines each measure).
+struct ShapeCheck {
+    enum class Measure {
+        Size,       // the group's agent count in `count`
+        Connected,  // one component of the neighbourhood graph
+        Elongation, // principal-axis ratio in [at_least, at_most]
+        Protrusion, // extent away from `other` over extent across, in [at_least, at_most]
+        Touches,    // some agent of the group is a neighbour of one of `other`
+        Angle,      // angle between the group and `other` seen from `from`: `angle` +- `tolerance`
+    };
+    Measure measure = Measure::Size;
+    std::string group;
+    std::string other; // Protrusion, Touches, Angle
+    std::string from;  // Angle
+    CountRange count;  // Size
+    std::optional<double> at_least, at_most;
+    double angle = 0, tolerance = 0;                     // degrees
+    std::vector<std::pair<std::string, Location>> names; // every group named, for binding
+    Location location;
+};
+
 struct Expectation {
     double share = 1.0;               // of `seeds` that must pass every check below
     std::vector<std::uint64_t> seeds; // the experiment's seeds unless the block gives its own
     std::optional<StructureExpectation> structure;
     CountExpectations counts;
+    std::vector<AgentGroup> groups; // named groups for `shape`
+    std::vector<ShapeCheck> shape;
     // Every link at most this long (world units): the structure holds together in space.
     std::optional<double> longest_link;
     Location longest_link_location;

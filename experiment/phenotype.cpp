@@ -1,6 +1,8 @@
 // Phenotype checks: structures grown over links, and counts by role and state.
 #include "experiment/phenotype.h"
 
+#include "experiment/shape.h"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -193,6 +195,9 @@ std::vector<CheckResult> check_phenotype(const PreparedExperiment& p, const Worl
         auto n = std::count(roles.begin(), roles.end(), static_cast<std::uint8_t>(role));
         out.push_back({fmt::format("role {} {}", rc.role, range_text(rc.range)),
                        rc.range.contains(n), fmt::format("{} agents", n)});
+    }
+    for (CheckResult& shape : check_shape(p, world, e, roles)) {
+        out.push_back(std::move(shape));
     }
     for (const StateCount& sc : e.counts.states) {
         int slot = -1;

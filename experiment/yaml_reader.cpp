@@ -23,13 +23,13 @@ std::string_view without_plus(std::string_view text) {
     return !text.empty() && text[0] == '+' ? text.substr(1) : text;
 }
 
-bool is_name(std::string_view text) {
+} // namespace
+
+bool looks_like_name(std::string_view text) {
     auto head = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
     auto tail = [&](char c) { return head(c) || std::isdigit(static_cast<unsigned char>(c)); };
     return !text.empty() && head(text[0]) && std::all_of(text.begin() + 1, text.end(), tail);
 }
-
-} // namespace
 
 // YAML 1.2 core-schema decimal integers: [-+]?[0-9]+.
 bool looks_integer(std::string_view text) {
@@ -234,7 +234,7 @@ std::optional<std::string> YamlReader::scalar_text(const Item& item, std::string
 
 std::optional<std::string> YamlReader::name(const Item& item) {
     auto text = scalar_text(item, "a name");
-    if (text && !is_name(*text)) {
+    if (text && !looks_like_name(*text)) {
         error(where(item), "wrong-type",
               "expected a name (letters, digits and '_', not starting with a digit) for {}, "
               "found {}",

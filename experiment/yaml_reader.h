@@ -20,6 +20,8 @@ namespace devo::experiment {
 // Whether a scalar is written as a decimal integer / a decimal number (no hex, inf or NaN).
 bool looks_integer(std::string_view text);
 bool looks_real(std::string_view text);
+// Whether a scalar is a name: letters, digits and '_', not starting with a digit.
+bool looks_like_name(std::string_view text);
 
 // A value to read: the node, where to point when it has no place of its own (a missing value
 // points at its key), and how messages name it. Not assignable: assigning a YAML::Node writes

@@ -135,7 +135,7 @@ devo_fuzz_target(image devo_core COMPILE_OPTIONS ${DEVO_NO_VPTR_CHECK}
 
 # The host simulator (issue 4).
 add_executable(sim_tests sim/world_test.cpp sim/overseer_test.cpp sim/engines_test.cpp
-                         sim/workers_test.cpp)
+                         sim/workers_test.cpp sim/shape_test.cpp)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json REQUIRED CONFIG)
 target_link_libraries(sim_tests PRIVATE nlohmann_json::nlohmann_json Threads::Threads devo_harness devo_experiment devo_sim devo_front devo_core devo_neighbourhood GTest::gtest_main)
