@@ -1,4 +1,4 @@
-// Phenotype checks: structures grown over links, and counts by role and state.
+// Phenotype checks: structures grown over links, counts by role and state, and the shape checks.
 #include "experiment/phenotype.h"
 
 #include "experiment/shape.h"

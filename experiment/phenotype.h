@@ -1,4 +1,4 @@
-// Phenotype checks: an expectation block (structure, counts) checked against a world.
+// Phenotype checks: an expectation block (structure, counts, shape) checked against a world.
 #pragma once
 
 #include "experiment/binding.h"
