@@ -151,8 +151,10 @@ target_compile_options(experiment_tests PRIVATE ${DEVO_WARNINGS})
 target_compile_definitions(experiment_tests PRIVATE DEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 30)
 
-# devo isa: every opcode with its format's name (the table once indexed past its names).
-devo_status_test(cli.isa_lists_every_format STATUS 0 MATCH "JUMP_IF_NE_SMALL +i16 i8 +1 +0"
+# devo isa: every opcode with its format's and operand kind's names (the table once indexed past
+# its names).
+devo_status_test(cli.isa_lists_every_format STATUS 0
+                 MATCH "JUMP_IF_NE_SMALL +i16 i8 +1 +0  jump[+]constant "
                  REJECT " [?] " COMMAND ${devo} isa)
 
 # devo sim and devo test on the command line.

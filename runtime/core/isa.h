@@ -103,6 +103,51 @@ enum class OperandKind : uint8_t {
     JumpOnConstant,   // a: a forward jump offset; b: the constant compared with (I16I8)
 };
 
+// How `devo isa` names an operand kind (every kind here: the switch has no default).
+constexpr const char* kind_name(OperandKind kind) {
+    switch (kind) {
+    case OperandKind::None:
+        return "-";
+    case OperandKind::Constant:
+        return "constant";
+    case OperandKind::Slot:
+        return "slot";
+    case OperandKind::WritableSlot:
+        return "writable-slot";
+    case OperandKind::BroadcastSlot:
+        return "broadcast-slot";
+    case OperandKind::Param:
+        return "param";
+    case OperandKind::Local:
+        return "local";
+    case OperandKind::QueryDepth:
+        return "query-depth";
+    case OperandKind::Field:
+        return "field";
+    case OperandKind::Class:
+        return "class";
+    case OperandKind::LinkSelector:
+        return "link-selector";
+    case OperandKind::PortEnd:
+        return "port-end";
+    case OperandKind::Gradient:
+        return "gradient";
+    case OperandKind::Message:
+        return "message";
+    case OperandKind::MessageToClasses:
+        return "message+classes";
+    case OperandKind::Motion:
+        return "motion";
+    case OperandKind::Query:
+        return "query";
+    case OperandKind::Jump:
+        return "jump";
+    case OperandKind::JumpOnConstant:
+        return "jump+constant";
+    }
+    return "?";
+}
+
 // Whether `format` is one that operands of `kind` come in.
 constexpr bool kind_fits(OperandKind kind, Format format) {
     using K = OperandKind;

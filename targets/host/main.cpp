@@ -596,16 +596,18 @@ int main(int argc, char** argv) {
                          test_engine, test_jobs, test_seeds);
     }
     if (isa_command->parsed()) {
-        std::fputs(fmt::format("{:<4} {:<16} {:<7} {:>4} {:>6}  {}\n", "byte", "opcode", "format",
-                               "pops", "pushes", "meaning")
+        std::fputs(fmt::format("{:<4} {:<16} {:<7} {:>4} {:>6}  {:<16} {}\n", "byte", "opcode",
+                               "format", "pops", "pushes", "operands", "meaning")
                        .c_str(),
                    stdout);
         for (int op = 0; op < devo::isa::opcode_count; ++op) {
             const auto& info = devo::isa::opcode_table[op];
             std::string pops = info.pops < 0 ? "n" : std::to_string(info.pops);
-            std::fputs(fmt::format("{:<4} {:<16} {:<7} {:>4} {:>6}  {}\n", op,
-                                   devo::isa::opcode_names[op], devo::isa::format_name(info.format),
-                                   pops, info.pushes, devo::isa::opcode_meanings[op])
+            std::fputs(fmt::format("{:<4} {:<16} {:<7} {:>4} {:>6}  {:<16} {}\n",
+                                   devo::isa::opcode_bytes[op], devo::isa::opcode_names[op],
+                                   devo::isa::format_name(info.format), pops, info.pushes,
+                                   devo::isa::kind_name(info.operands),
+                                   devo::isa::opcode_meanings[op])
                            .c_str(),
                        stdout);
         }
