@@ -99,7 +99,11 @@ add_test(NAME cli.check_help COMMAND devo check --help)
 devo_status_test(cli.no_subcommand STATUS 2
                  STDERR "^devo: A subcommand is required${usage_hint}" COMMAND ${devo})
 devo_status_test(cli.unknown_subcommand STATUS 2
-                 STDERR "^devo: [^\n]+${usage_hint}" COMMAND ${devo} frobnicate)
+                 STDERR "^devo: unknown command 'frobnicate'; the commands are [a-z, ]+${usage_hint}"
+                 COMMAND ${devo} frobnicate)
+devo_status_test(cli.misspelt_subcommand STATUS 2
+                 STDERR "^devo: unknown command 'buidl'; did you mean 'build'[?]${usage_hint}"
+                 COMMAND ${devo} buidl genomes/chain.genome)
 devo_status_test(cli.check_without_files STATUS 2
                  STDERR "^devo: files is required${usage_hint}" COMMAND ${devo} check)
 devo_status_test(cli.check_unknown_flag STATUS 2

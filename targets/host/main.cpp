@@ -6,6 +6,7 @@
 #include "compiler/pipeline.h"
 #include "experiment/outputs.h"
 #include "experiment/test_runner.h"
+#include "support/suggest.h"
 #include "targets/psiswarm/profile.h"
 
 #include <CLI/CLI.hpp>
@@ -568,6 +569,22 @@ int main(int argc, char** argv) {
                      "shares apply to N)")
         ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000}));
 
+    // A first word that is no subcommand (CLI11 would only say that one is required).
+    if (argc > 1 && argv[1][0] != '-') {
+        std::vector<std::string> names;
+        for (const CLI::App* sub : app.get_subcommands({})) {
+            names.push_back(sub->get_name());
+        }
+        if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+            std::fputs(fmt::format("devo: unknown command '{}'{}\nRun 'devo --help' for usage.\n",
+                                   argv[1],
+                                   devo::did_you_mean_or_list(argv[1], names, "the commands are",
+                                                              "there are none"))
+                           .c_str(),
+                       stderr);
+            return exit_usage;
+        }
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
