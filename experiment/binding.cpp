@@ -171,6 +171,17 @@ OverseerTimer resolve_timer(const ir::Module& module, const QuietTimer& timer,
 
 } // namespace
 
+std::pair<int, std::int32_t> resolve_state(const ir::Module& module, const StateCount& state) {
+    for (std::size_t s = 0; s < module.slots.size(); ++s) {
+        if (module.slots[s].name == state.state) {
+            std::string why;
+            return {static_cast<int>(s),
+                    state_value(module.slots[s], state.value, why).value_or(0)};
+        }
+    }
+    return {-1, 0};
+}
+
 bool use_engine(PreparedExperiment& prepared, Engine engine, std::string& error) {
     if (engine == Engine::Vm) {
         prepared.code = prepared.vm.get();

@@ -72,4 +72,8 @@ int find_index(const std::vector<std::string>& names, const std::string& name);
 std::optional<std::int32_t> state_value(const ir::Slot& slot, const std::string& text,
                                         std::string& why);
 
+// The slot a state count (or a group's state) names and the value it asks for, in a prepared
+// experiment (prepare_experiment refused the experiment if either did not resolve).
+std::pair<int, std::int32_t> resolve_state(const ir::Module& module, const StateCount& state);
+
 } // namespace devo::experiment

@@ -84,8 +84,7 @@ class Reader : public YamlReader {
     void read_counts(const Item& item, CountExpectations& counts);
     void read_groups(const Item& item, Expectation& x);
     std::optional<ShapeCheck> read_shape_check(const Item& item, const Expectation& x);
-    std::optional<std::string> group_name(const Item& item, const Expectation& x,
-                                          ShapeCheck& check);
+    std::optional<std::string> group_name(const Item& item, const Expectation& x);
     std::optional<std::string> slot_name(const Item& item);
     std::optional<CountRange> count_range(const Item& item);
 
@@ -1213,8 +1212,7 @@ std::optional<std::string> Reader::slot_name(const Item& item) {
 }
 
 // A group named in a shape check: one of the expectation's groups.
-std::optional<std::string> Reader::group_name(const Item& item, const Expectation& x,
-                                              ShapeCheck& check) {
+std::optional<std::string> Reader::group_name(const Item& item, const Expectation& x) {
     auto text = name(item);
     if (!text) {
         return std::nullopt;
@@ -1228,7 +1226,6 @@ std::optional<std::string> Reader::group_name(const Item& item, const Expectatio
               did_you_mean_or_list(*text, names, "it has", "it has none"));
         return std::nullopt;
     }
-    check.names.push_back({*text, where(item)});
     return text;
 }
 
@@ -1261,7 +1258,7 @@ std::optional<ShapeCheck> Reader::read_shape_check(const Item& item, const Expec
     }
     ShapeCheck c;
     c.location = view->location;
-    auto first = group_name(group->item(), x, c);
+    auto first = group_name(group->item(), x);
     bool ok = first.has_value();
     c.group = first.value_or("");
     const std::string_view measure = given.front();
@@ -1277,7 +1274,7 @@ std::optional<ShapeCheck> Reader::read_shape_check(const Item& item, const Expec
     };
     auto other = [&](const MapView& m, std::string_view key) {
         const Field* named = m.get(key);
-        auto text = named ? group_name(named->item(), x, c) : std::nullopt;
+        auto text = named ? group_name(named->item(), x) : std::nullopt;
         ok = ok && text.has_value();
         return text.value_or("");
     };
@@ -1295,7 +1292,7 @@ std::optional<ShapeCheck> Reader::read_shape_check(const Item& item, const Expec
         ok = ok && yes.value_or(false);
     } else if (measure == "touches") {
         c.measure = ShapeCheck::Measure::Touches;
-        auto text = group_name(f.item(), x, c);
+        auto text = group_name(f.item(), x);
         ok = ok && text.has_value();
         c.other = text.value_or("");
     } else if (measure == "elongation") {

@@ -220,8 +220,7 @@ struct ShapeCheck {
     std::string from;  // Angle
     CountRange count;  // Size
     std::optional<double> at_least, at_most;
-    double angle = 0, tolerance = 0;                     // degrees
-    std::vector<std::pair<std::string, Location>> names; // every group named, for binding
+    double angle = 0, tolerance = 0; // degrees
     Location location;
 };
 

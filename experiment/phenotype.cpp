@@ -200,15 +200,7 @@ std::vector<CheckResult> check_phenotype(const PreparedExperiment& p, const Worl
         out.push_back(std::move(shape));
     }
     for (const StateCount& sc : e.counts.states) {
-        int slot = -1;
-        for (std::size_t s = 0; s < p.module.slots.size(); ++s) {
-            if (p.module.slots[s].name == sc.state) {
-                slot = static_cast<int>(s);
-            }
-        }
-        std::string why; // checked in prepare_experiment
-        std::int32_t want =
-            state_value(p.module.slots[static_cast<std::size_t>(slot)], sc.value, why).value_or(0);
+        auto [slot, want] = resolve_state(p.module, sc);
         int n = 0;
         for (int a = 0; a < world.size(); ++a) {
             n += world.agent(a).slot(slot) == want ? 1 : 0;

@@ -31,13 +31,7 @@ std::vector<int> members(const PreparedExperiment& p, const World& world,
     const int role = group.role ? find_index(p.module.roles, *group.role) : -1;
     std::vector<std::pair<int, std::int32_t>> states;
     for (const StateCount& sc : group.states) {
-        for (std::size_t s = 0; s < p.module.slots.size(); ++s) {
-            if (p.module.slots[s].name == sc.state) {
-                std::string why; // checked in prepare_experiment
-                states.push_back({static_cast<int>(s),
-                                  state_value(p.module.slots[s], sc.value, why).value_or(0)});
-            }
-        }
+        states.push_back(resolve_state(p.module, sc));
     }
     std::vector<int> out;
     for (int a = 0; a < world.size(); ++a) {

@@ -5,13 +5,13 @@
 #include "compiler/bytecode.h"
 #include "compiler/cpp_engine.h"
 #include "compiler/pipeline.h"
+#include "harness/files.h"
 #include "runtime/core/agent.h"
 #include "runtime/core/vm.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <initializer_list>
 #include <map>
 #include <memory>
@@ -125,21 +125,6 @@ inline CompiledGenome compile_text(const std::string& name, const std::string& t
         out.code = &out.cpp->code();
     }
     return out;
-}
-
-// Every genome the engine tests run: the shipped ones (`genomes/`) and those written for the
-// instructions the shipped ones do not use (`tests/core/genomes/`), under `source_dir`, sorted.
-inline std::vector<std::filesystem::path> test_genome_files(const std::string& source_dir) {
-    std::vector<std::filesystem::path> paths;
-    for (const char* folder : {"/genomes", "/tests/core/genomes"}) {
-        for (const auto& entry : std::filesystem::directory_iterator(source_dir + folder)) {
-            if (entry.path().extension() == ".genome") {
-                paths.push_back(entry.path());
-            }
-        }
-    }
-    std::sort(paths.begin(), paths.end());
-    return paths;
 }
 
 inline CompiledGenome compile_file(const std::string& path, Engine engine = test_engine()) {

@@ -42,13 +42,8 @@ for file in "${files[@]}"; do
         [ -n "$to" ] || continue # a system header, or one beside the file
         read -r to_level to_name <<< "$to"
         checked=$((checked + 1))
-        allowed=1
-        if [ "$to_name" = "$from_name" ]; then
-            allowed=1
-        elif [ "$to_level" -gt "$from_level" ] || [ "$to_level" -eq "$from_level" ]; then
-            allowed=0 # up a layer, or sideways (compiler <-> sim, targets <-> bench)
-        fi
-        if [ "$allowed" -eq 0 ]; then
+        # Up a layer, or sideways (compiler <-> sim, targets <-> bench), is refused.
+        if [ "$to_name" != "$from_name" ] && [ "$to_level" -ge "$from_level" ]; then
             echo "$file:$line: includes \"$include\": $from_name (layer $from_level) may not include $to_name (layer $to_level)"
             bad=$((bad + 1))
         fi

@@ -4,6 +4,7 @@
 // Set DEVO_UPDATE_GOLDEN=1 to rewrite tests/golden/listings/*, then read the diff.
 #include "compiler/emit_cpp.h"
 #include "compiler/pipeline.h"
+#include "harness/files.h"
 
 #include <gtest/gtest.h>
 
@@ -18,14 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::vector<std::string> shipped_genomes() {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(fs::path(DEVO_SOURCE_DIR) / "genomes")) {
-        if (entry.path().extension() == ".genome") {
-            names.push_back(entry.path().stem().string());
-        }
-    }
-    std::sort(names.begin(), names.end());
-    return names;
+    return devo::testing::file_stems(fs::path(DEVO_SOURCE_DIR) / "genomes", ".genome");
 }
 
 // Every listing of one genome, by the golden file's extension.

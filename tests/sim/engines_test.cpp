@@ -3,6 +3,7 @@
 // the robots' placement is pinned.
 #include "experiment/placement.h"
 #include "experiment/run.h"
+#include "harness/files.h"
 #include "harness/static_world.h"
 #include "runtime/sim/portable_random.h"
 
@@ -18,14 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::vector<std::string> shipped_experiments() {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(fs::path(DEVO_SOURCE_DIR) / "genomes")) {
-        if (entry.path().extension() == ".experiment") {
-            names.push_back(entry.path().stem().string());
-        }
-    }
-    std::sort(names.begin(), names.end());
-    return names;
+    return devo::testing::file_stems(fs::path(DEVO_SOURCE_DIR) / "genomes", ".experiment");
 }
 
 // Shipped experiment `name`, prepared, with its run cut to `steps` (0: as the file says);

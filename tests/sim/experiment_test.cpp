@@ -2,6 +2,7 @@
 // the expected structure, the shipped genomes/*.experiment clean, and no input that crashes.
 // Set DEVO_UPDATE_GOLDEN=1 to rewrite the .expected files, then read the diff.
 #include "experiment/experiment.h"
+#include "harness/files.h"
 
 #include <gtest/gtest.h>
 
@@ -42,14 +43,7 @@ std::optional<Experiment> load(const std::string& text, std::string* rendered = 
 }
 
 std::vector<std::string> files_in(const fs::path& dir, const std::string& extension) {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-        if (entry.path().extension() == extension) {
-            names.push_back(entry.path().stem().string());
-        }
-    }
-    std::sort(names.begin(), names.end());
-    return names;
+    return devo::testing::file_stems(dir, extension);
 }
 
 std::string param_name(const testing::TestParamInfo<std::string>& info) {
