@@ -23,7 +23,10 @@ int find_index(const std::vector<std::string>& names, const std::string& name) {
 
 std::optional<std::int32_t> state_value(const ir::Slot& slot, const std::string& text,
                                         std::string& why) {
-    if (slot.kind == ir::SlotKind::PortEnd) { // closed 0, open 1, busy 2, as the genome writes them
+    if (slot.kind == ir::SlotKind::PortEnd) { // core::PortState's values, by the genome's words
+        static_assert(static_cast<int>(core::PortState::Closed) == 0 &&
+                      static_cast<int>(core::PortState::Open) == 1 &&
+                      static_cast<int>(core::PortState::Busy) == 2);
         static const std::vector<std::string> port_states = {"closed", "open", "busy"};
         int state = find_index(port_states, text);
         if (state < 0) {

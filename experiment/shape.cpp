@@ -25,7 +25,7 @@ Eigen::Matrix2d covariance(const std::vector<Point>& points) {
     return sum / static_cast<double>(points.size());
 }
 
-// The agents of group `name`: of its role, if it names one, and holding each of its states.
+// The agents of `group`: of its role, if it names one, and holding each of its states.
 std::vector<int> members(const PreparedExperiment& p, const World& world,
                          const std::vector<std::uint8_t>& roles, const AgentGroup& group) {
     const int role = group.role ? find_index(p.module.roles, *group.role) : -1;
